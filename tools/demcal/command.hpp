@@ -1,0 +1,31 @@
+// The demcal command's plumbing: subcommands register themselves in one table (commands.cpp), each
+// a thin layer that parses options with CLI11, calls one public library function and prints the
+// result as text or JSON. Errors travel as exceptions and become exit codes in main():
+//   0 success, 1 internal failure, 2 bad input (io::InputError, UsageError), 3 unstable simulation.
+#pragma once
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace demcal::cli {
+
+/// Bad command-line use or an input the user must fix (exit code 2).
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// A subcommand: `add` declares its options on `app` and sets app's callback to do the work.
+struct Command {
+  const char* name;
+  const char* summary;
+  void (*add)(CLI::App& app);
+};
+
+/// Every subcommand, in the order --help lists them (defined in commands.cpp).
+const std::vector<Command>& commands();
+
+}  // namespace demcal::cli

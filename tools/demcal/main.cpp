@@ -1,0 +1,42 @@
+// demcal: calibrate DEM material parameters. See `demcal --help`.
+#include <cstdio>
+#include <exception>
+
+#include <fmt/core.h>
+
+#include "command.hpp"
+#include "demcal/io/diagnostics.hpp"
+#include "exit_codes.hpp"
+
+int main(int argc, char** argv) {
+  using namespace demcal;
+  CLI::App app{
+      "demcal: calibrate discrete element (DEM) material parameters from lab tests.\n"
+      "Decks are EDEM-style XML (materials, interactions, physics, particle types); values take units\n"
+      "(\"1.19 MPa\", \"300 mm\", \"18.6 deg\") and are SI when none is written.",
+      "demcal"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "demcal 0.1.0");
+  app.footer("Exit codes: 0 success, 1 internal failure, 2 bad input, 3 unstable simulation.\n"
+             "Run `demcal <command> --help` for the options of a command.");
+  for (const auto& c : cli::commands()) c.add(*app.add_subcommand(c.name, c.summary));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version are "errors" with exit code 0 in CLI11.
+    const int code = app.exit(e);
+    return code == 0 ? 0 : cli::exit_bad_input;
+  } catch (const io::InputError& e) {
+    std::fputs(e.diagnostics.format().c_str(), stderr);
+    fmt::print(stderr, "demcal: {} error(s); nothing written\n", e.diagnostics.error_count());
+    return cli::exit_bad_input;
+  } catch (const cli::UsageError& e) {
+    fmt::print(stderr, "demcal: {}\n", e.what());
+    return cli::exit_bad_input;
+  } catch (const std::exception& e) {
+    const int code = cli::exit_code_for(e);
+    fmt::print(stderr, "demcal: {}\n", e.what());
+    return code;
+  }
+  return 0;
+}
