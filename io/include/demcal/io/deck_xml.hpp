@@ -23,6 +23,9 @@ struct DeckReadResult {
 /// Read a deck file. Mesh files are resolved relative to the deck's folder and loaded.
 DeckReadResult read_deck(const std::string& path);
 /// Read a deck from text; `file_name` is used in messages and `directory` to resolve mesh files.
+/// Never throws, for any input (binary junk, truncated or huge text: one clear error each); an
+/// unknown physics model name is an error listing the known ones (model_catalog.hpp), because a
+/// silently ignored model would change the results. See tests/data/decks/broken for every class.
 DeckReadResult read_deck_string(const std::string& text, const std::string& file_name,
                                 const std::string& directory = ".");
 /// Read or throw InputError with all diagnostics (warnings are dropped).
