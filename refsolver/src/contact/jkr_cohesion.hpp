@@ -1,0 +1,101 @@
+// Hertz-Mindlin with JKR cohesion, EDEM's documented form.
+//
+//   F_JKR(a) = -4 sqrt(pi gamma E*) a^(3/2) + 4 E* a^3 / (3 R*)     (> 0 repulsive)
+//   d(a)     = a^2/R* - sqrt(4 pi gamma a / E*)
+//   a_c      = [ (9 pi gamma R*^2 / (2 E*)) (3/4 - 1/sqrt 2) ]^(1/3),  d_c = d(a_c) < 0
+//   loading and unloading on the same curve; for d < d_c no force.
+//
+// Given the overlap d we need a: with s = sqrt(a), d(a) = d is the quartic
+//   f(s) = s^4 - c R* s - d R* = 0,  c = sqrt(4 pi gamma / E*),
+// convex in s with its minimum at s_min = (c R*/4)^(1/3) (d's minimum over a, the displacement-
+// controlled snap-off of classic JKR). We take the root on the stable branch s >= s_min, by Newton
+// from s0 = max((2cR*)^(1/3), (2 max(d,0) R*)^(1/4)), where f(s0) >= 0: on a convex increasing
+// function Newton from the right converges monotonically, with no bracket to lose.
+//
+// Consequences of the documented form (docs/contact-laws.md): it is classic JKR with work of
+// adhesion w = 2 gamma, so the tensile maximum along the curve is 3 pi gamma R*, twice EDEM's
+// stated pull-out force 1.5 pi gamma R*; and EDEM's a_c is the point where F = -1.5 pi gamma R*,
+// which lies on the unstable branch (a_c < s_min^2). So d_c sits just above d's minimum, a root on
+// the stable branch exists for all d >= d_c, and at d_c the force jumps from about -1.85 pi gamma R*
+// to 0 (snap-off, as in any displacement-controlled JKR contact).
+//
+// Hysteresis: before first touch (flag 0) nothing acts at a gap; the flag is set when d > 0; the
+// force then acts down to d_c, where the flag is cleared. Friction and rolling load (EDEM's text is
+// cut off; the common reading): L = F_JKR + 2 F_pullout = F_JKR + 3 pi gamma R* >= 0.
+// Reference: EDEM "Hertz-Mindlin with JKR" help page; Johnson, Kendall, Roberts (1971).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "contact/hertz_normal.hpp"
+#include "contact/patch.hpp"
+
+namespace demcal::refsolver::contact {
+
+/// F_JKR(a), N.
+inline double jkr_force(double E_star, double R_star, double gamma, double a) {
+  constexpr double pi = std::numbers::pi;
+  return -4.0 * std::sqrt(pi * gamma * E_star) * a * std::sqrt(a) +
+         4.0 * E_star * a * a * a / (3.0 * R_star);
+}
+
+/// d(a), m.
+inline double jkr_overlap(double E_star, double R_star, double gamma, double a) {
+  return a * a / R_star - std::sqrt(4.0 * std::numbers::pi * gamma * a / E_star);
+}
+
+/// EDEM's critical contact radius a_c, m.
+inline double jkr_critical_radius(double E_star, double R_star, double gamma) {
+  constexpr double pi = std::numbers::pi;
+  return std::cbrt(9.0 * pi * gamma * R_star * R_star / (2.0 * E_star) *
+                   (0.75 - 1.0 / std::numbers::sqrt2));
+}
+
+/// d_c = d(a_c) <= 0, m: below it no force acts.
+inline double jkr_critical_overlap(double E_star, double R_star, double gamma) {
+  return jkr_overlap(E_star, R_star, gamma, jkr_critical_radius(E_star, R_star, gamma));
+}
+
+/// EDEM's stated pull-out force magnitude, 1.5 pi gamma R*, N.
+inline double jkr_pullout_force(double R_star, double gamma) {
+  return 1.5 * std::numbers::pi * gamma * R_star;
+}
+
+/// Contact radius a on the stable branch for overlap d >= the minimum of d(a), m.
+inline double jkr_contact_radius(double E_star, double R_star, double gamma, double d) {
+  const double cR = std::sqrt(4.0 * std::numbers::pi * gamma / E_star) * R_star;
+  const double dR = d * R_star;
+  double s = std::max(std::cbrt(2.0 * cR), std::sqrt(std::sqrt(2.0 * std::max(dR, 0.0))));
+  for (int it = 0; it < 100; ++it) {
+    const double s2 = s * s;
+    const double f = s2 * s2 - cR * s - dR;
+    const double fp = 4.0 * s2 * s - cR;
+    if (!(fp > 0.0)) break;  // reached the fold: d at its minimum
+    const double step = f / fp;
+    s -= step;
+    if (!(step > 1e-15 * s)) break;  // monotone from the right: step >= 0 until converged
+  }
+  return s * s;
+}
+
+/// The JKR patch for overlap d; flag: the pair's 1-double touch history (0 or 1), updated.
+inline Patch jkr_patch(double E_star, double R_star, double gamma, double d, double* flag) {
+  if (gamma <= 0.0) return hertz_patch(E_star, R_star, d);
+  if (d > 0.0) *flag = 1.0;
+  Patch p;
+  if (*flag == 0.0) return p;
+  if (d < jkr_critical_overlap(E_star, R_star, gamma)) {
+    *flag = 0.0;
+    return p;
+  }
+  p.touching = true;
+  p.a = jkr_contact_radius(E_star, R_star, gamma, d);
+  p.f_elastic = jkr_force(E_star, R_star, gamma, p.a);
+  p.S_n = 2.0 * E_star * p.a;
+  p.load = std::max(0.0, p.f_elastic + 2.0 * jkr_pullout_force(R_star, gamma));
+  return p;
+}
+
+}  // namespace demcal::refsolver::contact

@@ -1,0 +1,349 @@
+// The step loop: kick-drift-kick velocity Verlet with NO_SQUISH rotation, contact forces on a
+// Verlet list, walls and body forces. Nothing here allocates once the list sizes have settled
+// (vectors are cleared and refilled within their capacity).
+//
+// Contact kinematics (one sphere-sphere contact, spheres i and j of bodies I and J):
+//   n = (p_i - p_j) / |p_i - p_j|  (from j to i),  overlap = c_i + c_j - |p_i - p_j|,
+//   contact point c = p_i - (c_i - overlap / 2) n  (middle of the overlap),
+//   v_rel = (v_I + w_I x (c - x_I)) - (v_J + w_J x (c - x_J)).
+// The force f acts on I at c and -f on J; each body also gets the lever-arm torque about its
+// centre of mass and the law's pure torque. Walls are the same with J = the wall (its surface
+// velocity at c and its angular velocity; m_J = 0, r_J = 0).
+//
+// Determinism: pair results go to per-contact slots (in parallel when threads > 1) and are summed
+// in list order; wall contacts are computed and summed serially in sphere order. Floating-point
+// contraction is off for the whole build (top CMakeLists.txt).
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "engine/system_impl.hpp"
+#include "integrator/rigid_body.hpp"
+
+namespace demcal::refsolver {
+
+void System::Impl::update_sphere_positions() {
+  const auto& sc = st.sphere_constants;
+  const std::size_t nb = st.body_count();
+  for (std::size_t b = 0; b < nb; ++b) {
+    const int first = st.body_constants.first_sphere[b], count = st.body_constants.sphere_count[b];
+    const Vec3& x = st.bodies.position[b];
+    if (count == 1 && sc.offset[first].isZero(0.0)) {
+      st.spheres.position[first] = x;
+      continue;
+    }
+    const Eigen::Matrix3d R = st.bodies.orientation[b].toRotationMatrix();
+    for (int k = first; k < first + count; ++k) st.spheres.position[k] = x + R * sc.offset[k];
+  }
+}
+
+void System::Impl::rebuild() {
+  const std::size_t ns = st.sphere_count();
+  const auto& sc = st.sphere_constants;
+  ref_position = st.spheres.position;
+  if (ns < 64)
+    brute_force_pairs(st.spheres.position, sc.contact_radius, sc.body, pair_margin, new_pairs);
+  else
+    grid.find_pairs(st.spheres.position, sc.contact_radius, sc.body, pair_margin, new_pairs);
+  // Carry the history of pairs present in both lists (both sorted by key).
+  const std::size_t np = new_pairs.size();
+  new_history.assign(np * H, 0.0);
+  new_touching.assign(np, 0);
+  pair_cutoff2.resize(np);
+  std::size_t o = 0;
+  for (std::size_t k = 0; k < np; ++k) {
+    const std::uint64_t key = new_pairs[k].key();
+    while (o < pairs.size() && pairs[o].key() < key) ++o;
+    if (o < pairs.size() && pairs[o].key() == key) {
+      std::copy_n(history.begin() + o * H, H, new_history.begin() + k * H);
+      new_touching[k] = touching[o];
+    }
+    const int i = new_pairs[k].i, j = new_pairs[k].j;
+    const double ci = sc.contact_radius[i], cj = sc.contact_radius[j];
+    const double cut = ci + cj + pp.interaction_range(sc.material[i], sc.material[j], ci, cj);
+    pair_cutoff2[k] = cut * cut;
+  }
+  pairs.swap(new_pairs);
+  history.swap(new_history);
+  touching.swap(new_touching);
+  slots.resize(np);
+  // Static walls: mark the spheres that may reach one before the next rebuild.
+  near_wall.assign(ns, walls_static ? 0 : 1);
+  if (walls_static && walls.size() > 0)
+    for (std::size_t s = 0; s < ns; ++s) {
+      hits.clear();
+      walls.query(st.spheres.position[s], sc.contact_radius[s], sphere_wall_range[s] + skin, hits);
+      near_wall[s] = hits.empty() ? 0 : 1;
+    }
+  ++summary.neighbour_rebuilds;
+}
+
+void System::Impl::maybe_rebuild() {
+  const std::size_t ns = st.sphere_count();
+  const double limit2 = 0.25 * skin * skin;
+  for (std::size_t s = 0; s < ns; ++s)
+    if ((st.spheres.position[s] - ref_position[s]).squaredNorm() > limit2) {
+      rebuild();
+      return;
+    }
+}
+
+void System::Impl::pair_forces() {
+  const auto& sc = st.sphere_constants;
+  const auto& bc = st.body_constants;
+  const auto& bs = st.bodies;
+  const double step_dt = dt;
+  auto compute = [&](std::size_t k) -> bool {
+    const int i = pairs[k].i, j = pairs[k].j;
+    const Vec3 d = st.spheres.position[i] - st.spheres.position[j];
+    const double dist2 = d.squaredNorm();
+    double* h = history.data() + k * H;
+    if (dist2 >= pair_cutoff2[k]) {
+      if (touching[k]) {
+        std::fill_n(h, H, 0.0);
+        touching[k] = 0;
+      }
+      return false;
+    }
+    const int I = sc.body[i], J = sc.body[j];
+    const double dist = std::sqrt(dist2);
+    const double ci = sc.contact_radius[i], cj = sc.contact_radius[j];
+    ContactKinematics kin;
+    kin.normal = dist > 0 ? Vec3(d / dist) : Vec3::UnitZ();
+    kin.overlap = ci + cj - dist;
+    const Vec3 c = st.spheres.position[i] - (ci - 0.5 * kin.overlap) * kin.normal;
+    kin.v_rel = (bs.velocity[I] + bs.angular_velocity[I].cross(c - bs.position[I])) -
+                (bs.velocity[J] + bs.angular_velocity[J].cross(c - bs.position[J]));
+    kin.omega_i = bs.angular_velocity[I];
+    kin.omega_j = bs.angular_velocity[J];
+    kin.r_i = ci;
+    kin.r_j = cj;
+    kin.m_i = bc.mass[I];
+    kin.m_j = bc.mass[J];
+    kin.I_i = body_mean_inertia[I];
+    kin.I_j = body_mean_inertia[J];
+    kin.dt = step_dt;
+    const ContactResult r = pp.compute(sc.material[i], sc.material[j], kin, h);
+    PairSlot& slot = slots[k];
+    slot.active = r.active;
+    if (!r.active) {
+      if (touching[k]) std::fill_n(h, H, 0.0);
+      touching[k] = 0;
+      return false;
+    }
+    touching[k] = 1;
+    slot.force = r.force;
+    slot.torque_i = r.torque_i;
+    slot.torque_j = r.torque_j;
+    slot.point = c;
+    slot.overlap_fraction = kin.overlap / std::min(ci, cj);
+    return true;
+  };
+  const std::size_t np = pairs.size();
+  if (pool->threads() > 1) {
+    pool->parallel_for(np, [&](std::size_t b, std::size_t e) {
+      for (std::size_t k = b; k < e; ++k)
+        if (!compute(k)) slots[k].active = false;
+    });
+  } else {
+    for (std::size_t k = 0; k < np; ++k)
+      if (!compute(k)) slots[k].active = false;
+  }
+  // Serial sum in list order: the same bits for any thread count.
+  auto& F = st.bodies.force;
+  auto& T = st.bodies.torque;
+  for (std::size_t k = 0; k < np; ++k) {
+    const PairSlot& s = slots[k];
+    if (!s.active) continue;
+    const int I = sc.body[pairs[k].i], J = sc.body[pairs[k].j];
+    F[I] += s.force;
+    F[J] -= s.force;
+    T[I] += (s.point - bs.position[I]).cross(s.force) + s.torque_i;
+    T[J] += s.torque_j - (s.point - bs.position[J]).cross(s.force);
+    ++contacts_last;
+    if (s.overlap_fraction > summary.max_overlap_fraction) {
+      summary.max_overlap_fraction = s.overlap_fraction;
+      summary.max_overlap_body = bc.id[I];
+      summary.max_overlap_time = t;
+      if (s.overlap_fraction > options.max_overlap_fraction)
+        fail(InstabilityError::Kind::overlap, I, s.overlap_fraction,
+             fmt::format("overlap {:.3g} of the smaller radius with body {} exceeds the limit {:.3g}",
+                         s.overlap_fraction, bc.id[J], options.max_overlap_fraction));
+    }
+  }
+}
+
+void System::Impl::wall_forces() {
+  const std::size_t ns = st.sphere_count();
+  if (walls.size() == 0 || ns == 0) return;
+  const auto& sc = st.sphere_constants;
+  const auto& bc = st.body_constants;
+  auto& bs = st.bodies;
+  new_wall_contacts.clear();
+  new_wall_history.clear();
+  std::size_t o = 0;  // cursor in the previous step's contacts (sorted by sphere, key)
+  for (std::size_t s = 0; s < ns; ++s) {
+    if (!near_wall[s]) continue;
+    const double cr = sc.contact_radius[s];
+    const Vec3& p = st.spheres.position[s];
+    hits.clear();
+    walls.query(p, cr, sphere_wall_range[s], hits);
+    if (hits.empty()) continue;
+    std::sort(hits.begin(), hits.end(),
+              [](const WallHit& a, const WallHit& b) { return a.key < b.key; });
+    const int B = sc.body[s];
+    for (const WallHit& hit : hits) {
+      const WallContact wc{static_cast<int>(s), hit.key};
+      while (o < wall_contacts.size() && wall_contacts[o] < wc) ++o;
+      const std::size_t base = new_wall_history.size();
+      if (o < wall_contacts.size() && !(wc < wall_contacts[o]))
+        new_wall_history.insert(new_wall_history.end(), wall_history.begin() + o * HW,
+                                wall_history.begin() + (o + 1) * HW);
+      else
+        new_wall_history.resize(base + HW, 0.0);
+      ContactKinematics kin;
+      kin.normal = hit.normal;
+      kin.overlap = cr - hit.distance;
+      const Vec3 c = p - (cr - 0.5 * kin.overlap) * kin.normal;
+      const Vec3 vw = walls.velocity_at(hit.wall, c);
+      kin.v_rel = bs.velocity[B] + bs.angular_velocity[B].cross(c - bs.position[B]) - vw;
+      kin.omega_i = bs.angular_velocity[B];
+      kin.omega_j = walls.angular_velocity(hit.wall);
+      kin.r_i = cr;
+      kin.m_i = bc.mass[B];
+      kin.I_i = body_mean_inertia[B];
+      kin.dt = dt;
+      const ContactResult r = pg.compute(sc.material[s], walls.material(hit.wall), kin,
+                                         new_wall_history.data() + base);
+      if (!r.active) {
+        new_wall_history.resize(base);
+        continue;
+      }
+      new_wall_contacts.push_back(wc);
+      bs.force[B] += r.force;
+      bs.torque[B] += (c - bs.position[B]).cross(r.force) + r.torque_i;
+      ++contacts_last;
+      v_wall_max = std::max(v_wall_max, vw.norm());
+      const double frac = kin.overlap / cr;
+      if (frac > summary.max_overlap_fraction) {
+        summary.max_overlap_fraction = frac;
+        summary.max_overlap_body = bc.id[B];
+        summary.max_overlap_time = t;
+        if (frac > options.max_overlap_fraction)
+          fail(InstabilityError::Kind::overlap, B, frac,
+               fmt::format("overlap {:.3g} of the radius with wall '{}' exceeds the limit {:.3g}",
+                           frac, deck.geometries[hit.wall].name, options.max_overlap_fraction));
+      }
+    }
+  }
+  wall_contacts.swap(new_wall_contacts);
+  wall_history.swap(new_wall_history);
+}
+
+void System::Impl::compute_forces() {
+  const std::size_t nb = st.body_count();
+  for (std::size_t b = 0; b < nb; ++b) {
+    st.bodies.force[b].setZero();
+    st.bodies.torque[b].setZero();
+  }
+  for (const auto& f : body_forces) f->apply(t, st);
+  contacts_last = 0;
+  if (!pairs.empty()) pair_forces();
+  wall_forces();
+  summary.contacts_processed += contacts_last;
+}
+
+void System::Impl::step() {
+  const std::size_t nb = st.body_count();
+  auto& b = st.bodies;
+  const auto& bc = st.body_constants;
+  const double h = 0.5 * dt;
+  // Kick (half step) and drift.
+  for (std::size_t i = 0; i < nb; ++i) {
+    b.velocity[i] += (h * bc.inv_mass[i]) * b.force[i];
+    integrator::angular_kick(b.orientation[i], b.angular_momentum[i], b.torque[i], h);
+    b.position[i] += dt * b.velocity[i];
+    integrator::free_rotation(b.orientation[i], b.angular_momentum[i], bc.inv_inertia[i], dt);
+    b.angular_velocity[i] = integrator::world_angular_velocity(
+        b.orientation[i], b.angular_momentum[i], bc.inv_inertia[i]);
+  }
+  ++steps;
+  t = static_cast<double>(steps) * dt;
+  walls.set_time(t);
+  update_sphere_positions();
+  check_finite();
+  maybe_rebuild();
+  compute_forces();
+  // Second half kick with the new forces.
+  for (std::size_t i = 0; i < nb; ++i) {
+    b.velocity[i] += (h * bc.inv_mass[i]) * b.force[i];
+    integrator::angular_kick(b.orientation[i], b.angular_momentum[i], b.torque[i], h);
+    b.angular_velocity[i] = integrator::world_angular_velocity(
+        b.orientation[i], b.angular_momentum[i], bc.inv_inertia[i]);
+  }
+  check_finite();
+  if (steps % check_every == 0) check_energy();
+}
+
+double System::Impl::kinetic_energy() const {
+  double e = 0.0;
+  const std::size_t nb = st.body_count();
+  for (std::size_t i = 0; i < nb; ++i) {
+    const Vec3& L = st.bodies.angular_momentum[i];
+    e += 0.5 * st.body_constants.mass[i] * st.bodies.velocity[i].squaredNorm() +
+         0.5 * L.cwiseProduct(st.body_constants.inv_inertia[i]).dot(L);
+  }
+  return e;
+}
+
+void System::Impl::check_finite() const {
+  const std::size_t nb = st.body_count();
+  double sum = 0.0;
+  for (std::size_t i = 0; i < nb; ++i)
+    sum += st.bodies.position[i].sum() + st.bodies.velocity[i].sum() +
+           st.bodies.angular_momentum[i].sum();
+  if (std::isfinite(sum)) return;
+  for (std::size_t i = 0; i < nb; ++i) {
+    const Vec3* fields[] = {&st.bodies.position[i], &st.bodies.velocity[i],
+                            &st.bodies.angular_momentum[i]};
+    const char* names[] = {"position", "velocity", "angular momentum"};
+    for (int f = 0; f < 3; ++f)
+      if (!fields[f]->allFinite())
+        fail(InstabilityError::Kind::non_finite, static_cast<long>(i), fields[f]->norm(),
+             fmt::format("{} is not finite ({} {} {})", names[f], (*fields[f])[0], (*fields[f])[1],
+                         (*fields[f])[2]));
+  }
+  // Large finite values whose sum overflowed: report the largest speed.
+  fail(InstabilityError::Kind::non_finite, -1, sum, "the state's magnitudes overflow");
+}
+
+void System::Impl::check_energy() const {
+  const double budget = energy_budget_base + 2.0 * total_mass * v_wall_max * v_wall_max;
+  const double ke = kinetic_energy();
+  if (ke <= options.kinetic_energy_factor * budget) return;
+  // Name the body with the largest kinetic energy.
+  std::size_t worst = 0;
+  double worst_e = -1.0;
+  for (std::size_t i = 0; i < st.body_count(); ++i) {
+    const double e = 0.5 * st.body_constants.mass[i] * st.bodies.velocity[i].squaredNorm();
+    if (e > worst_e) worst_e = e, worst = i;
+  }
+  fail(InstabilityError::Kind::kinetic_energy, static_cast<long>(worst), ke,
+       fmt::format("kinetic energy {:.4g} J exceeds {:.3g} x the energy budget {:.4g} J "
+                   "(largest share: this body's {:.4g} J)",
+                   ke, options.kinetic_energy_factor, budget, worst_e));
+}
+
+void System::Impl::fail(InstabilityError::Kind kind, long body, double value,
+                        const std::string& what) const {
+  const long id = body >= 0 ? st.body_constants.id[body] : -1;
+  const std::string type = body >= 0 ? type_names[st.body_constants.type[body]] : std::string();
+  const std::string who = body >= 0 ? fmt::format("body {} ({})", id, type) : "the system";
+  throw InstabilityError(
+      kind, id, type, t, steps, value,
+      fmt::format("unstable at t = {:.6g} s (step {}): {}: {}; reduce the time step (now {:.4g} s)",
+                  t, steps, who, what, dt));
+}
+
+}  // namespace demcal::refsolver
