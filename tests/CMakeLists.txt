@@ -19,7 +19,6 @@ function(demcal_test_suite name dir)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/io/src
     ${PROJECT_SOURCE_DIR}/refsolver/src ${PROJECT_SOURCE_DIR}/libcalib/src)
   target_compile_definitions(${name} PRIVATE ${DEMCAL_TEST_DEFS})
-  add_dependencies(${name} demcal)
   catch_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
@@ -27,6 +26,7 @@ demcal_test_suite(demcal_io_tests io demcal_io fmt::fmt nlohmann_json::nlohmann_
 demcal_test_suite(demcal_refsolver_tests refsolver demcal_refsolver demcal_io fmt::fmt)
 demcal_test_suite(demcal_calib_tests calib demcal_calib demcal_refsolver demcal_io fmt::fmt nlohmann_json::nlohmann_json)
 demcal_test_suite(demcal_cli_tests cli fmt::fmt nlohmann_json::nlohmann_json)
+add_dependencies(demcal_cli_tests demcal)
 
 # The installed-package door: install into a temporary prefix, build samples/consumer against it, run it.
 add_test(NAME consumer_against_installed_package

@@ -1,11 +1,12 @@
 // demcal simulate DECK -o DIR [--duration T] [--save-interval T] [--seed S] [--threads N]
 #include <unistd.h>
 
-#include <chrono>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include <fmt/core.h>
 

@@ -5,11 +5,17 @@ namespace demcal::cli {
 
 void add_check(CLI::App&);
 void add_convert(CLI::App&);
+void add_simulate(CLI::App&);
+void add_bench(CLI::App&);
+void add_fit(CLI::App&);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"check", "Validate a deck and summarise materials, interactions, particle types and time step", add_check},
       {"convert", "Rewrite a deck as normalised XML or export it as JSON", add_convert},
+      {"simulate", "Run a deck with the reference solver: particles.csv and ParaView files", add_simulate},
+      {"bench", "Time the reference solver on the benchmark scene (spheres settling in a box)", add_bench},
+      {"fit", "Fit a curve through two CSV columns (a sweep) and evaluate it at a lab value or invert it", add_fit},
   };
   return table;
 }

@@ -1,0 +1,70 @@
+// Small SVG x-y plots for reports: line and scatter series, reference lines, axes with "nice"
+// ticks, axis labels, a title and a legend. No dependencies; the output is a standalone SVG 1.1
+// file that browsers and rsvg-convert render.
+//
+//   Plot plot;
+//   plot.title = "Scallion on PMMA";
+//   plot.x_label = "sliding angle theta [deg]";
+//   plot.y_label = "static friction mu";
+//   plot.add_scatter("EDEM sweep", theta, mu);
+//   plot.add_line("quadratic fit", xs, fitted);
+//   plot.add_vertical_line(46.1, "lab angle");
+//   plot.write("fit.svg");   // atomic: a reader never sees half a file
+//
+// Axis limits default to the data and reference lines, widened to the enclosing ticks. Points
+// that are not finite are skipped (a line is broken there).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace demcal::calib {
+
+/// About `target` evenly spaced tick positions with a step of 1, 2, 2.5 or 5 times a power of
+/// ten, from the largest multiple of the step <= lo to the smallest >= hi. lo == hi is widened.
+std::vector<double> nice_ticks(double lo, double hi, int target = 6);
+
+struct PlotSeries {
+  enum class Kind { line, scatter };
+  Kind kind = Kind::line;
+  std::string label;           ///< legend text; empty = not listed in the legend
+  std::vector<double> x, y;    ///< same length
+  std::string color;           ///< any SVG colour ("#1f77b4", "black"); empty = next of the palette
+  double width = 2.0;          ///< line width, px (line) or marker outline (scatter)
+  double marker_radius = 3.5;  ///< px, scatter only
+  bool dashed = false;         ///< line only
+  bool hollow = false;         ///< scatter only: open circles
+};
+
+/// A horizontal (y = value) or vertical (x = value) line across the whole plot area.
+struct PlotReferenceLine {
+  bool horizontal = true;
+  double value = 0;
+  std::string label;  ///< written next to the line (and in the legend when not empty)
+  std::string color = "#7f7f7f";
+  bool dashed = true;
+};
+
+struct Plot {
+  std::string title, x_label, y_label;
+  int width = 760, height = 500;  ///< px
+  std::vector<PlotSeries> series;
+  std::vector<PlotReferenceLine> reference_lines;
+  /// Axis limits; unset = from the data and reference lines, widened to the enclosing ticks.
+  std::optional<double> x_min, x_max, y_min, y_max;
+  /// Draw the legend, inside the axes in the corner that covers the fewest data points.
+  bool legend = true;
+
+  PlotSeries& add_line(std::string label, std::vector<double> x, std::vector<double> y);
+  PlotSeries& add_scatter(std::string label, std::vector<double> x, std::vector<double> y);
+  PlotReferenceLine& add_horizontal_line(double y, std::string label);
+  PlotReferenceLine& add_vertical_line(double x, std::string label);
+
+  /// The SVG document. Throws std::invalid_argument when a series' x and y differ in length.
+  std::string svg() const;
+  /// Write svg() to `path` atomically (io::write_file_atomic); throws std::runtime_error on failure.
+  void write(const std::string& path) const;
+};
+
+}  // namespace demcal::calib
