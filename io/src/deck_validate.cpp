@@ -103,10 +103,25 @@ class Validator {
           s.empty() ? "a particle type defined in <particle-types> (none is)" : "one of the particle types: " + s);
   }
 
+  /// demcal extension: follow must name a geometry and needs fixed="true".
+  void follow_ref(const ExplicitParticle& p) {
+    if (p.follow.empty()) return;
+    if (!p.fixed)
+      error(p.source.line, "particle", "follow", "follow=" + q(p.follow) + " on a particle that is not fixed",
+            "fixed=\"true\" together with follow (only fixed particles follow a geometry)");
+    for (const auto& g : deck_.geometries)
+      if (g.name == p.follow) return;
+    std::string s;
+    for (const auto& g : deck_.geometries) s += (s.empty() ? "" : ", ") + g.name;
+    error(p.source.line, "particle", "follow", "undefined geometry " + q(p.follow),
+          s.empty() ? "a geometry defined in <geometries> (none is)" : "one of the geometries: " + s);
+  }
+
   void references() {
     for (const auto& t : deck_.particle_types) material_ref(t.source.line, "particle-type", "material", t.material);
     for (const auto& g : deck_.geometries) material_ref(g.source.line, element(g), "material", g.material);
     for (const auto& p : deck_.particles) type_ref(p.source.line, "particle", p.type);
+    for (const auto& p : deck_.particles) follow_ref(p);
     for (const auto& f : deck_.factories) type_ref(f.source.line, "factory", f.type);
   }
 

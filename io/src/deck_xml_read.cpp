@@ -755,7 +755,8 @@ void DeckReader::read_particles(const XMLElement* section) {
       unknown_element(e, "particles", "<particle> or <factory>");
       continue;
     }
-    check_attributes(e, {"type", "position", "orientation", "velocity", "angular_velocity", "scale"});
+    check_attributes(e, {"type", "position", "orientation", "velocity", "angular_velocity", "scale",
+                         "fixed", "follow"});
     ExplicitParticle p;
     p.source.line = e->GetLineNum();
     const auto type = text(e, "type", true);
@@ -765,6 +766,9 @@ void DeckReader::read_particles(const XMLElement* section) {
     p.angular_velocity =
         vector(e, "angular_velocity", Dimension::angular_velocity, false).value_or(p.angular_velocity);
     p.scale = scalar(e, "scale", Dimension::dimensionless, kPositive, false).value_or(1.0);
+    // demcal extension: fixed="true|false" and follow="GEOMETRY" (checked by the validator).
+    if (const auto fixed = choice(e, "fixed", {"true", "false"}, false)) p.fixed = *fixed == "true";
+    p.follow = text(e, "follow", false).value_or("");
     if (type) {
       p.type = *type;
       deck_.particles.push_back(p);

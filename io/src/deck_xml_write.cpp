@@ -200,6 +200,8 @@ void write_particles(std::string& out, const Deck& deck) {
     t.vector("velocity", p.velocity, Dimension::velocity);
     t.vector("angular_velocity", p.angular_velocity, Dimension::angular_velocity);
     t.attr("scale", format_number(p.scale));
+    if (p.fixed) t.attr("fixed", "true");  // demcal extension: written only when set
+    if (!p.follow.empty()) t.attr("follow", p.follow);
     t.close();
   }
   for (const auto& f : deck.factories) {

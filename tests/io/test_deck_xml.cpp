@@ -467,3 +467,50 @@ TEST_CASE("mesh geometries load their STL relative to the deck, in the deck's un
   REQUIRE(again.deck);
   CHECK(*again.deck == *r.deck);
 }
+
+TEST_CASE("fixed particles: fixed and follow round-trip, written only when set, validated",
+          "[deck][roundtrip][fixed]") {
+  Deck d = everything_deck();
+  ExplicitParticle still = d.particles[0];
+  still.position = {0, 0, 0.01};
+  still.fixed = true;  // fixed in place
+  ExplicitParticle rider = still;
+  rider.position = {0.01, 0, 0.01};
+  rider.follow = "board";  // fixed and moving with the box "board"
+  d.particles.push_back(still);
+  d.particles.push_back(rider);
+  CHECK(validate_deck(d).items.empty());
+  const std::string text = write_deck_string(d);
+  // The first particle (not fixed) carries neither attribute; the others carry what they set.
+  const std::size_t first = text.find("<particle type=");
+  const std::size_t first_end = text.find("/>", first);
+  CHECK(text.substr(first, first_end - first).find("fixed") == std::string::npos);
+  CHECK(text.find("fixed=\"true\"/>") != std::string::npos);
+  CHECK(text.find("fixed=\"true\" follow=\"board\"/>") != std::string::npos);
+  const DeckReadResult r = read_deck_string(text, "fixed.xml");
+  INFO(r.diagnostics.format() << text);
+  REQUIRE(r.deck);
+  CHECK(r.diagnostics.items.empty());
+  CHECK(*r.deck == d);
+  CHECK(r.deck->particles[1].fixed);
+  CHECK(r.deck->particles[2].follow == "board");
+  CHECK(!r.deck->particles[0].fixed);
+
+  // follow needs fixed, and must name a geometry; fixed takes only true or false.
+  Deck bad = d;
+  bad.particles[2].fixed = false;
+  bad.particles[1].follow = "no-such-geometry";
+  const Diagnostics v = validate_deck(bad, "bad.xml");
+  INFO(v.format());
+  CHECK(v.error_count() == 2);
+  CHECK(v.format().find("particle@follow: found follow='board' on a particle that is not fixed") !=
+        std::string::npos);
+  CHECK(v.format().find("particle@follow: found undefined geometry 'no-such-geometry', expected one of "
+                        "the geometries: floor, board, tube") != std::string::npos);
+  std::string yes = text;
+  yes.replace(yes.find("fixed=\"true\""), 12, "fixed=\"yes\"");
+  const DeckReadResult y = read_deck_string(yes, "yes.xml");
+  CHECK(y.diagnostics.error_count() == 1);
+  CHECK(y.diagnostics.format().find("particle@fixed: found 'yes', expected one of true | false") !=
+        std::string::npos);
+}

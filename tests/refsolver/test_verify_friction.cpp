@@ -40,11 +40,8 @@ refsolver::System sphere_on_incline(const verify::SceneSpec& s, double v0 = 0.0)
   // Rolling without slip: the contact point (0, 0, -R) has velocity v + w x (0, 0, -R) = 0.
   verify::add_particle(d, {0, 0, s.radius - d0}, {v0, 0, 0}, {0, v0 / s.radius, 0});
   // On an infinite incline the kinetic energy grows without bound, legitimately; the engine's
-  // energy budget (potential energy above the lowest point of the scene) does not see that a
-  // plane tilted against gravity has no lowest point, so its runaway check is relaxed here.
-  refsolver::Options o;
-  o.kinetic_energy_factor = 1e12;
-  return refsolver::System(d, o);
+  // energy budget counts the work done by gravity, so its runaway check stays at its default.
+  return refsolver::System(d);
 }
 
 void step_to(refsolver::System& s, double t) {
@@ -78,6 +75,11 @@ TEST_CASE("verify: a sphere with rolling friction stays at rest when tan(theta) 
                                           std::to_string(c.mu) + " mu_r=" + std::to_string(c.mu_r) + ")",
                                       (s.position(0) - x0).norm());
     CHECK(moved < 1e-6);
+    // And it has stopped, rather than creeping slowly (before the stick-slip rolling constraint,
+    // engine/rolling.cpp, it crept at 4.5e-5 m/s): the whole displacement is the elastic settling
+    // of the first 0.05 s (the tangential spring takes F_t / S_t ~ 3e-7 m, overshooting).
+    CHECK(report_value("rolling: at rest, speed after 1 s", s.velocity(0).norm()) < 1e-9);
+    CHECK(s.angular_velocity(0).norm() * s.state().body_constants.bounding_radius[0] < 1e-9);
   }
 }
 

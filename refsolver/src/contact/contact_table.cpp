@@ -256,6 +256,11 @@ ContactResult ContactTable::compute(int mat_i, int mat_j, const ContactKinematic
   switch (p.rolling) {
     case RollingKind::none: break;
     case RollingKind::standard:
+      if (k.defer_rolling) {
+        out.rolling_limit_i = p.mu_r * patch.load * k.r_i;
+        out.rolling_limit_j = p.mu_r * patch.load * k.r_j;  // 0 against a wall
+        break;
+      }
       out.torque_i =
           contact::rolling_standard_torque(k.omega_i, p.mu_r, patch.load, k.r_i, k.I_i, k.dt);
       if (k.r_j > 0.0)  // against a wall only the particle
@@ -263,6 +268,10 @@ ContactResult ContactTable::compute(int mat_i, int mat_j, const ContactKinematic
             contact::rolling_standard_torque(k.omega_j, p.mu_r, patch.load, k.r_j, k.I_j, k.dt);
       break;
     case RollingKind::rvd:
+      if (k.defer_rolling) {
+        out.rolling_limit_i = out.rolling_limit_j = p.mu_r * patch.load * R;
+        break;
+      }
       out.torque_i = contact::rolling_rvd_torque(k.omega_i - k.omega_j, p.mu_r, patch.load, R,
                                                  contact::reduced_inertia(k.I_i, k.I_j), k.dt);
       out.torque_j = -out.torque_i;

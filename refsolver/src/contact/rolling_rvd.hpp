@@ -26,10 +26,7 @@ inline double reduced_inertia(double I_i, double I_j) {
 /// RVD rolling torque on body i, N m (body j gets the opposite).
 inline Eigen::Vector3d rolling_rvd_torque(const Eigen::Vector3d& w_rel, double mu_r, double load,
                                           double R_star, double I_red, double dt) {
-  const double wn = w_rel.norm();
-  if (wn == 0.0) return Eigen::Vector3d::Zero();
-  const double tau = std::min(mu_r * load * R_star, stopping_torque(I_red, wn, dt));
-  return (-tau / wn) * w_rel;
+  return capped_rolling_torque(w_rel, mu_r * load * R_star, I_red, dt);
 }
 
 }  // namespace demcal::refsolver::contact

@@ -25,13 +25,26 @@ inline double stopping_torque(double I, double w, double dt) {
   return (I > 0.0 && dt > 0.0) ? I * w / dt : std::numeric_limits<double>::infinity();
 }
 
+/// A rolling torque of at most `limit` (N m) opposing w, capped by stopping_torque(I, |w|, dt) so
+/// that it cannot reverse w within one step: -min(limit, I |w| / dt) w / |w|; 0 for w = 0. Every
+/// capped rolling law (standard, RVD, and the engine's stick-slip constraint) is this function.
+inline Eigen::Vector3d capped_rolling_torque(const Eigen::Vector3d& w, double limit, double I,
+                                             double dt) {
+  const double w2 = w.squaredNorm();
+  if (w2 == 0.0) return Eigen::Vector3d::Zero();
+  // Capped (the stopping torque I |w| / dt is within the limit): -(I / dt) w, compared squared so
+  // that the common case of a body held at rest needs no square root or division by |w|.
+  if (I > 0.0 && dt > 0.0) {
+    const double k = I / dt;
+    if (k * k * w2 <= limit * limit) return -k * w;
+  }
+  return (-limit / std::sqrt(w2)) * w;
+}
+
 /// Standard rolling torque on one body, N m: mu_r load arm opposing w, capped by stopping_torque.
 inline Eigen::Vector3d rolling_standard_torque(const Eigen::Vector3d& w, double mu_r, double load,
                                                double arm, double I, double dt) {
-  const double wn = w.norm();
-  if (wn == 0.0) return Eigen::Vector3d::Zero();
-  const double tau = std::min(mu_r * load * arm, stopping_torque(I, wn, dt));
-  return (-tau / wn) * w;
+  return capped_rolling_torque(w, mu_r * load * arm, I, dt);
 }
 
 }  // namespace demcal::refsolver::contact

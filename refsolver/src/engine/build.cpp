@@ -211,6 +211,8 @@ struct Builder {
     bc.first_sphere.push_back(static_cast<int>(sc.body.size()));
     bc.sphere_count.push_back(static_cast<int>(t.offset.size()));
     bc.principal_axes.push_back(t.principal_axes);
+    bc.fixed.push_back(0);
+    bc.follow.push_back(-1);
     b.position.push_back(x);
     b.velocity.push_back(v);
     b.orientation.push_back(q);
@@ -227,6 +229,36 @@ struct Builder {
       s.st.spheres.position.push_back(x + q * (t.offset[k] * scale));
     }
     smallest_scale_seen[type] = std::min(smallest_scale_seen[type], scale);
+  }
+
+  /// Turn the body just added for explicit particle i into a fixed one: no velocity of its own;
+  /// a follower keeps its pose in its geometry's frame (converted at t = 0, the walls' pose then)
+  /// and takes the geometry's velocity.
+  void make_fixed(const io::ExplicitParticle& p, std::size_t i) {
+    auto& bc = s.st.body_constants;
+    auto& b = s.st.bodies;
+    const std::size_t id = bc.mass.size() - 1;
+    bc.fixed[id] = 1;
+    b.velocity[id].setZero();
+    b.angular_velocity[id].setZero();
+    b.angular_momentum[id].setZero();
+    if (p.follow.empty()) return;
+    int w = -1;
+    for (std::size_t g = 0; g < s.deck.geometries.size(); ++g)
+      if (s.deck.geometries[g].name == p.follow) w = static_cast<int>(g);
+    if (w < 0)
+      throw BuildError(fmt::format("particle {}: follow names unknown geometry '{}'", i, p.follow));
+    bc.follow[id] = w;
+    s.walls.set_time(0.0);
+    const Eigen::Matrix3d R = s.walls.rotation(w);
+    FixedFollower f;
+    f.body = static_cast<int>(id);
+    f.wall = w;
+    f.own_position = R.transpose() * (b.position[id] - s.walls.translation(w));
+    f.own_orientation = (Quat(R).conjugate() * b.orientation[id]).normalized();
+    s.followers.push_back(f);
+    b.velocity[id] = s.walls.velocity_at(w, b.position[id]);
+    b.angular_velocity[id] = s.walls.angular_velocity(w);
   }
 
   bool hits_wall(const Vec3& c, double rb) {
@@ -401,15 +433,18 @@ void Builder::choose_time_step() {
         "expected impact speed {:.3g} m/s",
         s.dt, th, v_impact));
 
-  // Energy budget for the runaway check: initial kinetic energy, potential energy above the
-  // lowest point of the scene, and a floor so a system at rest does not trip on round-off.
-  double pe = 0.0;
+  // Energy budget for the runaway check (check_energy): initial kinetic energy and a floor so a
+  // system at rest does not trip on round-off; the work done by gravity since t = 0 is added at
+  // each check (it needs no lowest point, so an infinite incline is covered).
   s.total_mass = 0.0;
+  s.gravity = g;
+  s.gravity_moment0 = 0.0;
   for (std::size_t b = 0; b < nb; ++b) {
-    pe += bc.mass[b] * gn * std::max(0.0, -down.dot(s.st.bodies.position[b]) - low);
+    if (s.is_fixed(b)) continue;
     s.total_mass += bc.mass[b];
+    s.gravity_moment0 += bc.mass[b] * g.dot(s.st.bodies.position[b]);
   }
-  s.energy_budget_base = s.kinetic_energy() + pe + 0.5 * s.total_mass * 1e-4;
+  s.energy_budget_base = s.kinetic_energy() + 0.5 * s.total_mass * 1e-4;
 }
 }  // namespace
 
@@ -438,6 +473,9 @@ void System::Impl::build(const io::Deck& d, const Options& o) {
     if (!pt) throw BuildError(fmt::format("particle {}: unknown particle type '{}'", i, p.type));
     b.add_body(static_cast<int>(pt - deck.particle_types.data()), p.scale, v3(p.position),
                q4(p.orientation), v3(p.velocity), v3(p.angular_velocity));
+    if (!p.fixed && !p.follow.empty())
+      throw BuildError(fmt::format("particle {}: follow='{}' needs fixed=\"true\"", i, p.follow));
+    if (p.fixed) b.make_fixed(p, i);
   }
   if (!deck.factories.empty()) {
     double cell = 0.0;
@@ -455,11 +493,19 @@ void System::Impl::build(const io::Deck& d, const Options& o) {
   }
 
   const std::size_t nb = st.body_count(), ns = st.sphere_count();
+  any_fixed = std::find(st.body_constants.fixed.begin(), st.body_constants.fixed.end(), 1) !=
+              st.body_constants.fixed.end();
   if (nb >= 1 && !deck.geometries.empty())
     pg = ContactTable::build(deck, deck.physics.particle_geometry,
                              ContactTable::ChainKind::particle_geometry);
   if (nb >= 2) pp = ContactTable::build(deck, deck.physics.particle_particle,
                                         ContactTable::ChainKind::particle_particle);
+  for (const ContactTable* table : {&pp, &pg})
+    for (int a = 0; a < table->material_count(); ++a)
+      for (int c = 0; c < table->material_count(); ++c) {
+        const RollingKind k = table->pair(a, c).rolling;
+        if (k == RollingKind::standard || k == RollingKind::rvd) deferred_rolling = true;
+      }
   H = pp.history_size();
   HW = pg.history_size();
   body_forces = build_body_forces(deck);
@@ -488,13 +534,21 @@ void System::Impl::build(const io::Deck& d, const Options& o) {
             pg.interaction_range(st.sphere_constants.material[i], walls.material(static_cast<int>(w)),
                                  st.sphere_constants.contact_radius[i], 0.0));
   body_mean_inertia.resize(nb);
-  for (std::size_t i = 0; i < nb; ++i) body_mean_inertia[i] = st.body_constants.inertia[i].mean();
+  isotropic.resize(nb);
+  L_world.resize(nb);
+  for (std::size_t i = 0; i < nb; ++i) {
+    const Vec3& inv = st.body_constants.inv_inertia[i];
+    body_mean_inertia[i] = st.body_constants.inertia[i].mean();
+    isotropic[i] = inv[0] == inv[1] && inv[1] == inv[2];
+    L_world[i] = st.bodies.orientation[i] * st.bodies.angular_momentum[i];
+  }
 
   pool = std::make_unique<ThreadPool>(o.threads);
   summary.bodies = static_cast<long>(nb);
   summary.spheres = static_cast<long>(ns);
   summary.time_step = dt;
   walls.set_time(0.0);
+  move_followers();
   update_sphere_positions();
   rebuild();
   compute_forces();

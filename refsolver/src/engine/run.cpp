@@ -64,9 +64,10 @@ RunResult run(const io::Deck& deck, const Options& options, std::vector<Observer
         const State& s = system.state();
         bool rest = true;
         for (std::size_t b = 0; b < s.body_count() && rest; ++b)
-          rest = s.bodies.velocity[b].norm() < options.rest_speed &&
+          rest = s.body_constants.fixed[b] ||  // fixed particles may move with their geometry
+                 (s.bodies.velocity[b].norm() < options.rest_speed &&
                  s.bodies.angular_velocity[b].norm() * s.body_constants.bounding_radius[b] <
-                     options.rest_speed;
+                     options.rest_speed);
         if (!rest) {
           rest_since = -1.0;
         } else if (rest_since < 0) {

@@ -1,6 +1,10 @@
-// The step loop: kick-drift-kick velocity Verlet with NO_SQUISH rotation, contact forces on a
-// Verlet list, walls and body forces. Nothing here allocates once the list sizes have settled
-// (vectors are cleared and refilled within their capacity).
+// The step loop: kick-drift-kick velocity Verlet with NO_SQUISH rotation (single spheres: the
+// exact rotation in the world frame, integrator::rotate_isotropic), contact forces on a Verlet
+// list (sphere pairs: engine/pairs.cpp), walls, body forces, and standard/RVD rolling friction as
+// a stick-slip constraint once all other torques are known (engine/rolling.cpp). Fixed particles
+// are skipped by the integrator; followers take their geometry's pose (move_followers). Nothing
+// here allocates once the list sizes have settled (vectors are cleared and refilled within their
+// capacity).
 //
 // Contact kinematics (one sphere-sphere contact, spheres i and j of bodies I and J):
 //   n = (p_i - p_j) / |p_i - p_j|  (from j to i),  overlap = c_i + c_j - |p_i - p_j|,
@@ -38,6 +42,17 @@ void System::Impl::update_sphere_positions() {
   }
 }
 
+void System::Impl::move_followers() {
+  auto& b = st.bodies;
+  for (const FixedFollower& f : followers) {
+    const Eigen::Matrix3d R = walls.rotation(f.wall);
+    b.position[f.body] = R * f.own_position + walls.translation(f.wall);
+    b.orientation[f.body] = (Quat(R) * f.own_orientation).normalized();
+    b.velocity[f.body] = walls.velocity_at(f.wall, b.position[f.body]);
+    b.angular_velocity[f.body] = walls.angular_velocity(f.wall);
+  }
+}
+
 void System::Impl::rebuild() {
   const std::size_t ns = st.sphere_count();
   const auto& sc = st.sphere_constants;
@@ -46,11 +61,16 @@ void System::Impl::rebuild() {
     brute_force_pairs(st.spheres.position, sc.contact_radius, sc.body, pair_margin, new_pairs);
   else
     grid.find_pairs(st.spheres.position, sc.contact_radius, sc.body, pair_margin, new_pairs);
+  if (any_fixed)  // two fixed particles never interact
+    std::erase_if(new_pairs, [&](const SpherePair& p) {
+      return is_fixed(sc.body[p.i]) && is_fixed(sc.body[p.j]);
+    });
   // Carry the history of pairs present in both lists (both sorted by key).
   const std::size_t np = new_pairs.size();
   new_history.assign(np * H, 0.0);
   new_touching.assign(np, 0);
-  pair_cutoff2.resize(np);
+  pair_const.resize(np);
+  pair_cut2.resize(np);
   std::size_t o = 0;
   for (std::size_t k = 0; k < np; ++k) {
     const std::uint64_t key = new_pairs[k].key();
@@ -59,15 +79,13 @@ void System::Impl::rebuild() {
       std::copy_n(history.begin() + o * H, H, new_history.begin() + k * H);
       new_touching[k] = touching[o];
     }
-    const int i = new_pairs[k].i, j = new_pairs[k].j;
-    const double ci = sc.contact_radius[i], cj = sc.contact_radius[j];
-    const double cut = ci + cj + pp.interaction_range(sc.material[i], sc.material[j], ci, cj);
-    pair_cutoff2[k] = cut * cut;
   }
   pairs.swap(new_pairs);
+  for (std::size_t k = 0; k < np; ++k) pair_const[k] = pair_constants(k, &pair_cut2[k]);
   history.swap(new_history);
   touching.swap(new_touching);
   slots.resize(np);
+  slot_active.resize(np);
   // Static walls: mark the spheres that may reach one before the next rebuild.
   near_wall.assign(ns, walls_static ? 0 : 1);
   if (walls_static && walls.size() > 0)
@@ -76,6 +94,9 @@ void System::Impl::rebuild() {
       walls.query(st.spheres.position[s], sc.contact_radius[s], sphere_wall_range[s] + skin, hits);
       near_wall[s] = hits.empty() ? 0 : 1;
     }
+  if (any_fixed)  // fixed particles ignore walls
+    for (std::size_t s = 0; s < ns; ++s)
+      if (is_fixed(sc.body[s])) near_wall[s] = 0;
   ++summary.neighbour_rebuilds;
 }
 
@@ -87,91 +108,6 @@ void System::Impl::maybe_rebuild() {
       rebuild();
       return;
     }
-}
-
-void System::Impl::pair_forces() {
-  const auto& sc = st.sphere_constants;
-  const auto& bc = st.body_constants;
-  const auto& bs = st.bodies;
-  const double step_dt = dt;
-  auto compute = [&](std::size_t k) -> bool {
-    const int i = pairs[k].i, j = pairs[k].j;
-    const Vec3 d = st.spheres.position[i] - st.spheres.position[j];
-    const double dist2 = d.squaredNorm();
-    double* h = history.data() + k * H;
-    if (dist2 >= pair_cutoff2[k]) {
-      if (touching[k]) {
-        std::fill_n(h, H, 0.0);
-        touching[k] = 0;
-      }
-      return false;
-    }
-    const int I = sc.body[i], J = sc.body[j];
-    const double dist = std::sqrt(dist2);
-    const double ci = sc.contact_radius[i], cj = sc.contact_radius[j];
-    ContactKinematics kin;
-    kin.normal = dist > 0 ? Vec3(d / dist) : Vec3::UnitZ();
-    kin.overlap = ci + cj - dist;
-    const Vec3 c = st.spheres.position[i] - (ci - 0.5 * kin.overlap) * kin.normal;
-    kin.v_rel = (bs.velocity[I] + bs.angular_velocity[I].cross(c - bs.position[I])) -
-                (bs.velocity[J] + bs.angular_velocity[J].cross(c - bs.position[J]));
-    kin.omega_i = bs.angular_velocity[I];
-    kin.omega_j = bs.angular_velocity[J];
-    kin.r_i = ci;
-    kin.r_j = cj;
-    kin.m_i = bc.mass[I];
-    kin.m_j = bc.mass[J];
-    kin.I_i = body_mean_inertia[I];
-    kin.I_j = body_mean_inertia[J];
-    kin.dt = step_dt;
-    const ContactResult r = pp.compute(sc.material[i], sc.material[j], kin, h);
-    PairSlot& slot = slots[k];
-    slot.active = r.active;
-    if (!r.active) {
-      if (touching[k]) std::fill_n(h, H, 0.0);
-      touching[k] = 0;
-      return false;
-    }
-    touching[k] = 1;
-    slot.force = r.force;
-    slot.torque_i = r.torque_i;
-    slot.torque_j = r.torque_j;
-    slot.point = c;
-    slot.overlap_fraction = kin.overlap / std::min(ci, cj);
-    return true;
-  };
-  const std::size_t np = pairs.size();
-  if (pool->threads() > 1) {
-    pool->parallel_for(np, [&](std::size_t b, std::size_t e) {
-      for (std::size_t k = b; k < e; ++k)
-        if (!compute(k)) slots[k].active = false;
-    });
-  } else {
-    for (std::size_t k = 0; k < np; ++k)
-      if (!compute(k)) slots[k].active = false;
-  }
-  // Serial sum in list order: the same bits for any thread count.
-  auto& F = st.bodies.force;
-  auto& T = st.bodies.torque;
-  for (std::size_t k = 0; k < np; ++k) {
-    const PairSlot& s = slots[k];
-    if (!s.active) continue;
-    const int I = sc.body[pairs[k].i], J = sc.body[pairs[k].j];
-    F[I] += s.force;
-    F[J] -= s.force;
-    T[I] += (s.point - bs.position[I]).cross(s.force) + s.torque_i;
-    T[J] += s.torque_j - (s.point - bs.position[J]).cross(s.force);
-    ++contacts_last;
-    if (s.overlap_fraction > summary.max_overlap_fraction) {
-      summary.max_overlap_fraction = s.overlap_fraction;
-      summary.max_overlap_body = bc.id[I];
-      summary.max_overlap_time = t;
-      if (s.overlap_fraction > options.max_overlap_fraction)
-        fail(InstabilityError::Kind::overlap, I, s.overlap_fraction,
-             fmt::format("overlap {:.3g} of the smaller radius with body {} exceeds the limit {:.3g}",
-                         s.overlap_fraction, bc.id[J], options.max_overlap_fraction));
-    }
-  }
 }
 
 void System::Impl::wall_forces() {
@@ -214,6 +150,7 @@ void System::Impl::wall_forces() {
       kin.m_i = bc.mass[B];
       kin.I_i = body_mean_inertia[B];
       kin.dt = dt;
+      kin.defer_rolling = true;
       const ContactResult r = pg.compute(sc.material[s], walls.material(hit.wall), kin,
                                          new_wall_history.data() + base);
       if (!r.active) {
@@ -223,6 +160,9 @@ void System::Impl::wall_forces() {
       new_wall_contacts.push_back(wc);
       bs.force[B] += r.force;
       bs.torque[B] += (c - bs.position[B]).cross(r.force) + r.torque_i;
+      if (r.rolling_limit_i > 0.0)
+        wall_rolls.push_back({B, pg.pair(sc.material[s], walls.material(hit.wall)).rolling,
+                              r.rolling_limit_i, kin.omega_j});
       ++contacts_last;
       v_wall_max = std::max(v_wall_max, vw.norm());
       const double frac = kin.overlap / cr;
@@ -249,8 +189,11 @@ void System::Impl::compute_forces() {
   }
   for (const auto& f : body_forces) f->apply(t, st);
   contacts_last = 0;
+  wall_rolls.clear();
+  pair_rolls.clear();
   if (!pairs.empty()) pair_forces();
   wall_forces();
+  if (deferred_rolling) rolling_constraints();
   summary.contacts_processed += contacts_last;
 }
 
@@ -259,11 +202,28 @@ void System::Impl::step() {
   auto& b = st.bodies;
   const auto& bc = st.body_constants;
   const double h = 0.5 * dt;
-  // Kick (half step) and drift.
+  // Kick (half step) and drift. A body with equal principal moments is kicked in the world frame
+  // (its world angular momentum is constant during the free rotation), so only its body-frame
+  // momentum needs one rotation; the others take NO_SQUISH's body-frame path.
+  // Values are computed into locals and stored once: reading back a Vec3 just stored (as a 16 +
+  // 8 byte pair) through a differently aligned load stalls store forwarding, which made this loop
+  // cost as much as the rotations.
   for (std::size_t i = 0; i < nb; ++i) {
-    b.velocity[i] += (h * bc.inv_mass[i]) * b.force[i];
+    if (any_fixed && is_fixed(i)) continue;
+    const Vec3 v = b.velocity[i] + (h * bc.inv_mass[i]) * b.force[i];
+    b.velocity[i] = v;
+    b.position[i] += dt * v;
+    if (isotropic[i]) {
+      // The body-frame momentum is brought up to date in the second half kick (nothing reads it
+      // in between: the rolling constraint uses L_world for these bodies).
+      const Vec3 L = L_world[i] + h * b.torque[i];
+      const Vec3 w = L * bc.inv_inertia[i][0];
+      L_world[i] = L;
+      b.angular_velocity[i] = w;
+      integrator::rotate_isotropic(b.orientation[i], w, dt);
+      continue;
+    }
     integrator::angular_kick(b.orientation[i], b.angular_momentum[i], b.torque[i], h);
-    b.position[i] += dt * b.velocity[i];
     integrator::free_rotation(b.orientation[i], b.angular_momentum[i], bc.inv_inertia[i], dt);
     b.angular_velocity[i] = integrator::world_angular_velocity(
         b.orientation[i], b.angular_momentum[i], bc.inv_inertia[i]);
@@ -271,13 +231,22 @@ void System::Impl::step() {
   ++steps;
   t = static_cast<double>(steps) * dt;
   walls.set_time(t);
+  move_followers();
   update_sphere_positions();
   check_finite();
   maybe_rebuild();
   compute_forces();
   // Second half kick with the new forces.
   for (std::size_t i = 0; i < nb; ++i) {
+    if (any_fixed && is_fixed(i)) continue;
     b.velocity[i] += (h * bc.inv_mass[i]) * b.force[i];
+    if (isotropic[i]) {
+      const Vec3 L = L_world[i] + h * b.torque[i];
+      L_world[i] = L;
+      b.angular_velocity[i] = L * bc.inv_inertia[i][0];
+      b.angular_momentum[i] = integrator::rotate_to_body(b.orientation[i], L);
+      continue;
+    }
     integrator::angular_kick(b.orientation[i], b.angular_momentum[i], b.torque[i], h);
     b.angular_velocity[i] = integrator::world_angular_velocity(
         b.orientation[i], b.angular_momentum[i], bc.inv_inertia[i]);
@@ -290,6 +259,7 @@ double System::Impl::kinetic_energy() const {
   double e = 0.0;
   const std::size_t nb = st.body_count();
   for (std::size_t i = 0; i < nb; ++i) {
+    if (is_fixed(i)) continue;
     const Vec3& L = st.bodies.angular_momentum[i];
     e += 0.5 * st.body_constants.mass[i] * st.bodies.velocity[i].squaredNorm() +
          0.5 * L.cwiseProduct(st.body_constants.inv_inertia[i]).dot(L);
@@ -318,8 +288,21 @@ void System::Impl::check_finite() const {
   fail(InstabilityError::Kind::non_finite, -1, sum, "the state's magnitudes overflow");
 }
 
+double System::Impl::gravity_work() const {
+  double w = 0.0;
+  const std::size_t nb = st.body_count();
+  for (std::size_t i = 0; i < nb; ++i)
+    if (!is_fixed(i)) w += st.body_constants.mass[i] * gravity.dot(st.bodies.position[i]);
+  return w - gravity_moment0;
+}
+
+// The kinetic energy can only come from the initial kinetic energy, the work of gravity (positive
+// while bodies descend) and the work of moving walls and fixed particles following geometries
+// (bounded by 2 M v_w^2: a wall at speed v_w can give a body at most a speed 2 v_w). Contacts
+// dissipate, except for the elastic energy of initial overlaps, which the floor covers.
 void System::Impl::check_energy() const {
-  const double budget = energy_budget_base + 2.0 * total_mass * v_wall_max * v_wall_max;
+  const double budget = energy_budget_base + std::max(0.0, gravity_work()) +
+                        2.0 * total_mass * v_wall_max * v_wall_max;
   const double ke = kinetic_energy();
   if (ke <= options.kinetic_energy_factor * budget) return;
   // Name the body with the largest kinetic energy.

@@ -40,7 +40,8 @@ Vec3 System::angular_momentum() const {
   Vec3 L = Vec3::Zero();
   const State& s = impl_->st;
   for (std::size_t b = 0; b < s.body_count(); ++b)
-    L += s.bodies.orientation[b] * s.bodies.angular_momentum[b] +
+    if (!s.body_constants.fixed[b])
+      L += s.bodies.orientation[b] * s.bodies.angular_momentum[b] +
          s.body_constants.mass[b] * s.bodies.position[b].cross(s.bodies.velocity[b]);
   return L;
 }

@@ -19,7 +19,42 @@ namespace demcal::refsolver {
 struct PairSlot {
   Vec3 force, torque_i, torque_j, point;
   double overlap_fraction;
-  bool active;
+  double roll_i, roll_j;  // deferred rolling limits on the two bodies, N m (0 = none)
+};
+
+/// Per candidate pair, the constants of its contact computed once per list rebuild (so the step
+/// does not recompute R*, m*, or look up radii and masses): see engine/pairs.cpp.
+struct PairConst {
+  double sum_r;    // c_i + c_j, m
+  double c_i;      // contact radius of sphere i, m
+  double inv_r_min;  // 1 / min(c_i, c_j), 1/m (overlap fraction)
+  double R_star;   // equivalent radius, m
+  double c_n;      // normal damping: F_d = -c_n sqrt(a) v_n, c_n = factor sqrt(2 E* m*)
+  double c_t;      // tangential damping: -c_t sqrt(a) v_t, c_t = factor sqrt(8 G* m*)
+  double roll_i;   // deferred rolling limit per unit load on i, m (mu_r r_i, or mu_r R* for RVD)
+  double roll_j;   // the same on j (0 for standard against a fixed body: it is not integrated)
+  const PairLaw* law;
+  bool fast;       // Hertz (+ EDEM damping, Mindlin, standard/RVD rolling): the inline kernel
+  // The sphere is its body's only one, at the centre of mass (sphere centre == body position, as
+  // update_sphere_positions copies it): the lever arm follows from n without reading the body's
+  // position.
+  bool centred_i, centred_j;
+};
+
+/// A sphere-sphere contact's deferred rolling friction (standard or RVD), collected in list order.
+struct PairRoll {
+  int I, J;  // bodies
+  RollingKind kind;
+  double roll_i, roll_j;  // limits on I and J, N m
+};
+
+/// A sphere-wall contact's deferred rolling friction (standard or RVD), applied by
+/// System::Impl::rolling_constraints after all other forces are known.
+struct WallRoll {
+  int body;
+  RollingKind kind;
+  double limit;      // N m
+  Vec3 omega_wall;   // rad/s, world
 };
 
 /// A sphere-wall contact that carries history from one step to the next.
@@ -29,6 +64,14 @@ struct WallContact {
   bool operator<(const WallContact& o) const {
     return sphere != o.sphere ? sphere < o.sphere : key < o.key;
   }
+};
+
+/// A fixed particle that moves rigidly with a geometry: x(t) = R_w(t) x_own + T_w(t).
+struct FixedFollower {
+  int body;
+  int wall;
+  Vec3 own_position;     // centre of mass in the geometry's own frame, m
+  Quat own_orientation;  // body frame -> the geometry's own frame
 };
 
 struct System::Impl {
@@ -42,6 +85,10 @@ struct System::Impl {
   bool walls_static = true;  // no kinematics: the near-wall filter is valid between rebuilds
   std::vector<std::unique_ptr<BodyForce>> body_forces;
   std::vector<double> body_mean_inertia;  // per body, mean principal moment (rolling laws)
+  // Bodies with equal principal moments (single spheres): integrated with their world angular
+  // momentum L_world (kept here, consistent with st.bodies.angular_momentum = R^T L_world).
+  std::vector<unsigned char> isotropic;
+  std::vector<Vec3> L_world;
   std::vector<double> sphere_wall_range;  // per sphere, largest wall interaction range
   double dt = 0.0, duration = 0.0, save_interval = 0.0;
   double skin = 0.0;          // m
@@ -49,7 +96,9 @@ struct System::Impl {
   int H = 0;                  // pair history doubles
   int HW = 0;                 // wall history doubles
   long check_every = 1;       // steps between energy checks
-  double energy_budget_base = 0.0;  // J: KE0 + potential energy + floor
+  double energy_budget_base = 0.0;  // J: KE0 + floor
+  Vec3 gravity = Vec3::Zero();      // m/s^2, deck.simulation.gravity
+  double gravity_moment0 = 0.0;     // J: g . sum m x over the mobile bodies at t = 0
   double total_mass = 0.0;
   Summary summary;
 
@@ -61,10 +110,15 @@ struct System::Impl {
   CellGrid grid;
   std::vector<Vec3> ref_position;   // sphere positions at the last rebuild
   std::vector<SpherePair> pairs, new_pairs;
-  std::vector<double> pair_cutoff2;  // (c_i + c_j + range_ij)^2, m^2
+  std::vector<PairConst> pair_const;  // per pair, set at rebuild (engine/pairs.cpp)
+  // per pair, (c_i + c_j + range_ij)^2, m^2: beyond it the pair does not interact. Apart from
+  // pair_const so that the test of the (many) candidates that do not touch reads 8 bytes.
+  std::vector<double> pair_cut2;
   std::vector<double> history, new_history;
   std::vector<unsigned char> touching, new_touching;  // history may be non-zero
-  std::vector<PairSlot> slots;
+  std::vector<PairSlot> slots;               // per pair, written by the parallel pass
+  std::vector<unsigned char> slot_active;    // per pair: slot holds a touching contact
+  std::vector<PairRoll> pair_rolls;          // touching pairs with deferred rolling, list order
   std::vector<double> scratch_cutoff2;
 
   // --- walls ---
@@ -73,6 +127,16 @@ struct System::Impl {
   std::vector<WallContact> wall_contacts, new_wall_contacts;
   std::vector<double> wall_history, new_wall_history;
   double v_wall_max = 0.0;  // fastest wall surface speed met in a contact, m/s
+  std::vector<WallRoll> wall_rolls;
+
+  // --- fixed particles ---
+  std::vector<FixedFollower> followers;
+  bool any_fixed = false;
+
+  // --- rolling stick-slip constraint (engine/rolling.cpp), scratch per step ---
+  bool deferred_rolling = false;  // some chain has standard or RVD rolling friction
+  std::vector<double> roll_total;  // per body: sum of its contacts' rolling limits, N m, then G_b
+  std::vector<Vec3> w_pred;        // per body: angular velocity after a step without rolling
 
   // --- counters ---
   long contacts_last = 0;
@@ -82,13 +146,19 @@ struct System::Impl {
   void build(const io::Deck& d, const Options& o);
   /// Sphere world positions from body poses.
   void update_sphere_positions();
+  /// Poses and velocities of fixed particles that follow a geometry, at the walls' time.
+  void move_followers();
   /// Rebuild the Verlet list if some sphere moved more than skin / 2; keeps history by key.
   void maybe_rebuild();
   void rebuild();
   /// Forces and torques of the current state into st.bodies.force / torque.
   void compute_forces();
   void pair_forces();
+  /// Constants of candidate pair k (pairs[k]), at rebuild; its cut-off distance^2 into *cut2.
+  PairConst pair_constants(std::size_t k, double* cut2) const;
   void wall_forces();
+  /// Standard and RVD rolling friction of all contacts as a stick-slip constraint per body.
+  void rolling_constraints();
   /// One velocity-Verlet / NO_SQUISH step (engine/step.cpp).
   void step();
   /// Throws InstabilityError if a body's state is non-finite.
@@ -96,6 +166,9 @@ struct System::Impl {
   /// Throws InstabilityError if the kinetic energy ran away.
   void check_energy() const;
   double kinetic_energy() const;
+  /// Work done by gravity on the mobile bodies since t = 0, J: sum m g . (x - x0).
+  double gravity_work() const;
+  bool is_fixed(std::size_t b) const { return st.body_constants.fixed[b] != 0; }
   [[noreturn]] void fail(InstabilityError::Kind kind, long body, double value,
                          const std::string& what) const;
 };

@@ -18,16 +18,34 @@
 
 namespace demcal::refsolver::integrator {
 
+/// cos(x) and sin(x)/x from x^2. Below |x| = 0.02 (every DEM step: |x| = |w| dt / 2 is ~1e-3
+/// and less) by their Taylor series to x^6: the first omitted terms are x^8/8! < 7e-19 and
+/// x^8/9! < 8e-20, below double round-off, so this is as exact as std::cos/std::sin and about ten
+/// times cheaper (the rotation was a third of the step time with libm's sincos).
+inline void cos_sinc(double x2, double& c, double& sinc) {
+  if (x2 < 4e-4) {
+    c = 1.0 - x2 * (1.0 / 2 - x2 * (1.0 / 24 - x2 * (1.0 / 720)));
+    sinc = 1.0 - x2 * (1.0 / 6 - x2 * (1.0 / 120 - x2 * (1.0 / 5040)));
+    return;
+  }
+  const double x = std::sqrt(x2);
+  c = std::cos(x);
+  sinc = std::sin(x) / x;
+}
+
 /// Exact free rotation about body axis k for time h: q <- q (cos phi/2, sin phi/2 e_k) and
-/// L <- rot_k(-phi) L, phi = L_k / I_k h.
+/// L <- rot_k(-phi) L, phi = L_k / I_k h. cos phi and sin phi come from the half angle
+/// (cos phi = 1 - 2 sin^2 phi/2, sin phi = 2 sin phi/2 cos phi/2).
 inline void rotate_about_axis(Quat& q, Vec3& L, const Vec3& inv_inertia, int k, double h) {
-  const double phi = L[k] * inv_inertia[k] * h;
-  const double c = std::cos(phi), s = std::sin(phi);
+  const double half = 0.5 * L[k] * inv_inertia[k] * h;
+  double ch, sinc;
+  cos_sinc(half * half, ch, sinc);
+  const double sh = sinc * half;
+  const double c = 1.0 - 2.0 * sh * sh, s = 2.0 * sh * ch;
   const int a = (k + 1) % 3, b = (k + 2) % 3;  // the two other axes, right-handed (a, b, k)
   const double La = L[a], Lb = L[b];
   L[a] = La * c + Lb * s;
   L[b] = Lb * c - La * s;
-  const double ch = std::cos(0.5 * phi), sh = std::sin(0.5 * phi);
   Quat r(ch, 0, 0, 0);
   r.vec()[k] = sh;
   q = q * r;
@@ -41,13 +59,14 @@ inline void rotate_about_axis(Quat& q, Vec3& L, const Vec3& inv_inertia, int k, 
 /// splitting would add an O(h^2) phase error and cost five).
 inline void free_rotation(Quat& q, Vec3& L, const Vec3& inv_inertia, double h) {
   if (inv_inertia[0] == inv_inertia[1] && inv_inertia[1] == inv_inertia[2]) {
-    const Vec3 w = L * inv_inertia[0];
-    const double rate = w.norm();
-    if (rate == 0.0) return;
-    const double half = 0.5 * rate * h;
-    const Vec3 axis = w / rate;
-    q = q * Quat(std::cos(half), std::sin(half) * axis.x(), std::sin(half) * axis.y(),
-                 std::sin(half) * axis.z());
+    // q <- q exp(w h / 2): (cos |x|, sin|x|/|x| x) with x = w h / 2; no square root on the
+    // small-angle path.
+    const Vec3 x = L * (inv_inertia[0] * 0.5 * h);
+    const double x2 = x.squaredNorm();
+    if (x2 == 0.0) return;
+    double c, sinc;
+    cos_sinc(x2, c, sinc);
+    q = q * Quat(c, sinc * x.x(), sinc * x.y(), sinc * x.z());
     q.normalize();
     return;
   }
@@ -57,6 +76,41 @@ inline void free_rotation(Quat& q, Vec3& L, const Vec3& inv_inertia, double h) {
   rotate_about_axis(q, L, inv_inertia, 1, 0.5 * h);
   rotate_about_axis(q, L, inv_inertia, 2, 0.5 * h);
   q.normalize();
+}
+
+/// Drift of a body with equal principal moments (a single sphere) from its world angular velocity
+/// w: q <- exp(w h / 2) q, the exact rotation by |w| h about w (the world-frame form of
+/// free_rotation's isotropic branch; w and the world angular momentum stay constant). The engine
+/// uses it with the world angular momentum it keeps for such bodies, so a sphere's step needs one
+/// quaternion rotation of a vector instead of four.
+inline void rotate_isotropic(Quat& q, const Vec3 w, double h) {
+  const double hx = 0.5 * h;
+  const double x0 = w.x() * hx, x1 = w.y() * hx, x2 = w.z() * hx;
+  const double r2 = x0 * x0 + x1 * x1 + x2 * x2;
+  if (r2 == 0.0) return;
+  double c, sinc;
+  cos_sinc(r2, c, sinc);
+  const double e1 = sinc * x0, e2 = sinc * x1, e3 = sinc * x2;  // e = (c, e1, e2, e3)
+  // q <- e q, written out (plain scalars: this runs once per body per step).
+  const double qw = q.w(), qx = q.x(), qy = q.y(), qz = q.z();
+  double nw = c * qw - e1 * qx - e2 * qy - e3 * qz;
+  double nx = c * qx + qw * e1 + (e2 * qz - e3 * qy);
+  double ny = c * qy + qw * e2 + (e3 * qx - e1 * qz);
+  double nz = c * qz + qw * e3 + (e1 * qy - e2 * qx);
+  // The exact rotation keeps |q| = 1 up to round-off e = |q|^2 - 1 ~ 1e-16; one Newton step for
+  // 1/sqrt(1 + e), (3 - |q|^2) / 2, removes it to O(e^2) without a square root or division.
+  const double f = 0.5 * (3.0 - (nw * nw + nx * nx + ny * ny + nz * nz));
+  q = Quat(nw * f, nx * f, ny * f, nz * f);
+}
+
+/// R(q)^T v for a unit quaternion q (world -> body), written out: t = 2 (v x u), v + w t - u x t.
+inline Vec3 rotate_to_body(const Quat& q, const Vec3 v) {
+  const double w = q.w(), ux = q.x(), uy = q.y(), uz = q.z();
+  const double tx = 2.0 * (v.y() * uz - v.z() * uy);
+  const double ty = 2.0 * (v.z() * ux - v.x() * uz);
+  const double tz = 2.0 * (v.x() * uy - v.y() * ux);
+  return Vec3(v.x() + w * tx - (uy * tz - uz * ty), v.y() + w * ty - (uz * tx - ux * tz),
+              v.z() + w * tz - (ux * ty - uy * tx));
 }
 
 /// World angular velocity from body-frame angular momentum: omega = R(q) I^-1 L.

@@ -229,6 +229,11 @@ struct ExplicitParticle {
   Vec3 velocity{0, 0, 0};          ///< m/s
   Vec3 angular_velocity{0, 0, 0};  ///< rad/s, world frame
   double scale = 1.0;
+  /// demcal extension: a fixed particle is not integrated; it stays where it is put, or moves
+  /// rigidly with the geometry named by `follow` (its kinematics), and acts as infinitely heavy in
+  /// contacts. Cluster boards (a board covered with particles of a bulk material) are made of these.
+  bool fixed = false;
+  std::string follow;  ///< geometry name whose motion a fixed particle follows; empty = none
   SourceLine source;
   bool operator==(const ExplicitParticle&) const = default;
 };

@@ -22,6 +22,10 @@
 //  - step (engine/step.cpp): velocity Verlet for translation, NO_SQUISH for rotation
 //    (integrator/rigid_body.hpp), contact forces from ContactTable on a Verlet list
 //    (neighbours.hpp), walls from Walls, body forces (body_forces/).
+//  - fixed particles (io::ExplicitParticle::fixed, deck <particle fixed="true" follow="GEOM">):
+//    not integrated; they keep their pose, or move rigidly with the named geometry, act as
+//    infinitely heavy in contacts (m* = the other body's mass, R* from both spheres), ignore walls
+//    and each other, and are left out of kinetic_energy(), angular_momentum() and the rest check.
 //  - determinism: same deck, options and seed give bitwise identical results, for any `threads`.
 //
 // Common mistakes:
@@ -75,8 +79,9 @@ struct Options {
   /// beyond half the radius the contact is meaningless and the step is far too large.
   double max_overlap_fraction = 0.5;
   /// Instability: kinetic energy above this factor times the energy budget (initial kinetic
-  /// energy + potential energy of the bodies above the lowest point of the scene + 2 M v_w^2 for
-  /// the fastest wall surface speed v_w met in a contact + a floor of 0.5 M (0.01 m/s)^2).
+  /// energy + the work done by gravity on the bodies since t = 0, sum m g . (x - x0), when
+  /// positive + 2 M v_w^2 for the fastest surface speed v_w of a wall or fixed particle met in a
+  /// contact + a floor of 0.5 M (0.01 m/s)^2; M = total mass of the bodies that are not fixed).
   double kinetic_energy_factor = 10.0;
   /// Interval at which observers' on_check, the rest condition, the energy check and progress
   /// run, s (> 0).
@@ -179,9 +184,10 @@ class System {
   Vec3 velocity(std::size_t b) const;          ///< m/s
   Vec3 angular_velocity(std::size_t b) const;  ///< rad/s, world
 
-  /// Kinetic energy, translational plus rotational, J.
+  /// Kinetic energy, translational plus rotational, J, of the bodies that are not fixed.
   double kinetic_energy() const;
-  /// Total world angular momentum about the origin, kg m^2/s (spin + orbital).
+  /// Total world angular momentum about the origin, kg m^2/s (spin + orbital), of the bodies that
+  /// are not fixed.
   Vec3 angular_momentum() const;
   /// Active contacts in the last force evaluation (sphere-sphere + sphere-wall).
   long contact_count() const;

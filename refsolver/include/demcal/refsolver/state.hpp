@@ -50,6 +50,11 @@ struct BodyConstants {
   /// Rotation principal frame -> template frame (io::MassProperties::principal_axes), so that
   /// template orientation = orientation * principal_axes.inverse().
   std::vector<Quat> principal_axes;
+  /// 1 = a fixed particle (io::ExplicitParticle::fixed): not integrated, infinitely heavy in
+  /// contacts, left out of the kinetic energy; it keeps its pose or moves with `follow`.
+  std::vector<unsigned char> fixed;
+  /// Index of the geometry (deck.geometries order) a fixed particle moves with; -1 = none.
+  std::vector<int> follow;
 };
 
 /// Per-sphere values derived from the body state every step.

@@ -63,6 +63,12 @@ struct ContactKinematics {
   double I_i = 0.0, I_j = 0.0;
   /// Time step, s.
   double dt = 0.0;
+  /// false (default): standard and RVD rolling friction return their torques in torque_i/j, each
+  /// capped alone (|tau| dt <= I |w|). true: they return no torque but their limits in
+  /// ContactResult::rolling_limit_i/j, and the caller applies them as a stick-slip constraint over
+  /// all of a body's contacts (the engine does, see engine/rolling.cpp and docs/contact-laws.md).
+  /// Type C is not affected (its spring already holds a body at rest).
+  bool defer_rolling = false;
 };
 
 /// What the laws produce for one contact.
@@ -79,6 +85,10 @@ struct ContactResult {
   bool sliding = false;
   /// False = the contact has ended (or never began): the engine may drop its history.
   bool active = false;
+  /// Only with ContactKinematics::defer_rolling, for standard and RVD rolling friction: the
+  /// largest rolling torque the contact can exert on body i and on body j, N m (standard:
+  /// mu_r L r_i and mu_r L r_j, r_j = 0 for a wall; RVD: mu_r L R* for both). 0 otherwise.
+  double rolling_limit_i = 0.0, rolling_limit_j = 0.0;
 };
 
 /// The slots of a composed contact law, in the order ContactTable::compute applies them.

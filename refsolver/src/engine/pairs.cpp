@@ -1,0 +1,263 @@
+// Sphere-sphere contact forces: per-pair constants at list rebuild, and the per-step pass.
+//
+// Two paths compute one candidate pair, with the same equations (docs/contact-laws.md):
+//  - the inline kernel (PairConst::fast) for the laws almost every deck uses: Hertz normal force,
+//    EDEM damping, Mindlin tangential force, standard or RVD rolling friction (deferred to
+//    engine/rolling.cpp). It reads R*, m* and the damping coefficients from the pair's constants
+//    (computed once per rebuild instead of per contact per step), takes sqrt(S m*) as
+//    c sqrt(a) with c = factor sqrt(2 E* m*) (or sqrt(8 G* m*)), and compares the tangential
+//    spring force with the Coulomb limit squared (a square root only when sliding);
+//  - ContactTable::compute for everything else (JKR, type C rolling, pairs without a normal law).
+// Both produce the same PairSlot (force on i, total torques on both bodies including lever arms),
+// summed in list order, so results are bitwise identical for any thread count.
+//
+// Fixed particles are infinitely heavy: m* is the mobile body's mass. ContactTable::compute reads
+// that on side j only, so the general path swaps the roles when i's body is fixed (the kernel
+// needs no swap: its m* is precomputed).
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "contact/patch.hpp"
+#include "engine/system_impl.hpp"
+
+namespace demcal::refsolver {
+
+PairConst System::Impl::pair_constants(std::size_t k, double* cut2) const {
+  const auto& sc = st.sphere_constants;
+  const auto& bc = st.body_constants;
+  const int i = pairs[k].i, j = pairs[k].j;
+  const int mi = sc.material[i], mj = sc.material[j];
+  const int I = sc.body[i], J = sc.body[j];
+  const double ci = sc.contact_radius[i], cj = sc.contact_radius[j];
+  const PairLaw& law = pp.pair(mi, mj);
+  PairConst c{};
+  const double cut = ci + cj + pp.interaction_range(mi, mj, ci, cj);
+  *cut2 = cut * cut;
+  c.sum_r = ci + cj;
+  c.c_i = ci;
+  c.inv_r_min = 1.0 / std::min(ci, cj);
+  c.R_star = contact::equivalent_radius(ci, cj);
+  const bool fi = is_fixed(I), fj = is_fixed(J);
+  const double m_star = fi ? bc.mass[J] : fj ? bc.mass[I] : contact::equivalent_mass(bc.mass[I], bc.mass[J]);
+  const double factor = law.damping == DampingKind::edem ? law.damping_factor : 0.0;
+  c.c_n = factor * std::sqrt(2.0 * law.E_star * m_star);
+  c.c_t = factor * std::sqrt(8.0 * law.G_star * m_star);
+  switch (law.rolling) {
+    case RollingKind::standard:
+      c.roll_i = law.mu_r * ci;
+      c.roll_j = law.mu_r * cj;
+      break;
+    case RollingKind::rvd:
+      c.roll_i = c.roll_j = law.mu_r * c.R_star;
+      break;
+    case RollingKind::none:
+    case RollingKind::type_c:
+      break;
+  }
+  c.law = &law;
+  c.centred_i = bc.sphere_count[I] == 1 && sc.offset[i].isZero(0.0);
+  c.centred_j = bc.sphere_count[J] == 1 && sc.offset[j].isZero(0.0);
+  c.fast = law.normal == NormalKind::hertz && law.cohesion == CohesionKind::none &&
+           law.extra == ExtraKind::none && law.rolling != RollingKind::type_c;
+  return c;
+}
+
+void System::Impl::pair_forces() {
+  const auto& sc = st.sphere_constants;
+  const auto& bc = st.body_constants;
+  const auto& bs = st.bodies;
+  const Vec3* P = st.spheres.position.data();
+  const double step_dt = dt;
+  const int t_off = pp.history_layout().tangential;
+  auto clear = [&](std::size_t k) {
+    if (touching[k]) {
+      std::fill_n(history.data() + k * H, H, 0.0);
+      touching[k] = 0;
+    }
+  };
+
+  // The inline kernel (see the top of the file); the same operations as ContactTable::compute.
+  auto fast = [&](std::size_t k, const PairConst& pc, double dist2, const Vec3& d,
+                  PairSlot& slot) -> bool {
+    const double dist = std::sqrt(dist2);
+    const double overlap = pc.sum_r - dist;
+    if (!(overlap > 0.0)) {
+      clear(k);
+      return false;
+    }
+    const int i = pairs[k].i;
+    const int I = sc.body[i], J = sc.body[pairs[k].j];
+    const PairLaw& p = *pc.law;
+    // 1/dist as dist / dist2: the division runs alongside the square root instead of after it.
+    const Vec3 n = dist > 0 ? Vec3(d * (dist * (1.0 / dist2))) : Vec3::UnitZ();
+    const double li = pc.c_i - 0.5 * overlap;  // from p_i to the contact point, m
+    const Vec3 c = P[i] - li * n;
+    // Lever arms c - x; for a centred single sphere p = x, so c - x_I = -li n and
+    // c - x_J = (dist - li) n = (c_j - overlap / 2) n.
+    const Vec3 rI = pc.centred_i ? Vec3(-li * n) : Vec3(c - bs.position[I]);
+    const Vec3 rJ = pc.centred_j ? Vec3((dist - li) * n) : Vec3(c - bs.position[J]);
+    const Vec3 v_rel = (bs.velocity[I] + bs.angular_velocity[I].cross(rI)) -
+                       (bs.velocity[J] + bs.angular_velocity[J].cross(rJ));
+    const double a = std::sqrt(pc.R_star * overlap);  // Hertz contact radius
+    const double sa = std::sqrt(a);
+    const double f_el = 4.0 / 3.0 * p.E_star * a * overlap;
+    const double vn = n.dot(v_rel);
+    Vec3 F = (f_el - pc.c_n * sa * vn) * n;  // elastic + EDEM damping, not clipped
+    if (p.tangential == TangentialKind::mindlin) {
+      double* h = history.data() + k * H + t_off;
+      Vec3 s(h[0], h[1], h[2]);
+      // Turn the spring with the contact: project onto the tangent plane, keep its magnitude.
+      // The rescale sqrt(mag2 / proj2) = 1 / sqrt(1 - delta), delta = 1 - proj2 / mag2, is the
+      // series 1 + delta/2 + 3 delta^2/8 + 5 delta^3/16 while delta < 1e-4 (the normal turns by
+      // less than 0.6 degrees in a step: always, in practice); the first omitted term,
+      // 35 delta^4 / 128, is below 3e-17. That keeps a dependent division and square root off
+      // the critical path (1 / mag2 is computed alongside).
+      const double mag2 = s.squaredNorm();
+      if (mag2 != 0.0) {
+        const double inv_mag2 = 1.0 / mag2;
+        s -= s.dot(n) * n;
+        const double proj2 = s.squaredNorm();
+        const double delta = (mag2 - proj2) * inv_mag2;
+        if (delta < 1e-4)
+          s *= 1.0 + delta * (0.5 + delta * (0.375 + delta * 0.3125));
+        else if (proj2 > 1e-24 * mag2)
+          s *= std::sqrt(mag2 / proj2);
+        else
+          s.setZero();
+      }
+      const Vec3 v_t = v_rel - vn * n;
+      s += v_t * step_dt;
+      const double S_t = 8.0 * p.G_star * a;
+      const Vec3 f_s = -S_t * s;
+      const double limit = p.mu_s * f_el;
+      const double fm2 = f_s.squaredNorm();
+      Vec3 f_t;
+      if (fm2 > limit * limit) {  // slide: the spring force scaled to the limit, no damping
+        f_t = f_s * (limit / std::sqrt(fm2));
+        s = S_t > 0.0 ? Vec3(-f_t / S_t) : Vec3::Zero();
+      } else {
+        f_t = f_s - pc.c_t * sa * v_t;
+      }
+      h[0] = s.x();
+      h[1] = s.y();
+      h[2] = s.z();
+      F += f_t;
+    }
+    touching[k] = 1;
+    slot.force = F;
+    slot.torque_i = rI.cross(F);
+    slot.torque_j = -rJ.cross(F);
+    slot.point = c;
+    slot.overlap_fraction = overlap * pc.inv_r_min;
+    slot.roll_i = pc.roll_i * f_el;  // load = the elastic Hertz force
+    slot.roll_j = pc.roll_j * f_el;
+    return true;
+  };
+
+  // ContactTable::compute, with the roles swapped when i's body is fixed.
+  auto general = [&](std::size_t k, double dist2, const Vec3& d, PairSlot& slot) -> bool {
+    const int i = pairs[k].i, j = pairs[k].j;
+    const double dist = std::sqrt(dist2);
+    const bool swap = any_fixed && is_fixed(sc.body[i]);
+    const int a = swap ? j : i, b = swap ? i : j;
+    const int A = sc.body[a], B = sc.body[b];
+    const double ca = sc.contact_radius[a], cb = sc.contact_radius[b];
+    ContactKinematics kin;
+    kin.normal = dist > 0 ? Vec3((swap ? -d : d) / dist) : Vec3::UnitZ();
+    kin.overlap = ca + cb - dist;
+    const Vec3 c = P[a] - (ca - 0.5 * kin.overlap) * kin.normal;
+    const Vec3 rA = c - bs.position[A], rB = c - bs.position[B];
+    kin.v_rel = (bs.velocity[A] + bs.angular_velocity[A].cross(rA)) -
+                (bs.velocity[B] + bs.angular_velocity[B].cross(rB));
+    kin.omega_i = bs.angular_velocity[A];
+    kin.omega_j = bs.angular_velocity[B];
+    kin.r_i = ca;
+    kin.r_j = cb;
+    kin.m_i = bc.mass[A];
+    const bool b_fixed = any_fixed && is_fixed(B);
+    kin.m_j = b_fixed ? 0.0 : bc.mass[B];
+    kin.I_i = body_mean_inertia[A];
+    kin.I_j = b_fixed ? 0.0 : body_mean_inertia[B];
+    kin.dt = step_dt;
+    kin.defer_rolling = true;
+    double* h = history.data() + k * H;
+    const ContactResult r = pp.compute(sc.material[a], sc.material[b], kin, h);
+    if (!r.active) {
+      if (touching[k]) std::fill_n(h, H, 0.0);
+      touching[k] = 0;
+      return false;
+    }
+    touching[k] = 1;
+    const Vec3 f = swap ? Vec3(-r.force) : r.force;
+    const Vec3& rI = swap ? rB : rA;
+    const Vec3& rJ = swap ? rA : rB;
+    slot.force = f;
+    slot.torque_i = rI.cross(f) + (swap ? r.torque_j : r.torque_i);
+    slot.torque_j = (swap ? r.torque_i : r.torque_j) - rJ.cross(f);
+    slot.point = c;
+    slot.overlap_fraction = kin.overlap / std::min(ca, cb);
+    slot.roll_i = swap ? r.rolling_limit_j : r.rolling_limit_i;
+    slot.roll_j = swap ? r.rolling_limit_i : r.rolling_limit_j;
+    return true;
+  };
+
+  // One candidate pair: false when it does not touch (history cleared), else its result in slot.
+  auto compute = [&](std::size_t k, PairSlot& slot) -> bool {
+    const Vec3 d = P[pairs[k].i] - P[pairs[k].j];
+    const double dist2 = d.squaredNorm();
+    if (dist2 >= pair_cut2[k]) {
+      clear(k);
+      return false;
+    }
+    const PairConst& pc = pair_const[k];
+    return pc.fast ? fast(k, pc, dist2, d, slot) : general(k, dist2, d, slot);
+  };
+
+  // Add one touching pair's result to its bodies; called in list order (deterministic).
+  auto& F = st.bodies.force;
+  auto& T = st.bodies.torque;
+  auto accumulate = [&](std::size_t k, const PairSlot& s) {
+    const int I = sc.body[pairs[k].i], J = sc.body[pairs[k].j];
+    F[I] += s.force;
+    F[J] -= s.force;
+    T[I] += s.torque_i;
+    T[J] += s.torque_j;
+    ++contacts_last;
+    if (s.roll_i > 0.0 || s.roll_j > 0.0)
+      pair_rolls.push_back({I, J, pair_const[k].law->rolling, s.roll_i, s.roll_j});
+    if (any_fixed)  // a moving fixed particle does work like a moving wall
+      for (const int X : {I, J})
+        if (is_fixed(X) && bc.follow[X] >= 0)
+          v_wall_max = std::max(
+              v_wall_max,
+              (bs.velocity[X] + bs.angular_velocity[X].cross(s.point - bs.position[X])).norm());
+    if (s.overlap_fraction > summary.max_overlap_fraction) {
+      summary.max_overlap_fraction = s.overlap_fraction;
+      summary.max_overlap_body = bc.id[I];
+      summary.max_overlap_time = t;
+      if (s.overlap_fraction > options.max_overlap_fraction)
+        fail(InstabilityError::Kind::overlap, I, s.overlap_fraction,
+             fmt::format("overlap {:.3g} of the smaller radius with body {} exceeds the limit {:.3g}",
+                         s.overlap_fraction, bc.id[J], options.max_overlap_fraction));
+    }
+  };
+
+  const std::size_t np = pairs.size();
+  if (pool->threads() > 1) {
+    // Parallel into per-pair slots, then the serial sum in list order: the same values added in
+    // the same order as the one-thread path below, so the same bits for any thread count.
+    pool->parallel_for(np, [&](std::size_t b, std::size_t e) {
+      for (std::size_t k = b; k < e; ++k) slot_active[k] = compute(k, slots[k]) ? 1 : 0;
+    });
+    for (std::size_t k = 0; k < np; ++k)
+      if (slot_active[k]) accumulate(k, slots[k]);
+  } else {
+    PairSlot slot;
+    for (std::size_t k = 0; k < np; ++k)
+      if (compute(k, slot)) accumulate(k, slot);
+  }
+}
+
+}  // namespace demcal::refsolver
