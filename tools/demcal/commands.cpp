@@ -8,6 +8,7 @@ void add_convert(CLI::App&);
 void add_simulate(CLI::App&);
 void add_bench(CLI::App&);
 void add_fit(CLI::App&);
+void add_test(CLI::App&);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
@@ -16,6 +17,7 @@ const std::vector<Command>& commands() {
       {"simulate", "Run a deck with the reference solver: particles.csv and ParaView files", add_simulate},
       {"bench", "Time the reference solver on the benchmark scene (spheres settling in a box)", add_bench},
       {"fit", "Fit a curve through two CSV columns (a sweep) and evaluate it at a lab value or invert it", add_fit},
+      {"test", "Run a virtual lab test (sliding, rolling, drop, repose) and print the measurement", add_test},
   };
   return table;
 }

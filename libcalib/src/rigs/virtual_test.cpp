@@ -1,0 +1,260 @@
+// The virtual-test framework of virtual_test.hpp: spec checks, scenes built serially (so a bad spec
+// throws before anything runs), repeats run on the job pool, each measured by its rig, failures
+// recorded per repeat, statistics over the successful ones.
+#include "demcal/calib/virtual_test.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "demcal/calib/jobs.hpp"
+#include "demcal/refsolver/output.hpp"
+
+namespace demcal::calib {
+
+namespace {
+
+std::string trim(std::string s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r\n");
+  return s.substr(b, e - b + 1);
+}
+
+std::string setup_names(const Rig& rig) {
+  std::string s;
+  for (const auto& p : rig.setup) s += (s.empty() ? "" : ", ") + std::string(p.name);
+  return s.empty() ? "none" : s;
+}
+
+double display_factor(io::Dimension d, const std::string& unit) {
+  if (unit.empty()) return 1.0;
+  const auto f = io::unit_factor(unit, d);
+  return f ? *f : 1.0;
+}
+
+/// One repeat: run the scene on the bundled engine (one thread), measure it, fill `out`. Throws
+/// nothing the caller must handle: every failure ends up in out.failure.
+void run_repeat(const Rig& rig, RigScene& scene, const std::string& vtk_dir, int index,
+                RepeatResult& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  refsolver::Options options = scene.options;
+  options.threads = 1;  // determinism and fair sharing: parallelism is across repeats
+  options.throw_on_instability = false;
+  options.record_trajectory = true;
+  std::vector<refsolver::Observer*> observers;
+  if (scene.stop) observers.push_back(scene.stop.get());
+  std::unique_ptr<refsolver::OutputObserver> output;
+  if (!vtk_dir.empty()) {
+    const std::string dir = (std::filesystem::path(vtk_dir) / fmt::format("repeat_{}", index)).string();
+    output = std::make_unique<refsolver::OutputObserver>(dir);
+    observers.push_back(output.get());
+  }
+  try {
+    const refsolver::RunResult r = refsolver::run(scene.deck, options, observers);
+    out.simulated_time = r.summary.simulated_time;
+    out.steps = r.summary.steps;
+    if (r.summary.termination == refsolver::Termination::unstable) {
+      out.failure = "unstable simulation: " + r.summary.message;
+    } else {
+      out.result = rig.measure(scene, r.trajectory);
+      out.ok = std::isfinite(out.result.value);
+      if (!out.ok) out.failure = "the measurement is not a finite number";
+    }
+  } catch (const std::exception& e) {
+    out.failure = e.what();
+  }
+  out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+std::vector<BlendComponent> parse_blend(const std::string& text) {
+  std::vector<BlendComponent> blend;
+  std::stringstream ss(text);
+  std::string item;
+  double sum = 0.0;
+  while (std::getline(ss, item, ',')) {
+    item = trim(item);
+    const auto colon = item.rfind(':');
+    if (colon == std::string::npos)
+      throw std::invalid_argument(fmt::format("blend '{}': expected TYPE:FRACTION, got '{}'", text, item));
+    BlendComponent c;
+    c.type = trim(item.substr(0, colon));
+    const std::string f = trim(item.substr(colon + 1));
+    std::size_t used = 0;
+    try {
+      c.mass_fraction = std::stod(f, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (c.type.empty() || used == 0 || used != f.size() || !std::isfinite(c.mass_fraction) ||
+        c.mass_fraction <= 0 || c.mass_fraction > 1)
+      throw std::invalid_argument(fmt::format(
+          "blend '{}': '{}' needs a particle type and a mass fraction in (0, 1]", text, item));
+    for (const auto& b : blend)
+      if (b.type == c.type)
+        throw std::invalid_argument(fmt::format("blend '{}': type '{}' is given twice", text, c.type));
+    sum += c.mass_fraction;
+    blend.push_back(c);
+  }
+  if (blend.empty()) throw std::invalid_argument("blend is empty: expected e.g. \"Chicken:0.6,Peanut:0.4\"");
+  if (std::abs(sum - 1.0) > 0.005)
+    throw std::invalid_argument(fmt::format("blend '{}': mass fractions sum to {}, not 1", text, sum));
+  return blend;
+}
+
+bool TestOptions::IsValid(std::string* error) const {
+  std::string e;
+  if (repeats < 1) e = fmt::format("repeats must be >= 1, got {}", repeats);
+  else if (jobs < 0) e = fmt::format("jobs must be >= 0 (0 = all cores), got {}", jobs);
+  if (error) *error = e;
+  return e.empty();
+}
+
+double setup_value(const Rig& rig, const TestSpec& spec, std::string_view name) {
+  for (const auto& p : rig.setup) {
+    if (p.name != name) continue;
+    const auto it = spec.setup.find(std::string(name));
+    return it != spec.setup.end() ? it->second : p.default_value;
+  }
+  throw std::invalid_argument(fmt::format("the {} test has no set-up value '{}' (it takes: {})",
+                                          rig.kind, name, setup_names(rig)));
+}
+
+double Measurement::display_value() const { return value / display_factor(dimension, display_unit); }
+
+std::string Measurement::text() const {
+  const double f = display_factor(dimension, display_unit);
+  const std::string unit = display_unit.empty() ? "" : " " + display_unit;
+  std::string s = fmt::format("{} {:.4g}{} +- {:.2g} ({} repeat{}", quantity, value / f, unit,
+                              std_dev / f, repeats_ok, repeats_ok == 1 ? "" : "s");
+  s += repeats_failed > 0 ? fmt::format(", {} failed)\n", repeats_failed) : ")\n";
+  for (const auto& [name, v] : extras) s += fmt::format("  {} {:.4g}\n", name, v);
+  for (const auto& r : repeats)
+    if (!r.ok) s += fmt::format("  seed {} failed: {}\n", r.seed, r.failure);
+  s += fmt::format("  wall time {:.3g} s, simulated time {:.4g} s\n", wall_time, simulated_time);
+  return s;
+}
+
+std::string Measurement::json() const {
+  using nlohmann::ordered_json;
+  const double f = display_factor(dimension, display_unit);
+  ordered_json j;
+  j["kind"] = kind;
+  j["quantity"] = quantity;
+  j["unit"] = display_unit;
+  j["value"] = value / f;
+  j["std_dev"] = std_dev / f;
+  j["std_error"] = std_error / f;
+  j["value_si"] = value;
+  j["std_dev_si"] = std_dev;
+  j["si_unit"] = std::string(io::si_unit(dimension));
+  j["repeats_ok"] = repeats_ok;
+  j["repeats_failed"] = repeats_failed;
+  j["extras"] = ordered_json::object();
+  for (const auto& [k, v] : extras) j["extras"][k] = v;
+  j["wall_time"] = wall_time;
+  j["simulated_time"] = simulated_time;
+  ordered_json sp;
+  sp["kind"] = spec.kind;
+  sp["particle"] = spec.particle;
+  sp["blend"] = ordered_json::array();
+  for (const auto& b : spec.blend) sp["blend"].push_back({{"type", b.type}, {"mass_fraction", b.mass_fraction}});
+  sp["surface"] = spec.surface;
+  sp["setup"] = ordered_json::object();
+  for (const auto& [k, v] : spec.setup) sp["setup"][k] = v;
+  j["spec"] = sp;
+  j["repeats"] = ordered_json::array();
+  for (const auto& r : repeats) {
+    ordered_json rj;
+    rj["seed"] = r.seed;
+    rj["ok"] = r.ok;
+    if (!r.ok) rj["failure"] = r.failure;
+    rj["value_si"] = r.result.value;
+    rj["extras"] = ordered_json::object();
+    for (const auto& [k, v] : r.result.extras) rj["extras"][k] = v;
+    if (!r.result.series.empty()) {
+      rj["series"] = ordered_json::object();
+      for (const auto& [k, v] : r.result.series) rj["series"][k] = v;
+    }
+    rj["wall_time"] = r.wall_time;
+    rj["simulated_time"] = r.simulated_time;
+    rj["steps"] = r.steps;
+    j["repeats"].push_back(rj);
+  }
+  return j.dump(2) + "\n";
+}
+
+Measurement run_virtual_test(const io::Deck& deck, const TestSpec& spec, const TestOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  const Rig* rig = find_rig(spec.kind);
+  if (!rig) {
+    std::string kinds;
+    for (const Rig& r : rigs()) kinds += (kinds.empty() ? "" : ", ") + std::string(r.kind);
+    throw std::invalid_argument(fmt::format("unknown test '{}' (known: {})", spec.kind, kinds));
+  }
+  for (const auto& [name, v] : spec.setup) {
+    setup_value(*rig, spec, name);  // throws for a name the rig does not take
+    if (!std::isfinite(v))
+      throw std::invalid_argument(fmt::format("set-up value {} must be finite", name));
+  }
+
+  // Scenes first, serially: a spec the deck cannot serve throws here, before any simulation.
+  std::vector<RigScene> scenes;
+  scenes.reserve(static_cast<std::size_t>(options.repeats));
+  for (int k = 0; k < options.repeats; ++k) scenes.push_back(rig->build(deck, spec, options.seed + k));
+
+  Measurement m;
+  m.kind = std::string(rig->kind);
+  m.quantity = std::string(rig->quantity);
+  m.dimension = rig->dimension;
+  m.display_unit = std::string(rig->display_unit);
+  m.spec = spec;
+  m.repeats.resize(scenes.size());
+  const auto status = run_jobs(
+      options.repeats, options.jobs,
+      [&](int k) {
+        RepeatResult& r = m.repeats[static_cast<std::size_t>(k)];
+        r.seed = options.seed + k;
+        run_repeat(*rig, scenes[static_cast<std::size_t>(k)], options.vtk_dir, k, r);
+        if (!r.ok) throw std::runtime_error(r.failure);  // counted as failed by the pool's progress
+      },
+      options.progress);
+  (void)status;  // run_repeat already recorded every failure in m.repeats
+
+  double sum = 0.0;
+  std::map<std::string, std::pair<double, int>> extra_sums;
+  for (const auto& r : m.repeats) {
+    m.simulated_time += r.simulated_time;
+    if (!r.ok) { ++m.repeats_failed; continue; }
+    ++m.repeats_ok;
+    sum += r.result.value;
+    for (const auto& [k, v] : r.result.extras) {
+      auto& e = extra_sums[k];
+      e.first += v;
+      ++e.second;
+    }
+  }
+  if (m.repeats_ok > 0) {
+    m.value = sum / m.repeats_ok;
+    double ss = 0.0;
+    for (const auto& r : m.repeats)
+      if (r.ok) ss += (r.result.value - m.value) * (r.result.value - m.value);
+    m.std_dev = m.repeats_ok > 1 ? std::sqrt(ss / (m.repeats_ok - 1)) : 0.0;
+    m.std_error = m.std_dev / std::sqrt(static_cast<double>(m.repeats_ok));
+    for (const auto& [k, e] : extra_sums) m.extras[k] = e.first / e.second;
+  }
+  m.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return m;
+}
+
+}  // namespace demcal::calib

@@ -1,0 +1,238 @@
+// The repose rig: the scene it builds (plate, funnel, fill inside the funnel, lift), and a small
+// quick pile run through run_virtual_test, measured, and repeated for determinism.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "demcal/calib/virtual_test.hpp"
+#include "refsolver/engine_decks.hpp"
+#include "rigs/rig_list.hpp"
+#include "rigs/scene_util.hpp"
+
+namespace {
+
+using namespace demcal;
+namespace ru = demcal::calib::rig_util;
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// Beads of radius 4 mm (G = 1 MPa, soft so the step is large: 86 us) and 3 mm, a "Steel" funnel
+/// and a "PMMA" plate; friction 0.5 and standard rolling friction 0.3 everywhere, so the beads
+/// heap rather than spread into a single layer.
+io::Deck bead_deck() {
+  io::Deck d = test::engine_deck(1e6, 0.3, 1000.0, 0.3, 0.5);
+  io::Material pmma;
+  pmma.name = "PMMA";
+  pmma.type = io::MaterialType::equipment;
+  pmma.shear_modulus = 1.1e9;
+  pmma.poisson = 0.35;
+  pmma.density = 1190;
+  d.materials.push_back(pmma);
+  for (const char* other : {"Bulk", "Steel", "PMMA"}) {
+    io::Interaction in;
+    in.a = "PMMA";
+    in.b = other;
+    in.restitution = 0.3;
+    in.static_friction = 0.5;
+    d.interactions.push_back(in);
+  }
+  for (auto& in : d.interactions) in.rolling_friction = 0.3;
+  io::Model rolling;
+  rolling.name = "rolling-friction";
+  rolling.type = "standard";
+  d.physics.particle_particle.models.push_back(rolling);
+  d.physics.particle_geometry.models.push_back(rolling);
+  test::add_sphere_type(d, "Bead", 0.004);
+  test::add_sphere_type(d, "SmallBead", 0.003);
+  return d;
+}
+
+calib::TestSpec quick_spec() {
+  calib::TestSpec spec;
+  spec.kind = "repose";
+  spec.particle = "Bead";
+  spec.surface = "PMMA";
+  // A funnel sized for 75 beads (the default one, for 250 g of food, would spread them flat).
+  spec.setup = {{"mass", 0.02},
+                {"lift_speed", 0.05},
+                {"settle_time", 0.2},
+                {"funnel_top_diameter", 0.08},
+                {"funnel_outlet_diameter", 0.03}};
+  return spec;
+}
+
+const io::Geometry* find_geometry(const io::Deck& d, const std::string& name) {
+  for (const auto& g : d.geometries)
+    if (g.name == name) return &g;
+  return nullptr;
+}
+
+double bead_mass(double r, double scale) { return 1000.0 * 4.0 / 3.0 * kPi * std::pow(r * scale, 3); }
+
+}  // namespace
+
+TEST_CASE("repose rig: plate, funnel on the plate, fill inside the funnel, lift", "[rigs][repose]") {
+  const io::Deck deck = bead_deck();
+  const calib::Rig* rig = calib::find_rig("repose");
+  REQUIRE(rig != nullptr);
+  const calib::TestSpec spec = quick_spec();
+  const calib::RigScene scene = rig->build(deck, spec, 3);
+
+  const io::Geometry* plate = find_geometry(scene.deck, "plate");
+  REQUIRE(plate != nullptr);
+  CHECK(plate->kind == io::Geometry::Kind::plane);
+  CHECK(plate->material == "PMMA");
+  CHECK(plate->point[2] == 0.0);
+
+  const io::Geometry* funnel = find_geometry(scene.deck, "funnel");
+  REQUIRE(funnel != nullptr);
+  CHECK(funnel->kind == io::Geometry::Kind::mesh);
+  CHECK(funnel->material == "Steel");  // the equipment material named like steel
+  REQUIRE(funnel->kinematics.size() == 1);
+  CHECK(funnel->kinematics[0].kind == io::Kinematic::Kind::translation);
+  CHECK(funnel->kinematics[0].velocity[2] == 0.05);
+  CHECK(funnel->kinematics[0].start == 0.2);
+  double z_min = INFINITY, r_top = 0.0, z_top = -INFINITY;
+  for (const auto& v : funnel->mesh.vertices) {
+    z_min = std::min(z_min, v[2]);
+    z_top = std::max(z_top, v[2]);
+  }
+  for (const auto& v : funnel->mesh.vertices)
+    if (v[2] == z_top) r_top = std::max(r_top, std::hypot(v[0], v[1]));
+  CHECK(z_min == Approx(0.0).margin(1e-12));  // the outlet stands on the plate
+  CHECK(r_top == Approx(0.04).epsilon(1e-9));
+
+  // Every bead wholly inside the funnel (its radius at the bead's lowest height, defaults: outlet
+  // 30 mm, top 80 mm, default spout 10 mm and cone 50 mm) and above the plate, without overlaps;
+  // the mass placed is the mass asked to within one bead.
+  const double cone = scene.context.at("funnel_cone_height");
+  auto funnel_radius = [&](double z) {
+    return z <= 0.01 ? 0.015 : 0.015 + (0.04 - 0.015) * std::min(1.0, (z - 0.01) / cone);
+  };
+  double mass = 0.0;
+  const auto& ps = scene.deck.particles;
+  REQUIRE(ps.size() > 10);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const auto& p = ps[i];
+    CHECK(p.type == "Bead");
+    const double r = 0.004 * p.scale;
+    CHECK(p.position[2] - r > 0.0);
+    CHECK(p.position[2] + r < z_top);
+    CHECK(std::hypot(p.position[0], p.position[1]) + r < funnel_radius(p.position[2] - r));
+    for (std::size_t j = 0; j < i; ++j)
+      CHECK(ru::norm(ru::sub(p.position, ps[j].position)) > r + 0.004 * ps[j].scale);
+    mass += bead_mass(0.004, p.scale);
+  }
+  CHECK(mass >= 0.02);
+  CHECK(mass < 0.02 + bead_mass(0.004, 1.0) * 1.001);
+  CHECK(scene.context.at("mass") == Approx(mass).epsilon(1e-9));
+  CHECK(scene.context.at("hopper_height") == 0.0);  // 20 g fit in the cone (97 mL)
+  CHECK(find_geometry(scene.deck, "hopper") == nullptr);
+  CHECK(scene.stop != nullptr);
+  CHECK(scene.options.duration > 0.2);
+
+  // Same seed, same scene; another seed, other orientations.
+  const calib::RigScene again = rig->build(deck, spec, 3);
+  CHECK(again.deck == scene.deck);
+  const calib::RigScene other = rig->build(deck, spec, 4);
+  CHECK(!(other.deck.particles == scene.deck.particles));
+}
+
+TEST_CASE("repose rig: a fill too large for the cone gets a hopper lifted with the funnel",
+          "[rigs][repose]") {
+  calib::TestSpec spec = quick_spec();
+  spec.setup["mass"] = 0.1;  // 373 beads
+  const calib::RigScene scene = calib::find_rig("repose")->build(bead_deck(), spec, 1);
+  const io::Geometry* hopper = find_geometry(scene.deck, "hopper");
+  const io::Geometry* funnel = find_geometry(scene.deck, "funnel");
+  REQUIRE(hopper != nullptr);
+  CHECK(hopper->kind == io::Geometry::Kind::cylinder);
+  CHECK(hopper->radius == Approx(0.04));
+  CHECK(hopper->base[2] == Approx(0.06));  // on the cone's top: spout 10 mm + cone 50 mm
+  CHECK(hopper->height == scene.context.at("hopper_height"));
+  CHECK(hopper->kinematics == funnel->kinematics);
+  double top = 0.0;
+  for (const auto& p : scene.deck.particles) {
+    top = std::max(top, p.position[2] + 0.004 * p.scale);
+    if (p.position[2] > 0.06 + 0.004) CHECK(std::hypot(p.position[0], p.position[1]) + 0.004 < 0.04);
+  }
+  CHECK(top > 0.06);
+  CHECK(top < 0.06 + hopper->height);
+}
+
+TEST_CASE("repose rig: a blend is placed by mass fractions", "[rigs][repose]") {
+  const io::Deck deck = bead_deck();
+  calib::TestSpec spec = quick_spec();
+  spec.particle.clear();
+  spec.blend = {{"Bead", 0.6}, {"SmallBead", 0.4}};
+  spec.setup["mass"] = 0.05;
+  const calib::RigScene scene = calib::find_rig("repose")->build(deck, spec, 1);
+  double big = 0.0, small = 0.0;
+  for (const auto& p : scene.deck.particles)
+    (p.type == "Bead" ? big : small) += bead_mass(p.type == "Bead" ? 0.004 : 0.003, p.scale);
+  CHECK(big + small >= 0.05);
+  // Each component within one piece of its share of what was placed.
+  CHECK(std::abs(big - 0.6 * (big + small)) < bead_mass(0.004, 1.0));
+  CHECK(std::abs(small - 0.4 * (big + small)) < bead_mass(0.004, 1.0));
+  CHECK(scene.context.at("mass:Bead") == Approx(big).epsilon(1e-9));
+
+  spec.particle = "Bead";  // both a particle and a blend
+  CHECK_THROWS_AS(calib::find_rig("repose")->build(deck, spec, 1), std::invalid_argument);
+  spec.particle.clear();
+  spec.blend.clear();
+  CHECK_THROWS_AS(calib::find_rig("repose")->build(deck, spec, 1), std::invalid_argument);
+}
+
+TEST_CASE("repose rig: without a steel material the funnel takes another equipment material",
+          "[rigs][repose]") {
+  io::Deck deck = bead_deck();
+  for (auto& m : deck.materials)
+    if (m.name == "Steel") m.name = "Alu";
+  for (auto& in : deck.interactions) {
+    if (in.a == "Steel") in.a = "Alu";
+    if (in.b == "Steel") in.b = "Alu";
+  }
+  const calib::RigScene scene = calib::find_rig("repose")->build(deck, quick_spec(), 1);
+  CHECK(find_geometry(scene.deck, "funnel")->material == "Alu");
+}
+
+TEST_CASE("repose rig: a quick pile forms, is measured, and repeats bit for bit", "[rigs][repose]") {
+  const io::Deck deck = bead_deck();
+  const calib::TestSpec spec = quick_spec();
+  calib::TestOptions options;
+  options.seed = 5;
+  options.jobs = 1;
+  const calib::Measurement m = calib::run_virtual_test(deck, spec, options);
+  REQUIRE(m.repeats.size() == 1);
+  INFO(m.repeats[0].failure);
+  REQUIRE(m.repeats_ok == 1);
+  const auto& r = m.repeats[0].result;
+  CHECK(m.quantity == "angle of repose");
+  CHECK(m.display_unit == "deg");
+  CHECK(m.display_value() > 10.0);
+  CHECK(m.display_value() < 60.0);
+  CHECK(r.extras.at("left_angle") > 10.0 * kPi / 180);
+  CHECK(r.extras.at("right_angle") > 10.0 * kPi / 180);
+  CHECK(r.extras.at("left_angle") < 60.0 * kPi / 180);
+  CHECK(r.extras.at("right_angle") < 60.0 * kPi / 180);
+  CHECK(r.value == Approx(0.5 * (r.extras.at("left_angle") + r.extras.at("right_angle"))));
+  // The profile has both flanks and reaches the pile's height.
+  const auto& pr = r.series.at("profile_r");
+  const auto& ph = r.series.at("profile_h");
+  REQUIRE(pr.size() == ph.size());
+  REQUIRE(pr.size() > 10);
+  CHECK(pr.front() < 0.0);
+  CHECK(pr.back() > 0.0);
+  CHECK(*std::max_element(ph.begin(), ph.end()) == Approx(r.extras.at("height")));
+  CHECK(r.extras.at("height") > 0.008);  // more than one bead layer
+  // The funnel was lifted and cleared the pile before the run stopped.
+  CHECK(r.extras.at("settled_time") > 0.2);
+  CHECK(m.repeats[0].simulated_time < m.spec.setup.at("settle_time") + 10.0);
+
+  const calib::Measurement again = calib::run_virtual_test(deck, spec, options);
+  REQUIRE(again.repeats_ok == 1);
+  CHECK(again.repeats[0].result.value == r.value);
+  CHECK(again.repeats[0].result.series.at("profile_h") == ph);
+  CHECK(again.repeats[0].steps == m.repeats[0].steps);
+}
