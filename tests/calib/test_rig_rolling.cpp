@@ -26,6 +26,7 @@
 #include "demcal/calib/virtual_test.hpp"
 #include "demcal/refsolver/solver.hpp"
 #include "rigs/rig_list.hpp"
+#include "deck_builders.hpp"
 #include "rigs/scene_util.hpp"
 
 namespace {
@@ -35,34 +36,9 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kG = 9.81;
 constexpr double kR = 5e-3;
 
-io::Material material(const std::string& name, io::MaterialType type, double nu, double G,
-                      double rho) {
-  io::Material m;
-  m.name = name;
-  m.type = type;
-  m.poisson = nu;
-  m.shear_modulus = G;
-  m.density = rho;
-  return m;
-}
-
-io::Interaction interaction(const std::string& a, const std::string& b, double e, double mu,
-                            double mu_r) {
-  io::Interaction i;
-  i.a = a;
-  i.b = b;
-  i.restitution = e;
-  i.static_friction = mu;
-  i.rolling_friction = mu_r;
-  return i;
-}
-
-io::Sphere sphere(const io::Vec3& x, double r) {
-  io::Sphere s;
-  s.position = x;
-  s.radius = s.contact_radius = r;
-  return s;
-}
+using test::interaction;
+using test::material;
+using test::sphere;
 
 /// A 5 mm sphere of a soft body material on a stiff board ("Plate", equipment), and a second
 /// equipment material "PMMA" for the ramp under a cluster board.

@@ -15,6 +15,7 @@
 #include <numbers>
 
 #include "rigs/rig_list.hpp"
+#include "deck_builders.hpp"
 #include "rigs/scene_util.hpp"
 #include "demcal/calib/virtual_test.hpp"
 
@@ -23,34 +24,9 @@ namespace {
 using namespace demcal;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-io::Material material(const std::string& name, io::MaterialType type, double nu, double G,
-                      double rho) {
-  io::Material m;
-  m.name = name;
-  m.type = type;
-  m.poisson = nu;
-  m.shear_modulus = G;
-  m.density = rho;
-  return m;
-}
-
-io::Interaction interaction(const std::string& a, const std::string& b, double e, double mu,
-                            double mu_r) {
-  io::Interaction i;
-  i.a = a;
-  i.b = b;
-  i.restitution = e;
-  i.static_friction = mu;
-  i.rolling_friction = mu_r;
-  return i;
-}
-
-io::Sphere sphere(const io::Vec3& x, double r) {
-  io::Sphere s;
-  s.position = x;
-  s.radius = s.contact_radius = r;
-  return s;
-}
+using test::interaction;
+using test::material;
+using test::sphere;
 
 /// A soft body material, a stiff plate and one interaction; "Table" = four spheres of 2 mm at the
 /// corners of a 10 mm square (it lies on all four and cannot roll), "Ball" = one 5 mm sphere.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "deck_builders.hpp"
 #include "demcal/io/deck.hpp"
 #include "demcal/refsolver/contact/contact_law.hpp"
 
@@ -18,28 +19,14 @@ namespace demcal::test {
 inline io::Deck contact_deck(const std::vector<io::Model>& chain, double restitution = 0.5,
                              double mu_s = 0.5, double mu_r = 0.1) {
   io::Deck d;
-  auto material = [](const char* name, io::MaterialType type, double nu, double G, double rho) {
-    io::Material m;
-    m.name = name;
-    m.type = type;
-    m.poisson = nu;
-    m.shear_modulus = G;
-    m.density = rho;
-    return m;
-  };
+  using test::material;
   d.materials = {material("A", io::MaterialType::bulk, 0.25, 4e6, 1000.0),
                  material("B", io::MaterialType::bulk, 0.40, 9e6, 1200.0),
                  material("W", io::MaterialType::equipment, 0.30, 7e8, 2500.0)};
   for (const char* a : {"A", "B", "W"})
     for (const char* b : {"A", "B", "W"})
       if (std::string(a) <= std::string(b)) {
-        io::Interaction it;
-        it.a = a;
-        it.b = b;
-        it.restitution = restitution;
-        it.static_friction = mu_s;
-        it.rolling_friction = mu_r;
-        d.interactions.push_back(it);
+        d.interactions.push_back(test::interaction(a, b, restitution, mu_s, mu_r));
       }
   d.physics.particle_particle.models = chain;
   d.physics.particle_geometry.models = chain;
