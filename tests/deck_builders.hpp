@@ -37,4 +37,16 @@ inline io::Sphere sphere(const io::Vec3& x, double r) {
   return s;
 }
 
+/// Both physics chains: Hertz-Mindlin with standard rolling friction (EDEM's default pair).
+inline void use_hertz_mindlin_standard_rolling(io::Deck& d) {
+  for (auto* chain : {&d.physics.particle_particle, &d.physics.particle_geometry}) {
+    io::Model hm;
+    hm.name = "hertz-mindlin";
+    io::Model rolling;
+    rolling.name = "rolling-friction";
+    rolling.type = "standard";
+    chain->models = {hm, rolling};
+  }
+}
+
 }  // namespace demcal::test

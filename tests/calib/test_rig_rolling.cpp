@@ -51,15 +51,7 @@ io::Deck ball_deck(double mu_r, double restitution = 0.1) {
   d.interactions.push_back(interaction("Body", "Plate", restitution, 0.8, mu_r));
   d.interactions.push_back(interaction("Body", "Body", restitution, 0.8, mu_r));
   d.interactions.push_back(interaction("Body", "PMMA", restitution, 0.8, mu_r));
-  for (auto* chain : {&d.physics.particle_particle, &d.physics.particle_geometry}) {
-    io::Model hm;
-    hm.name = "hertz-mindlin";
-    chain->models.push_back(hm);
-    io::Model rolling;
-    rolling.name = "rolling-friction";
-    rolling.type = "standard";
-    chain->models.push_back(rolling);
-  }
+  test::use_hertz_mindlin_standard_rolling(d);
   io::ParticleType ball;
   ball.name = "Ball";
   ball.material = "Body";

@@ -37,15 +37,7 @@ io::Deck table_deck(double mu, double mu_r) {
   d.materials.push_back(material("Plate", io::MaterialType::equipment, 0.3, 1e9, 2000.0));
   d.interactions.push_back(interaction("Body", "Plate", 0.3, mu, mu_r));
   d.interactions.push_back(interaction("Body", "Body", 0.3, mu, mu_r));
-  for (auto* chain : {&d.physics.particle_particle, &d.physics.particle_geometry}) {
-    io::Model hm;
-    hm.name = "hertz-mindlin";
-    chain->models.push_back(hm);
-    io::Model rolling;
-    rolling.name = "rolling-friction";
-    rolling.type = "standard";
-    chain->models.push_back(rolling);
-  }
+  test::use_hertz_mindlin_standard_rolling(d);
   io::ParticleType table;
   table.name = "Table";
   table.material = "Body";
