@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "demcal/calib/jobs.hpp"
+#include "demcal/calib/repeat_cache.hpp"
 #include "demcal/refsolver/output.hpp"
 
 namespace demcal::calib {
@@ -192,10 +193,9 @@ std::string Measurement::json() const {
   return j.dump(2) + "\n";
 }
 
-Measurement run_virtual_test(const io::Deck& deck, const TestSpec& spec, const TestOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
-  std::string error;
-  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+namespace {
+
+const Rig& checked_rig(const TestSpec& spec) {
   const Rig* rig = find_rig(spec.kind);
   if (!rig) {
     std::string kinds;
@@ -207,34 +207,16 @@ Measurement run_virtual_test(const io::Deck& deck, const TestSpec& spec, const T
     if (!std::isfinite(v))
       throw std::invalid_argument(fmt::format("set-up value {} must be finite", name));
   }
+  return *rig;
+}
 
-  // Scenes first, serially: a spec the deck cannot serve throws here, before any simulation.
-  std::vector<RigScene> scenes;
-  scenes.reserve(static_cast<std::size_t>(options.repeats));
-  for (int k = 0; k < options.repeats; ++k) scenes.push_back(rig->build(deck, spec, options.seed + k));
-
-  Measurement m;
-  m.kind = std::string(rig->kind);
-  m.quantity = std::string(rig->quantity);
-  m.dimension = rig->dimension;
-  m.display_unit = std::string(rig->display_unit);
-  m.spec = spec;
-  m.repeats.resize(scenes.size());
-  const auto status = run_jobs(
-      options.repeats, options.jobs,
-      [&](int k) {
-        RepeatResult& r = m.repeats[static_cast<std::size_t>(k)];
-        r.seed = options.seed + k;
-        run_repeat(*rig, scenes[static_cast<std::size_t>(k)], options.vtk_dir, k, r);
-        if (!r.ok) throw std::runtime_error(r.failure);  // counted as failed by the pool's progress
-      },
-      options.progress);
-  (void)status;  // run_repeat already recorded every failure in m.repeats
-
+/// Mean, spread and totals over the successful repeats of m.
+void summarise(Measurement& m) {
   double sum = 0.0;
   std::map<std::string, std::pair<double, int>> extra_sums;
   for (const auto& r : m.repeats) {
     m.simulated_time += r.simulated_time;
+    m.wall_time += r.wall_time;
     if (!r.ok) { ++m.repeats_failed; continue; }
     ++m.repeats_ok;
     sum += r.result.value;
@@ -244,17 +226,85 @@ Measurement run_virtual_test(const io::Deck& deck, const TestSpec& spec, const T
       ++e.second;
     }
   }
-  if (m.repeats_ok > 0) {
-    m.value = sum / m.repeats_ok;
-    double ss = 0.0;
-    for (const auto& r : m.repeats)
-      if (r.ok) ss += (r.result.value - m.value) * (r.result.value - m.value);
-    m.std_dev = m.repeats_ok > 1 ? std::sqrt(ss / (m.repeats_ok - 1)) : 0.0;
-    m.std_error = m.std_dev / std::sqrt(static_cast<double>(m.repeats_ok));
-    for (const auto& [k, e] : extra_sums) m.extras[k] = e.first / e.second;
+  if (m.repeats_ok == 0) return;
+  m.value = sum / m.repeats_ok;
+  double ss = 0.0;
+  for (const auto& r : m.repeats)
+    if (r.ok) ss += (r.result.value - m.value) * (r.result.value - m.value);
+  m.std_dev = m.repeats_ok > 1 ? std::sqrt(ss / (m.repeats_ok - 1)) : 0.0;
+  m.std_error = m.std_dev / std::sqrt(static_cast<double>(m.repeats_ok));
+  for (const auto& [k, e] : extra_sums) m.extras[k] = e.first / e.second;
+}
+
+}  // namespace
+
+std::vector<Measurement> run_virtual_tests(const std::vector<TestCase>& cases, const TestOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  const auto repeats = static_cast<std::size_t>(options.repeats);
+
+  // Scenes first, serially: a spec the deck cannot serve throws here, before any simulation.
+  // A repeat found in the cache needs no scene.
+  struct Job {
+    std::size_t test, repeat;
+    std::string key;
+    RigScene scene;
+  };
+  std::vector<Measurement> out(cases.size());
+  std::vector<const Rig*> rig_of(cases.size());
+  std::vector<Job> jobs;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const TestCase& c = cases[i];
+    const Rig& rig = checked_rig(c.spec);
+    rig_of[i] = &rig;
+    Measurement& m = out[i];
+    m.kind = std::string(rig.kind);
+    m.quantity = std::string(rig.quantity);
+    m.dimension = rig.dimension;
+    m.display_unit = std::string(rig.display_unit);
+    m.spec = c.spec;
+    m.repeats.resize(repeats);
+    for (std::size_t k = 0; k < repeats; ++k) {
+      const unsigned long seed = options.seed + k;
+      m.repeats[k].seed = seed;
+      std::string key;
+      if (options.cache) {
+        key = repeat_key(c.deck, c.spec, seed);
+        if (auto hit = options.cache->find(key)) {
+          m.repeats[k] = *hit;
+          continue;
+        }
+      }
+      jobs.push_back({i, k, std::move(key), rig.build(c.deck, c.spec, seed)});
+    }
   }
-  m.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return m;
+
+  const auto status = run_jobs(
+      static_cast<int>(jobs.size()), options.jobs,
+      [&](int j) {
+        Job& job = jobs[static_cast<std::size_t>(j)];
+        RepeatResult& r = out[job.test].repeats[job.repeat];
+        std::string vtk;
+        if (!options.vtk_dir.empty())
+          vtk = cases.size() == 1 ? options.vtk_dir
+                                  : (std::filesystem::path(options.vtk_dir) / fmt::format("case_{}", job.test)).string();
+        run_repeat(*rig_of[job.test], job.scene, vtk, static_cast<int>(job.repeat), r);
+        job.scene = RigScene{};  // free the scene's memory as soon as it has run
+        if (options.cache) options.cache->store(job.key, r);
+        if (!r.ok) throw std::runtime_error(r.failure);  // counted as failed by the pool's progress
+      },
+      options.progress);
+  (void)status;  // run_repeat already recorded every failure in the repeats
+  for (Measurement& m : out) summarise(m);
+  return out;
+}
+
+Measurement run_virtual_test(const io::Deck& deck, const TestSpec& spec, const TestOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Measurement> m = run_virtual_tests({TestCase{deck, spec}}, options);
+  // One test: the batch's wall time is the test's (summarise added up the repeats' own times).
+  m[0].wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return std::move(m[0]);
 }
 
 }  // namespace demcal::calib

@@ -63,6 +63,8 @@ struct JobProgress {
   double estimated_remaining = 0;  ///< s, wall
 };
 
+class RepeatCache;  // repeat_cache.hpp
+
 struct TestOptions {
   /// Repeats (>= 1): repeat k runs with seed + k (orientation and size drawn from the type's
   /// distribution). The paper used 10 per sweep point.
@@ -76,6 +78,9 @@ struct TestOptions {
   std::string vtk_dir;
   /// Called as simulations finish; may be empty.
   std::function<void(const JobProgress&)> progress;
+  /// Where finished repeats are kept between runs (a campaign's resume): a repeat found there is
+  /// not simulated again, a repeat simulated is stored as soon as it finishes. Null = none.
+  std::shared_ptr<RepeatCache> cache;
   bool IsValid(std::string* error) const;
 };
 
@@ -122,7 +127,7 @@ struct Measurement {
   int repeats_ok = 0, repeats_failed = 0;
   std::vector<RepeatResult> repeats;
   std::map<std::string, double> extras;  ///< mean over successful repeats
-  double wall_time = 0;        ///< s, whole batch
+  double wall_time = 0;        ///< s: run_virtual_test: the whole call; run_virtual_tests: sum over its repeats
   double simulated_time = 0;   ///< s, summed over repeats
   TestSpec spec;
 
@@ -168,5 +173,18 @@ double setup_value(const Rig& rig, const TestSpec& spec, std::string_view name);
 /// bundled engine, each measured; failures are recorded, not thrown (the Measurement says how many).
 /// Throws std::invalid_argument for a bad spec (unknown kind, particle, surface or set-up name).
 Measurement run_virtual_test(const io::Deck& deck, const TestSpec& spec, const TestOptions& options = {});
+
+/// One test of a batch: the deck with its parameter values, and what to test on it.
+struct TestCase {
+  io::Deck deck;
+  TestSpec spec;
+};
+
+/// Run several virtual tests (the points of a sweep or a design) as one pool of simulations, so
+/// every core stays busy: cases.size() x options.repeats jobs, repeats of every case with the same
+/// seeds (common random numbers). Same results as run_virtual_test on each case in turn; progress
+/// counts all simulations. Throws std::invalid_argument for a bad spec before anything runs.
+/// With options.vtk_dir set, case i writes to DIR/case_I/repeat_K/.
+std::vector<Measurement> run_virtual_tests(const std::vector<TestCase>& cases, const TestOptions& options = {});
 
 }  // namespace demcal::calib

@@ -1,0 +1,66 @@
+// Finished simulations kept on disk, so that long work never loses what it finished.
+//
+// A calibration campaign runs hundreds of simulations. Each repeat of a virtual test is a pure
+// function of (deck, test spec, seed): the engine is deterministic on one thread. So a repeat is
+// stored under a key made from exactly those inputs, and a run that finds the key does not
+// simulate again; killing a campaign and running it again gives the same results as an
+// uninterrupted run.
+//
+//   auto cache = std::make_shared<calib::DirectoryRepeatCache>("out/simulations");
+//   calib::TestOptions options;
+//   options.cache = cache;
+//   calib::run_virtual_test(deck, spec, options);   // the second call simulates nothing
+//   calib::run_virtual_test(deck, spec, options);
+//
+// Stored values round-trip exactly (shortest decimal text that reads back the same double).
+#pragma once
+
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "demcal/calib/virtual_test.hpp"
+
+namespace demcal::calib {
+
+/// Storage of finished repeats by key. Implementations must be safe to call from several threads.
+class RepeatCache {
+ public:
+  virtual ~RepeatCache() = default;
+  /// The stored repeat, or nullopt.
+  virtual std::optional<RepeatResult> find(const std::string& key) = 0;
+  /// Store a finished repeat (successful or failed: a failure is as deterministic as a success).
+  virtual void store(const std::string& key, const RepeatResult& result) = 0;
+  /// Number of find() calls answered from storage since construction.
+  int hits() const { return hits_; }
+
+ protected:
+  int hits_ = 0;
+};
+
+/// The key of one repeat: a 64-bit FNV-1a hash (16 hex digits) of the deck as normalised XML, the
+/// spec (kind, particle or blend, surface, set-up values) and the seed, with a format version so
+/// that a change of engine or rig invalidates old entries.
+std::string repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long seed);
+
+/// One JSON file per repeat in a directory (created when missing), written atomically (temp file +
+/// rename), so a kill at any moment leaves either the whole entry or none. An unreadable entry
+/// (e.g. from another version) counts as missing and is simulated again.
+class DirectoryRepeatCache : public RepeatCache {
+ public:
+  explicit DirectoryRepeatCache(std::string directory);
+  std::optional<RepeatResult> find(const std::string& key) override;
+  void store(const std::string& key, const RepeatResult& result) override;
+  const std::string& directory() const { return directory_; }
+
+ private:
+  std::string directory_;
+  std::mutex mutex_;
+};
+
+/// JSON text of a repeat and back (the cache's entry format); from_json throws std::runtime_error
+/// on malformed text.
+std::string repeat_to_json(const RepeatResult& r);
+RepeatResult repeat_from_json(const std::string& text);
+
+}  // namespace demcal::calib

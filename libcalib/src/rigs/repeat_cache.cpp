@@ -1,0 +1,114 @@
+// Finished repeats on disk: one JSON file per key, written atomically.
+#include "demcal/calib/repeat_cache.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "demcal/io/atomic_file.hpp"
+#include "demcal/io/deck_xml.hpp"
+
+namespace demcal::calib {
+
+namespace {
+
+// Bump when the engine or a rig changes what a repeat returns: old entries then miss.
+constexpr const char* kKeyVersion = "demcal-repeat-v1";
+
+std::uint64_t fnv1a(std::string_view text, std::uint64_t h = 1469598103934665603ULL) {
+  for (const unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+// JSON has no NaN or infinity: store null and read null back as NaN.
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+double number(const nlohmann::json& j) {
+  return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
+}
+
+}  // namespace
+
+std::string repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
+  std::string text = kKeyVersion;
+  text += '\n' + io::write_deck_string(deck);
+  text += fmt::format("\nkind={}\nparticle={}\nsurface={}\nseed={}\n", spec.kind, spec.particle, spec.surface, seed);
+  for (const auto& b : spec.blend) text += fmt::format("blend={}:{:.17g}\n", b.type, b.mass_fraction);
+  for (const auto& [name, v] : spec.setup) text += fmt::format("setup={}={:.17g}\n", name, v);
+  return fmt::format("{:016x}", fnv1a(text));
+}
+
+std::string repeat_to_json(const RepeatResult& r) {
+  nlohmann::json j;
+  j["seed"] = r.seed;
+  j["ok"] = r.ok;
+  j["failure"] = r.failure;
+  j["value"] = number(r.result.value);
+  j["extras"] = nlohmann::json::object();
+  for (const auto& [k, v] : r.result.extras) j["extras"][k] = number(v);
+  j["series"] = nlohmann::json::object();
+  for (const auto& [k, values] : r.result.series) {
+    auto& a = j["series"][k] = nlohmann::json::array();
+    for (const double v : values) a.push_back(number(v));
+  }
+  j["wall_time"] = r.wall_time;
+  j["simulated_time"] = r.simulated_time;
+  j["steps"] = r.steps;
+  return j.dump() + "\n";
+}
+
+RepeatResult repeat_from_json(const std::string& text) {
+  try {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    RepeatResult r;
+    r.seed = j.at("seed").get<unsigned long>();
+    r.ok = j.at("ok").get<bool>();
+    r.failure = j.at("failure").get<std::string>();
+    r.result.value = number(j.at("value"));
+    for (const auto& [k, v] : j.at("extras").items()) r.result.extras[k] = number(v);
+    for (const auto& [k, values] : j.at("series").items()) {
+      auto& out = r.result.series[k];
+      for (const auto& v : values) out.push_back(number(v));
+    }
+    r.wall_time = j.at("wall_time").get<double>();
+    r.simulated_time = j.at("simulated_time").get<double>();
+    r.steps = j.at("steps").get<long>();
+    return r;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("malformed repeat entry: ") + e.what());
+  }
+}
+
+DirectoryRepeatCache::DirectoryRepeatCache(std::string directory) : directory_(std::move(directory)) {
+  std::error_code ec;
+  std::filesystem::create_directories(directory_, ec);
+  if (ec) throw std::runtime_error(fmt::format("{}: cannot create the directory: {}", directory_, ec.message()));
+}
+
+std::optional<RepeatResult> DirectoryRepeatCache::find(const std::string& key) {
+  const std::filesystem::path file = std::filesystem::path(directory_) / (key + ".json");
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) return std::nullopt;
+  try {
+    RepeatResult r = repeat_from_json(io::read_file(file.string()));
+    const std::lock_guard<std::mutex> lock(mutex_);
+    ++hits_;
+    return r;
+  } catch (const std::exception&) {
+    return std::nullopt;  // damaged or foreign entry: simulate again and overwrite it
+  }
+}
+
+void DirectoryRepeatCache::store(const std::string& key, const RepeatResult& result) {
+  const std::filesystem::path file = std::filesystem::path(directory_) / (key + ".json");
+  io::write_file_atomic(file.string(), repeat_to_json(result));
+}
+
+}  // namespace demcal::calib

@@ -1,0 +1,182 @@
+// Sweep-fit-invert and the direct inverse against the closed form of a sphere's drop (h = e^2 H),
+// and the repeat cache that lets a campaign resume.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+#include "demcal/calib/repeat_cache.hpp"
+#include "demcal/calib/solve.hpp"
+#include "demcal/calib/sweep.hpp"
+#include "refsolver/engine_decks.hpp"
+
+namespace {
+
+using namespace demcal;
+
+constexpr double kH = 0.1;  // drop height, m
+
+/// A 5 mm sphere (G = 10 MPa) over a plate. Step 1 us: the rebound of e >= 0.4 is then within
+/// 0.3 % of e^2 H (the drop rig's test shows the step convergence), cheap enough for many drops.
+io::Deck ball_deck() {
+  io::Deck d = test::engine_deck(1e7, 0.3, 1000.0, 0.5, 0.5);
+  d.simulation.time_step = {false, 1e-6};
+  test::add_sphere_type(d, "Ball", 0.005);
+  return d;
+}
+
+calib::TestSpec drop_spec() {
+  calib::TestSpec s;
+  s.kind = "drop";
+  s.particle = "Ball";
+  s.surface = "Steel";
+  s.setup["drop_height"] = kH;
+  return s;
+}
+
+const char* kRestitution = "interaction:Bulk:Steel:restitution";
+
+std::string temp_dir(const std::string& name) {
+  const auto p = std::filesystem::temp_directory_path() / ("demcal_test_" + name);
+  std::filesystem::remove_all(p);
+  return p.string();
+}
+
+}  // namespace
+
+TEST_CASE("parse_value_range: inclusive ranges, units and lists", "[sweep]") {
+  const auto v = calib::parse_value_range("0.1:0.5:0.05", io::Dimension::dimensionless);
+  REQUIRE(v.size() == 9);
+  CHECK(v.front() == 0.1);
+  CHECK(v[7] == Approx(0.45).epsilon(1e-15));
+  CHECK(v.back() == Approx(0.5).epsilon(1e-15));
+  const auto a = calib::parse_value_range("10deg:30deg:10deg", io::Dimension::angle);
+  REQUIRE(a.size() == 3);
+  CHECK(a[2] == Approx(30 * M_PI / 180));
+  CHECK(calib::parse_value_range("0.2, 0.4,0.9", io::Dimension::dimensionless) == std::vector<double>{0.2, 0.4, 0.9});
+  CHECK_THROWS_WITH(calib::parse_value_range("0.5:0.1:0.1", io::Dimension::dimensionless), Catch::Contains("TO must be >= FROM"));
+  CHECK_THROWS_WITH(calib::parse_value_range("0.1:0.5:0", io::Dimension::dimensionless), Catch::Contains("STEP must be > 0"));
+  CHECK_THROWS_WITH(calib::parse_value_range("0.1:0.5", io::Dimension::dimensionless), Catch::Contains("FROM:TO:STEP"));
+  CHECK_THROWS_WITH(calib::parse_value_range("1:2:1mm", io::Dimension::dimensionless), Catch::Contains("1mm"));
+}
+
+TEST_CASE("repeat cache: entries round-trip exactly, NaN included", "[sweep][cache]") {
+  calib::RepeatResult r;
+  r.seed = 7;
+  r.ok = false;
+  r.failure = "no rebound";
+  r.result.value = std::nan("");
+  r.result.extras["restitution"] = 0.1 + 0.2;  // a double with no short decimal form
+  r.result.series["profile_h"] = {1.0 / 3.0, std::nan(""), 2e-300};
+  r.wall_time = 0.25;
+  r.simulated_time = 0.5;
+  r.steps = 123456789012L;
+  const calib::RepeatResult b = calib::repeat_from_json(calib::repeat_to_json(r));
+  CHECK(b.seed == 7);
+  CHECK(!b.ok);
+  CHECK(b.failure == "no rebound");
+  CHECK(std::isnan(b.result.value));
+  CHECK(b.result.extras.at("restitution") == r.result.extras.at("restitution"));  // bitwise
+  CHECK(b.result.series.at("profile_h")[0] == 1.0 / 3.0);
+  CHECK(std::isnan(b.result.series.at("profile_h")[1]));
+  CHECK(b.result.series.at("profile_h")[2] == 2e-300);
+  CHECK(b.steps == 123456789012L);
+  CHECK_THROWS(calib::repeat_from_json("{\"seed\": 1}"));
+}
+
+TEST_CASE("repeat cache: keys follow every input that changes a result", "[sweep][cache]") {
+  const io::Deck d = ball_deck();
+  const calib::TestSpec s = drop_spec();
+  const std::string k = calib::repeat_key(d, s, 1);
+  CHECK(k.size() == 16);
+  CHECK(calib::repeat_key(d, s, 1) == k);
+  CHECK(calib::repeat_key(d, s, 2) != k);
+  calib::TestSpec s2 = s;
+  s2.setup["drop_height"] = 0.2;
+  CHECK(calib::repeat_key(d, s2, 1) != k);
+  io::Deck d2 = d;
+  d2.interactions[0].restitution = 0.51;
+  CHECK(calib::repeat_key(d2, s, 1) != k);
+}
+
+TEST_CASE("sweep: the drop's restitution read off at a rebound height (h = e^2 H)", "[sweep][slow]") {
+  calib::SweepOptions o;
+  o.parameter = kRestitution;
+  o.values = calib::parse_value_range("0.4:0.8:0.1", io::Dimension::fraction);
+  o.model = calib::CurveModel::quadratic;
+  o.direction = calib::SweepOptions::Direction::measurement_of_parameter;
+  const double e_true = 0.63;
+  o.target = e_true * e_true * kH;
+  o.test.cache = std::make_shared<calib::DirectoryRepeatCache>(temp_dir("sweep_cache"));
+  const calib::SweepResult s = calib::run_sweep(ball_deck(), drop_spec(), o);
+  INFO(s.text());
+  REQUIRE(s.points.size() == 5);
+  CHECK(s.simulations == 5);
+  for (const auto& p : s.points) CHECK(p.measurement.value == Approx(p.parameter * p.parameter * kH).epsilon(0.006));
+  // h(e) is a parabola through the origin: the quadratic fits it to the engine's accuracy.
+  CHECK(s.fit.r_squared > 0.9999);
+  REQUIRE(s.estimate_si);
+  CHECK(*s.estimate_si == Approx(e_true).epsilon(0.01));
+  CHECK(s.estimate_inside_range);
+  CHECK(s.estimate_interval_si.first < *s.estimate_si);
+  CHECK(s.estimate_interval_si.second > *s.estimate_si);
+
+  // The paper's way round (e as a function of h) on the same simulations: all from the cache.
+  o.direction = calib::SweepOptions::Direction::parameter_of_measurement;
+  const int hits_before = o.test.cache->hits();
+  const calib::SweepResult p = calib::run_sweep(ball_deck(), drop_spec(), o);
+  CHECK(o.test.cache->hits() - hits_before == 5);
+  for (std::size_t i = 0; i < 5; ++i) CHECK(p.points[i].measurement.value == s.points[i].measurement.value);
+  REQUIRE(p.estimate_si);
+  // e = sqrt(h / H) is not a quadratic in h; over this range the quadratic is within 1 %.
+  CHECK(*p.estimate_si == Approx(e_true).epsilon(0.01));
+  CHECK(p.plot().svg().find("target") != std::string::npos);
+}
+
+TEST_CASE("sweep: bad options fail before anything runs", "[sweep]") {
+  calib::SweepOptions o;
+  o.parameter = "interaction:Bulk:Steel:restitutio";
+  o.values = {0.3, 0.5};
+  CHECK_THROWS_WITH(calib::run_sweep(ball_deck(), drop_spec(), o), Catch::Contains("restitution"));
+  o.parameter = kRestitution;
+  o.values = {0.3, 1.5};
+  CHECK_THROWS_WITH(calib::run_sweep(ball_deck(), drop_spec(), o), Catch::Contains("1.5"));
+  o.values = {0.3, 0.3};
+  CHECK_THROWS_WITH(calib::run_sweep(ball_deck(), drop_spec(), o), Catch::Contains("2 distinct"));
+}
+
+TEST_CASE("solve: the restitution that gives a rebound height, and what it cost", "[solve][slow]") {
+  calib::SolveOptions o;
+  o.parameter = kRestitution;
+  o.lower = 0.2;
+  o.upper = 0.95;
+  const double e_true = 0.55;
+  o.target = e_true * e_true * kH;
+  o.tolerance = 0.002 * o.target;
+  const calib::SolveResult r = calib::solve_parameter(ball_deck(), drop_spec(), o);
+  INFO(r.text());
+  REQUIRE(r.converged);
+  // h is within 0.3 % of e^2 H, so e within 0.15 % plus the 0.1 % the tolerance allows.
+  CHECK(r.estimate == Approx(e_true).epsilon(0.003));
+  CHECK(std::abs(r.residual) <= o.tolerance);
+  CHECK(r.simulations == static_cast<int>(r.evaluations.size()));
+  // Regula falsi on a smooth response: a handful of evaluations, far below a 0.1 % grid.
+  CHECK(r.evaluations.size() <= 10);
+  CHECK(r.bracket.first <= r.estimate);
+  CHECK(r.bracket.second >= r.estimate);
+}
+
+TEST_CASE("solve: bounds that do not bracket the target say which way to widen", "[solve][slow]") {
+  calib::SolveOptions o;
+  o.parameter = kRestitution;
+  o.lower = 0.3;
+  o.upper = 0.4;
+  o.target = 0.7 * 0.7 * kH;
+  const calib::SolveResult r = calib::solve_parameter(ball_deck(), drop_spec(), o);
+  CHECK(!r.converged);
+  CHECK_THAT(r.message, Catch::Contains("do not bracket") && Catch::Contains("upper bound"));
+  CHECK(r.estimate == 0.4);
+  CHECK(r.simulations == 2);
+  o.upper = 0.3;
+  CHECK_THROWS_WITH(calib::solve_parameter(ball_deck(), drop_spec(), o), Catch::Contains("lower < upper"));
+}

@@ -1,0 +1,134 @@
+// The shared options of the virtual-test commands (test_args.hpp).
+#include "test_args.hpp"
+
+#include <optional>
+#include <stdexcept>
+
+#include <fmt/core.h>
+
+#include "command.hpp"
+#include "common.hpp"
+#include "demcal/calib/param_path.hpp"
+#include "demcal/io/units.hpp"
+
+namespace demcal::cli {
+
+namespace {
+
+/// A default in the unit a user would type (mm, deg, g, ...), SI when there is no such choice.
+std::string display(double si, io::Dimension d) {
+  const char* unit = nullptr;
+  switch (d) {
+    case io::Dimension::length: unit = "mm"; break;
+    case io::Dimension::angle: unit = "deg"; break;
+    case io::Dimension::angular_velocity: unit = "deg/s"; break;
+    case io::Dimension::velocity: unit = "mm/s"; break;
+    case io::Dimension::mass: unit = "g"; break;
+    default: break;
+  }
+  const auto f = unit ? io::unit_factor(unit, d) : std::nullopt;
+  if (!f) return io::format_scalar(si, d);
+  return fmt::format("{:.6g} {}", si / *f, unit);
+}
+
+/// The --help text: what the command does and, generated from the rig table, every test's
+/// set-up values with their defaults and dimensions.
+std::string setup_help_text() {
+  std::string s =
+      "Set-up values (--setup NAME=VALUE, units accepted):\n";
+  for (const calib::Rig& r : calib::rigs()) {
+    s += fmt::format("  {} ({} in {}):\n", r.kind, r.quantity, r.display_unit);
+    if (r.setup.empty()) s += "    none\n";
+    for (const auto& p : r.setup)
+      s += fmt::format("    {} = {} ({}): {}\n", p.name, display(p.default_value, p.dimension),
+                       io::dimension_name(p.dimension), p.doc);
+  }
+  return s;
+}
+
+/// "NAME=VALUE" -> the rig's set-up value in SI, parsed with the dimension the rig gives it.
+std::pair<std::string, double> parse_setup(const calib::Rig& rig, const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw UsageError(fmt::format("--setup '{}': expected NAME=VALUE, e.g. drop_height=300mm", text));
+  const std::string name = text.substr(0, eq), value = text.substr(eq + 1);
+  for (const auto& p : rig.setup) {
+    if (p.name != name) continue;
+    const io::ParsedValue v = io::parse_scalar(value, p.dimension);
+    if (!v.value) throw UsageError(fmt::format("--setup {}: {}", name, v.error));
+    return {name, *v.value};
+  }
+  std::string names;
+  for (const auto& p : rig.setup) names += (names.empty() ? "" : ", ") + std::string(p.name);
+  throw UsageError(fmt::format("--setup {}: the {} test has no such set-up value (it takes: {})", name,
+                               rig.kind, names.empty() ? "none" : names));
+}
+
+}  // namespace
+
+std::string setup_help() { return setup_help_text(); }
+
+void add_test_args(CLI::App& app, TestArgs& a, int default_repeats) {
+  a.repeats = default_repeats;
+  std::vector<std::string> kinds;
+  for (const calib::Rig& r : calib::rigs()) kinds.emplace_back(r.kind);
+  app.add_option("kind", a.kind, "Which test")->required()->check(CLI::IsMember(kinds));
+  app.add_option("--deck", a.deck, "Deck file (materials, interactions, physics, particle types)")->required();
+  app.add_option("--particle", a.particle, "Particle type tested");
+  app.add_option("--surface", a.surface, "Material of the board (equipment: a plate; bulk: a cluster board)")
+      ->required();
+  app.add_option("--blend", a.blend, "Repose of a mixture: \"TYPE:FRACTION,...\" by mass (instead of --particle)");
+  app.add_option("--setup", a.setup, "Set-up value NAME=VALUE (with a unit), repeatable")->take_all();
+  app.add_option("--set", a.set, "Change a deck parameter first, PATH=VALUE (as in demcal check), repeatable")
+      ->take_all();
+  app.add_option("--repeats", a.repeats, fmt::format("Repeats with seeds S, S+1, ... (default {})", default_repeats))
+      ->check(CLI::Range(1, 100000));
+  app.add_option("--seed", a.seed, "Seed of the first repeat (default 1)");
+  app.add_option("--jobs", a.jobs, "Simulations at once (default 0 = all cores; results do not depend on it)")
+      ->check(CLI::Range(0, 1024));
+  app.add_flag("--json", a.json, "Print the result as JSON");
+}
+
+io::Deck load_test_deck(const TestArgs& a) {
+  io::Deck deck = load_deck(a.deck);
+  for (const auto& s : a.set) calib::apply_assignment(deck, s);
+  return deck;
+}
+
+calib::TestSpec test_spec(const TestArgs& a) {
+  const calib::Rig* rig = calib::find_rig(a.kind);
+  if (!rig) throw UsageError(fmt::format("unknown test '{}'", a.kind));
+  calib::TestSpec spec;
+  spec.kind = a.kind;
+  spec.particle = a.particle;
+  spec.surface = a.surface;
+  if (!a.blend.empty()) {
+    if (!a.particle.empty()) throw UsageError("give --particle or --blend, not both");
+    spec.blend = calib::parse_blend(a.blend);
+  } else if (a.particle.empty()) {
+    throw UsageError("--particle is required (or --blend for a repose mixture)");
+  }
+  for (const auto& s : a.setup) spec.setup.insert(parse_setup(*rig, s));
+  return spec;
+}
+
+calib::TestOptions test_options(const TestArgs& a) {
+  calib::TestOptions o;
+  o.repeats = a.repeats;
+  o.seed = a.seed;
+  o.jobs = a.jobs;
+  o.vtk_dir = a.vtk;
+  return o;
+}
+
+double parse_measurement(const std::string& kind, const std::string& text, const std::string& option) {
+  const calib::Rig* rig = calib::find_rig(kind);
+  if (!rig) throw UsageError(fmt::format("unknown test '{}'", kind));
+  const io::ParsedValue v = io::parse_scalar(text, rig->dimension);
+  if (!v.value)
+    throw UsageError(fmt::format("{} '{}': {} (the {} test measures a {}, e.g. in {})", option, text, v.error, kind,
+                                 io::dimension_name(rig->dimension), rig->display_unit));
+  return *v.value;
+}
+
+}  // namespace demcal::cli
