@@ -9,6 +9,8 @@ void add_simulate(CLI::App&);
 void add_bench(CLI::App&);
 void add_fit(CLI::App&);
 void add_test(CLI::App&);
+void add_doe(CLI::App&);
+void add_rsm(CLI::App&);
 void add_sweep(CLI::App&);
 void add_solve(CLI::App&);
 
@@ -20,6 +22,8 @@ const std::vector<Command>& commands() {
       {"bench", "Time the reference solver on the benchmark scene (spheres settling in a box)", add_bench},
       {"fit", "Fit a curve through two CSV columns (a sweep) and evaluate it at a lab value or invert it", add_fit},
       {"test", "Run a virtual lab test (sliding, rolling, drop, repose) and print the measurement", add_test},
+      {"doe", "Write a design of experiments (Box-Behnken, CCD, Plackett-Burman, factorial, LHS) as CSV", add_doe},
+      {"rsm", "Fit a response surface with its ANOVA table to a design's results; optimise it", add_rsm},
       {"sweep", "Sweep one parameter through a virtual test, fit a curve, read the parameter off at the lab value", add_sweep},
       {"solve", "Find the parameter value whose simulated measurement equals the lab value (direct inverse)", add_solve},
   };

@@ -1,0 +1,132 @@
+// `demcal doe` and `demcal rsm` as a user runs them: a design out, results in, ANOVA and optimum out.
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "run_command.hpp"
+
+using demcal::test::run_demcal;
+
+namespace {
+
+const char* kPaperFactors = "--factor X1=0.4:0.8:J/m2 --factor X2=0.9:1.5:J/m2 --factor X3=0.6:1.4:J/m2";
+
+/// The design file with a response column appended: y = f(coded X1, X2, X3) from the data rows.
+std::string add_response(const std::string& csv_path, const std::string& out_path) {
+  std::ifstream in(csv_path);
+  std::ofstream out(out_path);
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') {
+      out << line << "\n";
+      continue;
+    }
+    if (header) {
+      out << line << ",error\n";
+      header = false;
+      continue;
+    }
+    std::stringstream cells(line);
+    std::vector<std::string> c;
+    for (std::string s; std::getline(cells, s, ',');) c.push_back(s);
+    const double a = std::stod(c[3]), b = std::stod(c[4]), d = std::stod(c[5]);
+    // A bowl with its minimum at coded (0.25, -0.2, 0.1), no noise.
+    const double y = 0.02 + 0.05 * std::pow(a - 0.25, 2) + 0.03 * std::pow(b + 0.2, 2) + 0.04 * std::pow(d - 0.1, 2) +
+                     0.01 * a * b;
+    out << line << "," << y << "\n";
+  }
+  return out_path;
+}
+
+}  // namespace
+
+TEST_CASE("demcal doe box-behnken writes the coded and actual run table", "[cli][doe]") {
+  const auto dir = demcal::test::fresh_temp_dir("doe");
+  const auto csv = dir + "/bbd.csv";
+  const auto r = run_demcal(std::string("doe box-behnken ") + kPaperFactors + " --center 5 -o \"" + csv + "\"");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("17 runs written") != std::string::npos);
+  const auto text = demcal::test::slurp(csv);
+  CHECK(text.find("run,std_order,type,X1 coded,X2 coded,X3 coded,X1 [J/m2],X2 [J/m2],X3 [J/m2]") != std::string::npos);
+  CHECK(text.find(",edge,1,1,0,0.8,1.5,1\n") != std::string::npos);
+  CHECK(text.find(",centre,0,0,0,0.6,1.2,1\n") != std::string::npos);
+  int rows = 0;
+  for (const char c : text) rows += c == '\n';
+  CHECK(rows == 4 + 1 + 17);  // description, 3 factor ranges, header, runs
+  // JSON, and the other designs.
+  auto j = run_demcal(std::string("doe ccd ") + kPaperFactors + " --json");
+  REQUIRE(j.exit_code == 0);
+  const auto d = nlohmann::json::parse(j.out);
+  CHECK(d["runs"].size() == 8 + 6 + 6);
+  CHECK(d["alpha"].get<double>() == Approx(std::pow(8.0, 0.25)));
+  j = run_demcal("doe plackett-burman --factor A=0:1 --factor B=0:1 --factor C=0:1 --factor D=0:1 --factor E=0:1 "
+                 "--factor F=0:1 --factor G=0:1 --factor H=0:1 --json");
+  REQUIRE(j.exit_code == 0);
+  CHECK(nlohmann::json::parse(j.out)["runs"].size() == 12);
+  j = run_demcal("doe factorial --factor A=0:1 --factor B=0:1 --factor C=0:1 --factor D=0:1 --fraction 1 --json");
+  REQUIRE(j.exit_code == 0);
+  CHECK(nlohmann::json::parse(j.out)["runs"].size() == 8);
+  j = run_demcal("doe lhs --factor A=0:1 --factor B=5:6 --runs 7 --seed 3");
+  REQUIRE(j.exit_code == 0);
+  CHECK(j.out.find("maximin latin hypercube") != std::string::npos);
+}
+
+TEST_CASE("demcal doe rejects bad factors and designs with exit 2", "[cli][doe]") {
+  auto r = run_demcal("doe box-behnken --factor X1=0.8:0.4 --factor X2=0:1 --factor X3=0:1");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("low must be below high") != std::string::npos);
+  r = run_demcal("doe box-behnken --factor X1=0:1 --factor X2=0:1");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("3 to 7 factors") != std::string::npos);
+  r = run_demcal("doe taguchi --factor X1=0:1");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("taguchi") != std::string::npos);
+  r = run_demcal("doe ccd --factor X1=a:1 --factor X2=0:1");
+  CHECK(r.exit_code == 2);
+}
+
+TEST_CASE("demcal rsm prints the ANOVA and equations and finds the surface's minimum", "[cli][rsm]") {
+  const auto dir = demcal::test::fresh_temp_dir("rsm");
+  const auto csv = dir + "/bbd.csv";
+  REQUIRE(run_demcal(std::string("doe box-behnken ") + kPaperFactors + " -o \"" + csv + "\"").exit_code == 0);
+  const auto data = add_response(csv, dir + "/results.csv");
+  auto r = run_demcal("rsm \"" + data + "\" --factor X1 --factor X2 --factor X3 --response error");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  for (const char* s : {"ANOVA", "Model", "X1*X2", "X3^2", "Residual", "Lack of Fit", "Pure Error", "Cor Total",
+                        "Predicted R^2", "Adeq Precision", "Equation in coded factors", "Equation in actual factors"})
+    CHECK(r.out.find(s) != std::string::npos);
+  r = run_demcal("rsm \"" + data + "\" --factor X1 --factor X2 --factor X3 --response error --minimize --json");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["r_squared"].get<double>() > 0.999999);
+  CHECK(j["terms"].size() == 10);
+  const auto& best = j["optimization"]["solutions"][0];
+  // D = 1 wherever the prediction is at or below the smallest observed error (the centre run's
+  // 0.024725), so the default ranks settings on that plateau.
+  CHECK(best["desirability"].get<double>() == Approx(1.0));
+  CHECK(best["responses"][0].get<double>() <= 0.024725 + 1e-9);
+  CHECK(j["optimization"]["solutions"].size() == 5);
+  // With the lower limit at 0 no setting is fully desirable and the optimum is the bowl's bottom:
+  // grad = 0 gives b = -0.0145 / 0.059, a = 0.25 - 0.1 b, c = 0.1 (coded).
+  r = run_demcal("rsm \"" + data + "\" --factor X1 --factor X2 --factor X3 --response error --minimize --lower 0 --json");
+  REQUIRE(r.exit_code == 0);
+  const auto low = nlohmann::json::parse(r.out)["optimization"]["solutions"][0]["coded"];
+  CHECK(low[0].get<double>() == Approx(0.25 + 0.1 * 0.0145 / 0.059).margin(1e-3));
+  CHECK(low[1].get<double>() == Approx(-0.0145 / 0.059).margin(1e-3));
+  CHECK(low[2].get<double>() == Approx(0.1).margin(1e-3));
+  // First order with elimination, and a bad column.
+  r = run_demcal("rsm \"" + data + "\" --factor X1 --factor X2 --factor X3 --response error --order 1 --eliminate 0.1");
+  CHECK(r.exit_code == 0);
+  r = run_demcal("rsm \"" + data + "\" --factor X1 --factor X9 --response error");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("X9") != std::string::npos);
+  r = run_demcal("rsm \"" + data + "\" --factor X1 --factor X2 --factor X3 --response error --order 5");
+  CHECK(r.exit_code == 2);
+}
