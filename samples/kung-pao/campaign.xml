@@ -1,0 +1,256 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  The seed paper's calibration of Kung Pao chicken as a demcal campaign (format: docs/campaign-format.md).
+  Song et al., "Calibration of DEM Parameters for Multi-Component Chinese Cuisine", Processes 2025,
+  13(7), 2241, read with /work/shared/seed/NOTES.md. Section numbers below are the paper's.
+
+  Stages run in the order written; each starts from the deck as the earlier ones left it, as the
+  paper did (3.4: "the rolling friction coefficients and static friction coefficients were set
+  according to the calibration results" of the earlier sections). The deck's start values are the
+  paper's EDEM results; our solver need not land on them, it must land on the lab values.
+
+  Cost (simulations = points x repeats): static friction 12 sweeps x 9 x 10 = 1080 sliding runs;
+  rolling friction 12 x 10 x 10 = 1200 rolling runs
+  and 3 x 2 x 10 = 60 cross-checks; restitution 9 x 10 x 10 = 900 drops;
+  surface energy 3 x 10 x 3 = 90 single-material piles, then up to 5 x 3 + 17 + 5 x 10 = 82
+  mixture piles, and 4 x 10 validation piles. The piles dominate. The preset "quick" runs 2 repeats, 5 points
+  per sweep, 2 centre points and 2 candidate optima instead: about a tenth of the simulations.
+-->
+<campaign format="demcal-campaign" version="1" name="kung pao chicken (Song et al. 2025)">
+  <deck href="deck.xml"/>
+  <lab href="lab.xml"/>
+  <!-- 3.2, 3.3, 3.4: "each set repeated 10 times". One seed for the whole campaign: every point of a
+       sweep sees the same orientations and sizes (common random numbers). -->
+  <defaults repeats="10" seed="1"/>
+  <!-- A first look: every stage runs, with far fewer simulations. -->
+  <preset name="quick" repeats="2" points="5" centre-points="2" solutions="2"/>
+
+  <!-- ==== 3.2 Static friction: inclined plane, lab mu = tan(angle) ==============================
+       The paper swept mu 0.1 .. 0.5 in steps of 0.05 and fitted mu as a quadratic of the sliding
+       angle (mu = a + b theta + c theta^2), read at the lab angle. Its own results reach 0.809, far
+       outside 0.1 .. 0.5 (an extrapolated quadratic); where the lab angle calls for more than ~0.45,
+       we keep the paper's 9 points but move them to 0.3 .. 1.1 so the fit brackets its reading. -->
+  <stage name="sf-chicken-pmma" method="sweep" note="3.2.1, Figure 6a">
+    <parameter path="interaction:Chicken:PMMA:static_friction" values="0.1:0.5:0.05"/>
+    <measurement kind="sliding" particle="Chicken" surface="PMMA"/>
+    <fit model="quadratic" x="measurement"/>
+  </stage>
+  <stage name="sf-peanut-pmma" method="sweep" note="3.2.1, Figure 6a">
+    <parameter path="interaction:Peanut:PMMA:static_friction" values="0.1:0.5:0.05"/>
+    <measurement kind="sliding" particle="Peanut" surface="PMMA"/>
+    <fit model="quadratic" x="measurement"/>
+  </stage>
+  <stage name="sf-scallion-pmma" method="sweep" note="3.2.1, Figure 6a; lab tan(46.1 deg) = 1.04">
+    <parameter path="interaction:Scallion:PMMA:static_friction" values="0.3:1.1:0.1"/>
+    <measurement kind="sliding" particle="Scallion" surface="PMMA"/>
+    <fit model="quadratic" x="measurement"/>
+  </stage>
+  <!-- Same material: the piece on a cluster board of its own kind (3.2.2 - 3.2.4). -->
+  <stage name="sf-chicken-chicken" method="sweep" note="3.2.2, Figure 6b">
+    <parameter path="interaction:Chicken:Chicken:static_friction" values="0.3:1.1:0.1"/>
+    <measurement kind="sliding" particle="Chicken" surface="Chicken"/>
+    <fit model="quadratic" x="measurement"/>
+  </stage>
+  <stage name="sf-peanut-peanut" method="sweep" note="3.2.3, Figure 6c">
+    <parameter path="interaction:Peanut:Peanut:static_friction" values="0.3:1.1:0.1"/>
+    <measurement kind="sliding" particle="Peanut" surface="Peanut"/>
+    <fit model="quadratic" x="measurement"/>
+  </stage>
+  <stage name="sf-scallion-scallion" method="sweep" note="3.2.4, Figure 6d">
+    <parameter path="interaction:Scallion:Scallion:static_friction" values="0.3:1.1:0.1"/>
+    <measurement kind="sliding" particle="Scallion" surface="Scallion"/>
+    <fit model="quadratic" x="measurement"/>
+  </stage>
+  <!-- Cross pairs (3.2.5, Table 2): each measured both ways, A on a B board and B on an A board. Each
+       way is calibrated by its own sweep; the paper keeps the one whose calibrated mu has the smaller
+       relative error against the lab's tan(angle) of the same way (the asterisks of Table 2: peanut
+       on chicken 0.667 vs 0.675, chicken on scallion 0.602 vs 0.589, peanut on scallion 0.727 vs 0.742). -->
+  <stage name="sf-chicken-peanut" method="pick-closer" rule="closed-form" note="Table 2, kept: peanut on chicken board">
+    <parameter path="interaction:Chicken:Peanut:static_friction" values="0.3:1.1:0.1"/>
+    <measurement kind="sliding" particle="Chicken" surface="Peanut"/>
+    <measurement kind="sliding" particle="Peanut" surface="Chicken"/>
+    <fit model="quadratic" x="measurement"/>
+  </stage>
+  <stage name="sf-chicken-scallion" method="pick-closer" rule="closed-form" note="Table 2, kept: chicken on scallion board">
+    <parameter path="interaction:Chicken:Scallion:static_friction" values="0.3:1.1:0.1"/>
+    <measurement kind="sliding" particle="Chicken" surface="Scallion"/>
+    <measurement kind="sliding" particle="Scallion" surface="Chicken"/>
+    <fit model="quadratic" x="measurement"/>
+  </stage>
+  <stage name="sf-peanut-scallion" method="pick-closer" rule="closed-form" note="Table 2, kept: peanut on scallion board">
+    <parameter path="interaction:Peanut:Scallion:static_friction" values="0.3:1.1:0.1"/>
+    <measurement kind="sliding" particle="Peanut" surface="Scallion"/>
+    <measurement kind="sliding" particle="Scallion" surface="Peanut"/>
+    <fit model="quadratic" x="measurement"/>
+  </stage>
+
+  <!-- ==== 3.3 Rolling friction: 60 deg ramp, released 200 mm up, distance L on the board ==========
+       The paper swept mu_r "from 0.02 to 0.40 with an interval of 0.02, and 10 points were taken":
+       we take 10 points, 0.02 .. 0.38 in steps of 0.04, and its exponential fit mu_r = a + b c^L
+       read at the lab distance (Figure 8). -->
+  <stage name="rf-chicken-pmma" method="sweep" note="3.3.1, Figure 8a">
+    <parameter path="interaction:Chicken:PMMA:rolling_friction" values="0.02:0.38:0.04"/>
+    <measurement kind="rolling" particle="Chicken" surface="PMMA"/>
+    <fit model="exponential" x="measurement"/>
+  </stage>
+  <stage name="rf-peanut-pmma" method="sweep" note="3.3.1, Figure 8a">
+    <parameter path="interaction:Peanut:PMMA:rolling_friction" values="0.02:0.38:0.04"/>
+    <measurement kind="rolling" particle="Peanut" surface="PMMA"/>
+    <fit model="exponential" x="measurement"/>
+  </stage>
+  <stage name="rf-scallion-pmma" method="sweep" note="3.3.1, Figure 8a">
+    <parameter path="interaction:Scallion:PMMA:rolling_friction" values="0.02:0.38:0.04"/>
+    <measurement kind="rolling" particle="Scallion" surface="PMMA"/>
+    <fit model="exponential" x="measurement"/>
+  </stage>
+  <stage name="rf-chicken-chicken" method="sweep" note="3.3.2, Figure 8b">
+    <parameter path="interaction:Chicken:Chicken:rolling_friction" values="0.02:0.38:0.04"/>
+    <measurement kind="rolling" particle="Chicken" surface="Chicken"/>
+    <fit model="exponential" x="measurement"/>
+  </stage>
+  <stage name="rf-peanut-peanut" method="sweep" note="3.3.3, Figure 8c">
+    <parameter path="interaction:Peanut:Peanut:rolling_friction" values="0.02:0.38:0.04"/>
+    <measurement kind="rolling" particle="Peanut" surface="Peanut"/>
+    <fit model="exponential" x="measurement"/>
+  </stage>
+  <stage name="rf-scallion-scallion" method="sweep" note="3.3.4, Figure 8d">
+    <parameter path="interaction:Scallion:Scallion:rolling_friction" values="0.02:0.38:0.04"/>
+    <measurement kind="rolling" particle="Scallion" surface="Scallion"/>
+    <fit model="exponential" x="measurement"/>
+  </stage>
+  <!-- Cross pairs (3.3.5, Table 3). The paper compared against the mu_r its 3.3 formula gives from
+       the lab distance; that formula is wrong (docs/virtual-tests.md, "What the paper's 3.3 formula
+       gets wrong"), so there is no closed form to compare with. Instead each way's value is run in
+       the other way's test and the one that reproduces the other lab distance better is kept. -->
+  <stage name="rf-chicken-peanut" method="pick-closer" rule="cross-check" note="Table 3; paper kept peanut on chicken board">
+    <parameter path="interaction:Chicken:Peanut:rolling_friction" values="0.02:0.38:0.04"/>
+    <measurement kind="rolling" particle="Chicken" surface="Peanut"/>
+    <measurement kind="rolling" particle="Peanut" surface="Chicken"/>
+    <fit model="exponential" x="measurement"/>
+  </stage>
+  <stage name="rf-chicken-scallion" method="pick-closer" rule="cross-check" note="Table 3; paper kept scallion on chicken board">
+    <parameter path="interaction:Chicken:Scallion:rolling_friction" values="0.02:0.38:0.04"/>
+    <measurement kind="rolling" particle="Chicken" surface="Scallion"/>
+    <measurement kind="rolling" particle="Scallion" surface="Chicken"/>
+    <fit model="exponential" x="measurement"/>
+  </stage>
+  <stage name="rf-peanut-scallion" method="pick-closer" rule="cross-check" note="Table 3; paper kept scallion on peanut board">
+    <parameter path="interaction:Peanut:Scallion:rolling_friction" values="0.02:0.38:0.04"/>
+    <measurement kind="rolling" particle="Peanut" surface="Scallion"/>
+    <measurement kind="rolling" particle="Scallion" surface="Peanut"/>
+    <fit model="exponential" x="measurement"/>
+  </stage>
+
+  <!-- ==== 3.4 Restitution: dropped from 300 mm, rebound height h =================================
+       "Ten points were taken for each group", range not given: 0.05 .. 0.50 in steps of 0.05 brackets
+       every Table 4 value (0.118 .. 0.417). Quadratic fit e = a + b h + c h^2 read at the lab h
+       (Figure 10; the conclusions' "exponential fitting" contradicts the printed equations). Nine
+       pairs, one way each, as the lab measured them (lab.xml: "A-B" = A dropped on a B board). -->
+  <stage name="e-chicken-pmma" method="sweep" note="Table 4">
+    <parameter path="interaction:Chicken:PMMA:restitution" values="0.05:0.5:0.05"/>
+    <measurement kind="drop" particle="Chicken" surface="PMMA"/>
+    <fit model="quadratic" x="measurement"/>
+  </stage>
+  <stage name="e-peanut-pmma" method="sweep" note="Table 4">
+    <parameter path="interaction:Peanut:PMMA:restitution" values="0.05:0.5:0.05"/>
+    <measurement kind="drop" particle="Peanut" surface="PMMA"/>
+    <fit model="quadratic" x="measurement"/>
+  </stage>
+  <stage name="e-scallion-pmma" method="sweep" note="Table 4">
+    <parameter path="interaction:Scallion:PMMA:restitution" values="0.05:0.5:0.05"/>
+    <measurement kind="drop" particle="Scallion" surface="PMMA"/>
+    <fit model="quadratic" x="measurement"/>
+  </stage>
+  <stage name="e-chicken-chicken" method="sweep" note="Table 4">
+    <parameter path="interaction:Chicken:Chicken:restitution" values="0.05:0.5:0.05"/>
+    <measurement kind="drop" particle="Chicken" surface="Chicken"/>
+    <fit model="quadratic" x="measurement"/>
+  </stage>
+  <stage name="e-peanut-peanut" method="sweep" note="Table 4">
+    <parameter path="interaction:Peanut:Peanut:restitution" values="0.05:0.5:0.05"/>
+    <measurement kind="drop" particle="Peanut" surface="Peanut"/>
+    <fit model="quadratic" x="measurement"/>
+  </stage>
+  <stage name="e-scallion-scallion" method="sweep" note="Table 4">
+    <parameter path="interaction:Scallion:Scallion:restitution" values="0.05:0.5:0.05"/>
+    <measurement kind="drop" particle="Scallion" surface="Scallion"/>
+    <fit model="quadratic" x="measurement"/>
+  </stage>
+  <stage name="e-chicken-peanut" method="sweep" note="Table 4">
+    <parameter path="interaction:Chicken:Peanut:restitution" values="0.05:0.5:0.05"/>
+    <measurement kind="drop" particle="Chicken" surface="Peanut"/>
+    <fit model="quadratic" x="measurement"/>
+  </stage>
+  <stage name="e-chicken-scallion" method="sweep" note="Table 4">
+    <parameter path="interaction:Chicken:Scallion:restitution" values="0.05:0.5:0.05"/>
+    <measurement kind="drop" particle="Chicken" surface="Scallion"/>
+    <fit model="quadratic" x="measurement"/>
+  </stage>
+  <stage name="e-peanut-scallion" method="sweep" note="Table 4">
+    <parameter path="interaction:Peanut:Scallion:restitution" values="0.05:0.5:0.05"/>
+    <measurement kind="drop" particle="Peanut" surface="Scallion"/>
+    <fit model="quadratic" x="measurement"/>
+  </stage>
+
+  <!-- ==== 4.1 Same-material surface energy: single-material piles on PMMA ========================
+       "Contact energies ... approximately within 2 J/m2, tested at intervals of 0.2 J/m2": 0.2 .. 2.0,
+       10 points. The paper gives neither the fitted model nor the repeats of these runs: the fit is
+       chosen by AICc, and 3 piles per point (a pile is the costliest test; the lab's 10 piles per
+       material set the spread to beat). -->
+  <stage name="jkr-chicken" method="sweep" repeats="3" note="4.1, Figure 12: 0.88 J/m2 in EDEM">
+    <parameter path="jkr:Chicken:Chicken:surface_energy" values="0.2:2.0:0.2 J/m2"/>
+    <measurement kind="repose" particle="Chicken" surface="PMMA"/>
+    <fit model="auto" x="measurement"/>
+  </stage>
+  <stage name="jkr-peanut" method="sweep" repeats="3" note="4.1, Figure 12: 0.39 J/m2 in EDEM">
+    <parameter path="jkr:Peanut:Peanut:surface_energy" values="0.2:2.0:0.2 J/m2"/>
+    <measurement kind="repose" particle="Peanut" surface="PMMA"/>
+    <fit model="auto" x="measurement"/>
+  </stage>
+  <stage name="jkr-scallion" method="sweep" repeats="3" note="4.1, Figure 12: 1.66 J/m2 in EDEM">
+    <parameter path="jkr:Scallion:Scallion:surface_energy" values="0.2:2.0:0.2 J/m2"/>
+    <measurement kind="repose" particle="Scallion" surface="PMMA"/>
+    <fit model="auto" x="measurement"/>
+  </stage>
+
+  <!-- ==== 4.2 Cross-pair surface energies X1..X3: steepest ascent on the mixture pile ==============
+       Table 5: X1 (chicken-peanut) 0.2 .. 1.0 by 0.2, X2 (chicken-scallion) 0.6 .. 1.8 by 0.3,
+       X3 (peanut-scallion) 0.2 .. 1.8 by 0.4 (the printed 0.4 / 0.6 of rows 2-3 contradict Table 6's
+       levels 0.6 / 1.0 / 1.4, which are rows 2-4; the ranges of 4.2 give the step 0.4). Response:
+       the relative error |AoR - 29.96| / 29.96. The paper ran all 5 rows; the error rose after row 3,
+       so first-rise would have stopped after row 4 with the same best row. -->
+  <stage name="ascent" method="steepest-ascent" repeats="3" response="relative-error" steps="5" stop="first-rise"
+         note="4.2, Table 5">
+    <factor path="jkr:Chicken:Peanut:surface_energy" start="0.2 J/m2" step="0.2 J/m2"/>
+    <factor path="jkr:Chicken:Scallion:surface_energy" start="0.6 J/m2" step="0.3 J/m2"/>
+    <factor path="jkr:Peanut:Scallion:surface_energy" start="0.2 J/m2" step="0.4 J/m2"/>
+    <measurement kind="repose" blend="Chicken Peanut Scallion" surface="PMMA"/>
+  </stage>
+
+  <!-- ==== 4.3 Box-Behnken design around the best step, second-order surface =======================
+       Tables 6-7: levels -1 / 0 / +1 = the steps either side of the best one (0.4 / 0.6 / 0.8,
+       0.9 / 1.2 / 1.5, 0.6 / 1.0 / 1.4 in the paper); 12 edge runs + 5 centre runs = 17; one pile per
+       run (the centre replicates give the pure error of Table 8). Response: the relative error, as
+       Table 8's ANOVA (NOTES.md). -->
+  <stage name="bbd" method="box-behnken" repeats="1" centre-points="5" model="quadratic" response="relative-error"
+         note="4.3, Tables 6-8">
+    <factor path="jkr:Chicken:Peanut:surface_energy" from="ascent"/>
+    <factor path="jkr:Chicken:Scallion:surface_energy" from="ascent"/>
+    <factor path="jkr:Peanut:Scallion:surface_energy" from="ascent"/>
+    <measurement kind="repose" blend="Chicken Peanut Scallion" surface="PMMA"/>
+  </stage>
+
+  <!-- 4.3.2, Table 9: five candidate optima of the surface, each simulated 10 times; the paper kept
+       run 1 (0.653 / 1.1 / 1.107 J/m2, 29.98 deg, 0.05 %). -->
+  <stage name="optimum" method="optimize" surface="bbd" solutions="5" repeats="10" note="4.3.2, Table 9"/>
+
+  <!-- ==== Validation: the final deck against every pile of the lab ================================
+       The mixture was the paper's only validation (0.05 %); the single-material piles check that the
+       cross-pair energies did not undo the same-material ones. -->
+  <stage name="validation" method="validate" repeats="10" tolerance="3 %" note="4.3.2, Figure 14">
+    <measurement kind="repose" blend="Chicken Peanut Scallion" surface="PMMA"/>
+    <measurement kind="repose" particle="Chicken" surface="PMMA"/>
+    <measurement kind="repose" particle="Peanut" surface="PMMA"/>
+    <measurement kind="repose" particle="Scallion" surface="PMMA"/>
+  </stage>
+</campaign>

@@ -1,0 +1,411 @@
+// The campaign file: the Kung Pao sample loads and validates against its deck and lab, its stages
+// say what the paper did, presets thin it as documented, and each file of the broken corpus gives
+// exactly one error, on the line and with the words asserted here.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <numbers>
+#include <string>
+
+#include "demcal/calib/campaign_file.hpp"
+
+using namespace demcal;
+using calib::CampaignFile;
+using calib::CampaignStage;
+using calib::StageMethod;
+
+namespace {
+
+const std::string kSample = std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/campaign.xml";
+const std::string kBroken = std::string(DEMCAL_TEST_DATA_DIR) + "/campaigns/broken/";
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+const calib::CampaignLoadResult& sample() {
+  static const calib::CampaignLoadResult r = calib::load_campaign(kSample);
+  return r;
+}
+
+const CampaignStage& stage(const CampaignFile& c, const std::string& name) {
+  const CampaignStage* s = c.stage(name);
+  REQUIRE(s != nullptr);
+  return *s;
+}
+
+}  // namespace
+
+TEST_CASE("the Kung Pao campaign loads and validates against its deck and lab", "[campaign]") {
+  const auto& r = sample();
+  INFO(r.diagnostics.format());
+  REQUIRE(r.campaign);
+  REQUIRE(r.deck);
+  REQUIRE(r.lab);
+  CHECK(r.diagnostics.items.empty());  // not even a warning
+  const CampaignFile& c = *r.campaign;
+  // 9 static friction + 9 rolling friction + 9 restitution + 3 surface energies + ascent, design,
+  // optimum, validation.
+  CHECK(c.stages.size() == 34);
+  CHECK(c.defaults.repeats == 10);
+  CHECK(c.deck_path == std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/deck.xml");
+
+  // Every measurement reference selects exactly one lab measurement.
+  for (const auto& s : c.stages)
+    for (const auto& m : s.measurements) {
+      INFO(s.name << ": " << m.text());
+      CHECK(calib::match_lab_measurements(*r.lab, m).size() == 1);
+    }
+}
+
+TEST_CASE("the sample's stages are the paper's procedure", "[campaign]") {
+  const CampaignFile& c = *sample().campaign;
+
+  // 3.2: mu from 0.1 to 0.5 in steps of 0.05 (9 values), quadratic mu(theta), 10 repeats.
+  const auto& sf = stage(c, "sf-chicken-pmma");
+  CHECK(sf.method == StageMethod::sweep);
+  CHECK(sf.repeats == 10);
+  REQUIRE(sf.parameter);
+  CHECK(sf.parameter->path == "interaction:Chicken:PMMA:static_friction");
+  REQUIRE(sf.parameter->values.size() == 9);
+  for (std::size_t i = 0; i < 9; ++i) CHECK(sf.parameter->values[i] == Approx(0.1 + 0.05 * i).margin(1e-12));
+  CHECK(sf.parameter->values.back() == 0.5);  // TO exactly as written, not 0.1 + 8 x 0.05
+  REQUIRE(sf.fit.model);
+  CHECK(*sf.fit.model == calib::CurveModel::quadratic);
+  CHECK(sf.fit.x == calib::FitSpec::Abscissa::measurement);
+
+  // Cross pairs measured both ways; static friction by the closed form, rolling by cross-check.
+  const auto& cp = stage(c, "sf-chicken-peanut");
+  CHECK(cp.method == StageMethod::pick_closer);
+  CHECK(cp.closer == calib::CloserRule::closed_form);
+  REQUIRE(cp.measurements.size() == 2);
+  CHECK(cp.measurements[0].text() == "sliding Chicken on Peanut");
+  CHECK(cp.measurements[1].text() == "sliding Peanut on Chicken");
+  CHECK(stage(c, "rf-peanut-scallion").closer == calib::CloserRule::cross_check);
+  CHECK(*stage(c, "rf-chicken-pmma").fit.model == calib::CurveModel::exponential);
+
+  // 4.1: surface energy 0.2 .. 2.0 J/m2 by 0.2 (10 values, SI = J/m2), 3 piles per point.
+  const auto& jkr = stage(c, "jkr-peanut");
+  CHECK(jkr.repeats == 3);
+  CHECK_FALSE(jkr.fit.model);  // auto
+  REQUIRE(jkr.parameter->values.size() == 10);
+  CHECK(jkr.parameter->values.front() == Approx(0.2));
+  CHECK(jkr.parameter->values.back() == 2.0);
+  CHECK(jkr.parameter->unit_dimension == io::Dimension::surface_energy);
+
+  // 4.2, Table 5: three factors; step k of X3 is 0.2 + 0.4 k J/m2.
+  const auto& ascent = stage(c, "ascent");
+  CHECK(ascent.method == StageMethod::steepest_ascent);
+  REQUIRE(ascent.factors.size() == 3);
+  CHECK(ascent.factors[2].start->value == Approx(0.2));
+  CHECK(ascent.factors[2].step->value == Approx(0.4));
+  CHECK(ascent.steps == 5);
+  CHECK(ascent.stop == calib::AscentStop::first_rise);
+  CHECK(ascent.response == calib::Response::relative_error);
+
+  // 4.3, Tables 6-7: 12 edge runs + 5 centre points, ranges from the ascent; Table 9: 5 candidates.
+  const auto& bbd = stage(c, "bbd");
+  CHECK(bbd.method == StageMethod::box_behnken);
+  CHECK(bbd.centre_points == 5);
+  CHECK(bbd.model == calib::SurfaceModel::quadratic);
+  for (const auto& f : bbd.factors) CHECK(f.from_stage == "ascent");
+  const auto& opt = stage(c, "optimum");
+  CHECK(opt.surface_stage == "bbd");
+  CHECK(opt.solutions == 5);
+  CHECK(opt.repeats == 10);
+
+  // The mixture pile: its lab value and set-up become the virtual test.
+  const auto& lab = *sample().lab;
+  const io::LabMeasurement* mix = calib::find_lab_measurement(lab, ascent.measurements[0]);
+  REQUIRE(mix);
+  CHECK(mix->value == Approx(29.96 * kDeg).epsilon(1e-12));
+  const calib::TestSpec spec = calib::test_spec(*mix);
+  CHECK(spec.kind == "repose");
+  CHECK(spec.particle.empty());
+  REQUIRE(spec.blend.size() == 3);
+  CHECK(spec.blend[0].type == "Chicken");
+  CHECK(spec.blend[0].mass_fraction == 0.5);
+  CHECK(spec.surface == "PMMA");
+  CHECK(spec.setup.at("mass") == Approx(0.25));
+  CHECK(spec.setup.at("lift_speed") == Approx(0.02));
+
+  const auto& v = stage(c, "validation");
+  CHECK(v.measurements.size() == 4);
+  REQUIRE(v.tolerance);
+  CHECK(v.tolerance->relative);
+  CHECK(v.tolerance->value == Approx(0.03));
+}
+
+TEST_CASE("the quick preset caps repeats and thins sweeps, keeping both ends", "[campaign]") {
+  const CampaignFile& c = *sample().campaign;
+  const CampaignFile q = calib::apply_preset(c, "quick");
+  REQUIRE(q.stages.size() == c.stages.size());
+  CHECK(stage(q, "sf-chicken-pmma").repeats == 2);
+  CHECK(stage(q, "jkr-chicken").repeats == 2);  // min(3, 2)
+  CHECK(stage(q, "bbd").repeats == 1);          // min(1, 2): a cap never raises
+  CHECK(stage(q, "bbd").centre_points == 2);
+  CHECK(stage(q, "optimum").solutions == 2);
+  // 9 values -> indices 0, 2, 4, 6, 8.
+  const auto& sf = stage(q, "sf-chicken-pmma").parameter->values;
+  REQUIRE(sf.size() == 5);
+  CHECK(sf[0] == Approx(0.1));
+  CHECK(sf[1] == Approx(0.2));
+  CHECK(sf[4] == 0.5);
+  // 10 values 0.02 .. 0.38 -> indices round(9 i / 4) = 0, 2, 5, 7, 9 (halves round up).
+  const auto& rf = stage(q, "rf-chicken-pmma").parameter->values;
+  REQUIRE(rf.size() == 5);
+  CHECK(rf[1] == Approx(0.10));
+  CHECK(rf[2] == Approx(0.22));
+  CHECK(rf[3] == Approx(0.30));
+  CHECK(rf[4] == Approx(0.38));
+  // The original is untouched, and an unknown preset is an error that lists the known ones.
+  CHECK(stage(c, "sf-chicken-pmma").parameter->values.size() == 9);
+  CHECK_THROWS_WITH(calib::apply_preset(c, "fast"), Catch::Contains("presets: quick"));
+}
+
+TEST_CASE("thin_values keeps evenly spaced indices and both ends", "[campaign]") {
+  std::vector<double> v;
+  for (int i = 0; i < 21; ++i) v.push_back(i);
+  CHECK(calib::thin_values(v, 5) == std::vector<double>{0, 5, 10, 15, 20});
+  CHECK(calib::thin_values(v, 2) == std::vector<double>{0, 20});
+  CHECK(calib::thin_values(v, 21) == v);
+  CHECK(calib::thin_values(v, 40) == v);
+  // 21 -> 4: i 20 / 3 = 0, 6.67, 13.33, 20 -> 0, 7, 13, 20.
+  CHECK(calib::thin_values(v, 4) == std::vector<double>{0, 7, 13, 20});
+  CHECK(calib::minimum_sweep_points({}) == 5);
+  calib::FitSpec quad;
+  quad.model = calib::CurveModel::quadratic;
+  CHECK(calib::minimum_sweep_points(quad) == 4);
+}
+
+TEST_CASE("units of a sweep: one unit after STEP applies to all three, SI inside", "[campaign]") {
+  const std::string text = R"(<campaign format="demcal-campaign" version="1">
+  <deck href="deck.xml"/>
+  <lab href="lab.xml"/>
+  <stage name="a" method="sweep">
+    <parameter path="jkr:Chicken:Chicken:surface_energy" values="200:2000:200 mJ/m2"/>
+    <measurement kind="repose" particle="Chicken"/>
+  </stage>
+  <stage name="b" method="solve" tolerance="0.3 deg" max-evaluations="8">
+    <parameter path="interaction:Chicken:PMMA:static_friction" min="0.1" max="0.9"/>
+    <measurement kind="sliding" particle="Chicken" surface="PMMA"/>
+  </stage>
+</campaign>)";
+  const auto r = calib::read_campaign_string(text, "/some/dir/c.xml");
+  INFO(r.diagnostics.format());
+  REQUIRE(r.campaign);
+  CHECK(r.campaign->deck_path == "/some/dir/deck.xml");
+  const auto& a = r.campaign->stages[0].parameter->values;
+  REQUIRE(a.size() == 10);
+  for (std::size_t i = 0; i < a.size(); ++i) CHECK(a[i] == Approx(0.2 * (i + 1)).epsilon(1e-12));
+  const auto& b = r.campaign->stages[1];
+  REQUIRE(b.tolerance);
+  CHECK_FALSE(b.tolerance->relative);
+  CHECK(b.tolerance->value == Approx(0.3 * kDeg));
+  CHECK(b.max_evaluations == 8);
+  CHECK(b.parameter->min->value == 0.1);
+  CHECK_FALSE(b.parameter->min->unit_dimension);
+  CHECK(b.repeats == 10);  // no <defaults>: the documented default
+}
+
+TEST_CASE("an unknown attribute or element is a warning, not an error", "[campaign]") {
+  const std::string text = R"(<campaign format="demcal-campaign" version="1" colour="red">
+  <deck href="deck.xml"/>
+  <lab href="lab.xml"/>
+  <stage name="a" method="validate">
+    <measurement kind="repose" particle="Chicken"/>
+    <picture href="pile.png"/>
+  </stage>
+</campaign>)";
+  const auto r = calib::read_campaign_string(text, "w.xml");
+  REQUIRE(r.campaign);
+  REQUIRE(r.diagnostics.items.size() == 2);
+  CHECK(r.diagnostics.items[0].format() ==
+        "warning: w.xml:1: campaign@colour: found an unknown attribute (ignored), expected one of format, version, name");
+  CHECK(r.diagnostics.items[1].format() ==
+        "warning: w.xml:6: picture: found an unknown element <picture> in <stage> (ignored), expected one of <set, measurement>");
+}
+
+TEST_CASE("each broken campaign gives one error, on its line", "[campaign]") {
+  struct Case {
+    const char* file;
+    const char* message;  // after "PATH:"; {dir} stands for the corpus folder
+  };
+  const Case cases[] = {
+      {"ambiguous-measurement",
+       "8: measurement: found 4 measurements sliding Chicken in ../../../../samples/kung-pao/lab.xml (lines 41, 44, 47, 50), expected exactly one: add surface or funnel"},
+      {"bad-grid",
+       "7: parameter@values: found '0.1:0.5:0.03', expected FROM:TO:STEP with FROM < TO and STEP > 0 dividing TO - FROM, e.g. '0.1:0.5:0.05'"},
+      {"closed-form-rolling",
+       "6: stage@rule: found the closed-form rule with a rolling measurement, expected rule=\"cross-check\" (only sliding, mu = tan(angle), and drop, e = sqrt(h/H), have a closed form)"},
+      {"duplicate-stage",
+       "11: stage@name: found 'sf', expected a stage name not used before"},
+      {"later-stage-reference",
+       "6: stage@surface: found 'bbd', expected the name of an earlier box-behnken or ccd stage"},
+      {"low-above-high",
+       "7: factor@high: found '0.4 J/m2', expected a value above low '0.8 J/m2'"},
+      {"malformed",
+       "6: document: found Error=XML_ERROR_MISMATCHED_ELEMENT ErrorID=14 (0xe) Line number=6: XMLElement name=stage, expected well-formed XML"},
+      {"missing-deck-file",
+       "4: deck@href: found 'no-such-deck.xml' ({dir}no-such-deck.xml does not exist), expected the path of the deck file, relative to the campaign file's folder"},
+      {"no-lab-measurement",
+       "8: measurement: found no sliding Chicken on Steel304 in ../../../../samples/kung-pao/lab.xml, expected a measurement of the lab file, e.g. sliding Chicken on PMMA, sliding Chicken on Chicken, sliding Chicken on Peanut, sliding Chicken on Scallion"},
+      {"other-method-attribute",
+       "6: stage@centre-points: found an attribute sweep stages do not take, expected one of name, method, repeats, seed, note"},
+      {"out-of-range",
+       "7: parameter@values: found '0.5:1.5:0.1' (value 1.1), expected a finite value > 0 and <= 1 (interaction:Chicken:PMMA:restitution)"},
+      {"pick-closer-one-measurement",
+       "6: stage: found a pick-closer stage with 1 <measurement>, expected two <measurement>, the alternatives (e.g. A on a B board and B on an A board)"},
+      {"preset-too-few-points",
+       "6: preset@points: found '3', which leaves stage 'sf' 3 points, expected at least 4 points (the fewest its fit can use)"},
+      {"surface-not-a-design",
+       "11: stage@surface: found 'sf' (a sweep stage), expected the name of an earlier box-behnken or ccd stage"},
+      {"too-few-points",
+       "7: parameter@values: found '0.1:0.3:0.1' (3 points), expected at least 4 points for the fit"},
+      {"unknown-method",
+       "6: stage@method: found 'sweeep', expected sweep, solve, pick-closer, steepest-ascent, box-behnken, ccd, optimize or validate"},
+      {"unknown-path",
+       "7: parameter@path: found 'interaction:Chicken:Beef:static_friction', expected a parameter of the deck (no interaction between 'Chicken' and 'Beef'); e.g. interaction:Chicken:Chicken:static_friction, interaction:Chicken:Peanut:static_friction, interaction:Chicken:Scallion:static_friction"},
+      {"unknown-stage-reference",
+       "13: factor@from: found 'ascnet', expected the name of an earlier steepest-ascent stage"},
+      {"wrong-unit",
+       "7: parameter@values: found '0.2:2.0:0.2 mm' (a length), expected a surface energy (J/m2, mJ/m2; a bare number is J/m2) for jkr:Chicken:Chicken:surface_energy"},
+      {"wrong-version",
+       "3: campaign@version: found '2', expected '1'"},
+
+  };
+  // Every file of the corpus has its row here.
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(kBroken)) files += e.path().extension() == ".xml";
+  CHECK(files == std::size(cases));
+  for (const Case& c : cases) {
+    const std::string path = kBroken + c.file + ".xml";
+    std::string message = c.message;
+    if (const auto at = message.find("{dir}"); at != std::string::npos) message.replace(at, 5, kBroken);
+    const auto r = calib::load_campaign(path);
+    INFO(r.diagnostics.format());
+    CHECK_FALSE(r.campaign);
+    CHECK(r.diagnostics.warning_count() == 0);  // one mistake, one message
+    REQUIRE(r.diagnostics.error_count() == 1);
+    for (const auto& d : r.diagnostics.items)
+      if (d.severity == io::Severity::error) CHECK(d.format() == path + ":" + message);
+  }
+}
+
+namespace {
+
+/// Read campaign text and validate it against the sample deck and lab: every diagnostic.
+io::Diagnostics check_text(const std::string& stages) {
+  const std::string text = "<campaign format=\"demcal-campaign\" version=\"1\">\n"
+                           "  <deck href=\"deck.xml\"/>\n"
+                           "  <lab href=\"lab.xml\"/>\n" +
+                           stages + "</campaign>\n";
+  const auto r = calib::read_campaign_string(text, "t.xml");
+  io::Diagnostics d = r.diagnostics;
+  if (r.campaign) d.append(calib::validate_campaign(*r.campaign, *sample().deck, *sample().lab));
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("a rotatable CCD's axial points must be valid values too", "[campaign]") {
+  const std::string ccd = R"(  <stage name="c" method="ccd" alpha="ALPHA">
+    <factor path="interaction:Chicken:PMMA:static_friction" low="0.05" high="0.5"/>
+    <factor path="interaction:Chicken:PMMA:rolling_friction" low="0.02" high="0.2"/>
+    <measurement kind="rolling" particle="Chicken" surface="PMMA"/>
+  </stage>
+)";
+  auto with = [&](const char* alpha) {
+    std::string s = ccd;
+    s.replace(s.find("ALPHA"), 5, alpha);
+    return check_text(s);
+  };
+  // Two factors: alpha = (2^2)^(1/4) = sqrt 2; the low axial point of the first factor is
+  // 0.275 - sqrt(2) 0.225 = -0.0432, a negative friction. The second: 0.11 - sqrt(2) 0.09 = -0.017.
+  const io::Diagnostics d = with("rotatable");
+  INFO(d.format());
+  REQUIRE(d.error_count() == 2);
+  const double axial = 0.275 - std::sqrt(2.0) * 0.225;
+  CHECK(d.items[0].line == 5);
+  CHECK(d.items[0].attribute == "low");
+  CHECK(d.items[0].found == "an axial point at " + io::format_number(axial) + " (alpha " +
+                                io::format_number(std::pow(4.0, 0.25)) + ")");
+  CHECK(d.items[1].line == 6);
+  // Face-centred and inscribed designs stay inside low .. high.
+  CHECK(with("face").items.empty());
+  CHECK(with("inscribed").items.empty());
+  CHECK(with("spherical").format() ==
+        "t.xml:4: stage@alpha: found 'spherical', expected one of rotatable, face, inscribed\n");
+}
+
+TEST_CASE("every step of a steepest-ascent path must be a valid value", "[campaign]") {
+  auto path = [](int steps) {
+    return check_text("  <stage name=\"a\" method=\"steepest-ascent\" steps=\"" + std::to_string(steps) + R"(">
+    <factor path="interaction:Chicken:PMMA:restitution" start="0.2" step="0.2"/>
+    <measurement kind="drop" particle="Chicken" surface="PMMA"/>
+  </stage>
+)");
+  };
+  CHECK(path(5).items.empty());  // 0.2, 0.4, 0.6, 0.8, 1.0: e <= 1 holds
+  const io::Diagnostics d = path(6);  // step 6 sets e = 1.2
+  REQUIRE(d.error_count() == 1);
+  CHECK(d.items[0].format() ==
+        "t.xml:5: factor@step: found '0.2' (step 6 of the path sets 1.2), expected a finite value > 0 "
+        "and <= 1 (interaction:Chicken:PMMA:restitution)");
+}
+
+TEST_CASE("stage settings are checked like parameters; an unrelated pair is a warning", "[campaign]") {
+  const io::Diagnostics d = check_text(R"(  <stage name="s" method="sweep">
+    <set path="interaction:Chicken:PMMA:rolling_friction" value="0.3 deg"/>
+    <parameter path="interaction:Peanut:PMMA:static_friction" values="0.1:0.5:0.05"/>
+    <measurement kind="sliding" particle="Chicken" surface="PMMA"/>
+  </stage>
+)");
+  REQUIRE(d.items.size() == 2);
+  CHECK(d.items[0].format() ==
+        "t.xml:5: set@value: found '0.3 deg' (an angle), expected a number without unit, as "
+        "interaction:Chicken:PMMA:rolling_friction is dimensionless");
+  CHECK(d.items[1].severity == io::Severity::warning);
+  CHECK(d.items[1].line == 6);
+  CHECK_THAT(d.items[1].found, Catch::Contains("does not bring into contact"));
+}
+
+TEST_CASE("the example of docs/campaign-format.md reads and validates", "[campaign]") {
+  std::ifstream in(std::string(DEMCAL_SOURCE_DIR) + "/docs/campaign-format.md");
+  REQUIRE(in);
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto begin = doc.find("```xml\n");
+  REQUIRE(begin != std::string::npos);
+  const auto end = doc.find("```", begin + 7);
+  const std::string xml = doc.substr(begin + 7, end - begin - 7);
+  const auto r = calib::read_campaign_string(xml, std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/example.xml");
+  INFO(r.diagnostics.format());
+  REQUIRE(r.campaign);
+  CHECK(r.diagnostics.items.empty());
+  const io::Diagnostics v = calib::validate_campaign(*r.campaign, *sample().deck, *sample().lab);
+  INFO(v.format());
+  CHECK(v.items.empty());
+
+  const CampaignFile& c = *r.campaign;
+  // One stage per method.
+  std::set<StageMethod> methods;
+  for (const auto& s : c.stages) methods.insert(s.method);
+  CHECK(methods.size() == 8);
+  REQUIRE(c.defaults.time_step_fraction);
+  CHECK(*c.defaults.time_step_fraction == Approx(0.2));
+  const auto& solve = stage(c, "e-chicken-pmma");
+  CHECK(solve.tolerance->value == Approx(0.5e-3));
+  CHECK(solve.max_evaluations == 10);
+  CHECK(solve.parameter->max->value == 0.9);
+  const auto& ccd = stage(c, "ccd-peanut");
+  CHECK(ccd.alpha == calib::CcdAlpha::face_centred);
+  CHECK(ccd.response == calib::Response::value);
+  CHECK(ccd.centre_points == 6);  // the CCD default
+  REQUIRE(ccd.settings.size() == 1);
+  CHECK(ccd.settings[0].value.value == 0.15);
+  CHECK(stage(c, "bbd").centre_points == 5);
+  const auto& val = stage(c, "validation");
+  CHECK(val.measurements[1].tolerance->value == Approx(0.5 * kDeg));
+  CHECK(calib::apply_preset(c, "quick").stages[3].steps == 4);  // ascent: min(5, 4)
+}

@@ -1,0 +1,11 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- chicken slid on four boards: which one? -->
+<campaign format="demcal-campaign" version="1" name="broken">
+  <deck href="../../../../samples/kung-pao/deck.xml"/>
+  <lab href="../../../../samples/kung-pao/lab.xml"/>
+  <stage name="sf" method="sweep">
+    <parameter path="interaction:Chicken:PMMA:static_friction" values="0.1:0.5:0.05"/>
+    <measurement kind="sliding" particle="Chicken"/>
+    <fit model="quadratic"/>
+  </stage>
+</campaign>

@@ -1,0 +1,10 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- surface energies written in mm -->
+<campaign format="demcal-campaign" version="1" name="broken">
+  <deck href="../../../../samples/kung-pao/deck.xml"/>
+  <lab href="../../../../samples/kung-pao/lab.xml"/>
+  <stage name="jkr" method="sweep" repeats="3">
+    <parameter path="jkr:Chicken:Chicken:surface_energy" values="0.2:2.0:0.2 mm"/>
+    <measurement kind="repose" particle="Chicken" surface="PMMA"/>
+  </stage>
+</campaign>
