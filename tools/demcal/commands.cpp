@@ -13,6 +13,7 @@ void add_doe(CLI::App&);
 void add_rsm(CLI::App&);
 void add_sweep(CLI::App&);
 void add_solve(CLI::App&);
+void add_calibrate(CLI::App&);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
@@ -26,6 +27,7 @@ const std::vector<Command>& commands() {
       {"rsm", "Fit a response surface with its ANOVA table to a design's results; optimise it", add_rsm},
       {"sweep", "Sweep one parameter through a virtual test, fit a curve, read the parameter off at the lab value", add_sweep},
       {"solve", "Find the parameter value whose simulated measurement equals the lab value (direct inverse)", add_solve},
+      {"calibrate", "Run a calibration campaign: stages, designs, surfaces; calibrated deck, results.json, report.html", add_calibrate},
   };
   return table;
 }

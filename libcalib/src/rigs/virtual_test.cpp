@@ -265,7 +265,7 @@ std::vector<Measurement> run_virtual_tests(const std::vector<TestCase>& cases, c
     m.spec = c.spec;
     m.repeats.resize(repeats);
     for (std::size_t k = 0; k < repeats; ++k) {
-      const unsigned long seed = options.seed + k;
+      const unsigned long seed = options.seed + c.seed_offset + k;
       m.repeats[k].seed = seed;
       std::string key;
       if (options.cache) {

@@ -178,6 +178,9 @@ Measurement run_virtual_test(const io::Deck& deck, const TestSpec& spec, const T
 struct TestCase {
   io::Deck deck;
   TestSpec spec;
+  /// Repeat k of this case uses seed options.seed + seed_offset + k. 0 (common random numbers
+  /// across cases) except for replicated runs of a design, which need independent draws.
+  unsigned long seed_offset = 0;
 };
 
 /// Run several virtual tests (the points of a sweep or a design) as one pool of simulations, so

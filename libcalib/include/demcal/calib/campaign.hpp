@@ -1,0 +1,134 @@
+// The calibration campaign: every stage of a campaign file run in order, each on the deck the
+// earlier stages left, with every simulation kept on disk so that a killed run resumes.
+//
+//   CampaignLoadResult in = load_campaign("samples/kung-pao/campaign.xml");
+//   if (!in.campaign) { std::cerr << in.diagnostics.format(); return 2; }
+//   CampaignOptions o;
+//   o.output_dir = "out";
+//   o.preset = "quick";                       // a first look; "" = the full campaign
+//   CampaignResult r = run_campaign(*in.campaign, *in.deck, *in.lab, o);
+//   // out/calibrated-deck.xml, out/results.json, out/report.html, out/plots/*.svg,
+//   // out/simulations/ (one file per finished simulation: the resume store)
+//
+// Resume: a simulation is a pure function of (deck, test, seed), stored under a key of exactly
+// those (repeat_cache.hpp). Running the same campaign again into the same folder finds every
+// finished simulation and simulates only the rest, so a run killed at any moment and started again
+// ends with the same results as an uninterrupted run. A simulation that fails (unstable, nothing to
+// measure) is recorded with its reason; a stage that cannot reach a result (no bracket, no fit) is
+// recorded as failed, the parameters it would have set keep their values and the campaign goes on.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "demcal/calib/campaign_file.hpp"
+#include "demcal/calib/doe.hpp"
+#include "demcal/calib/rsm.hpp"
+#include "demcal/calib/solve.hpp"
+#include "demcal/calib/surface_optimize.hpp"
+#include "demcal/calib/sweep.hpp"
+#include "demcal/calib/virtual_test.hpp"
+
+namespace demcal::calib {
+
+/// Where a campaign is in its work, for a progress display.
+struct CampaignProgress {
+  int stage = 0;           ///< 0-based index of the running stage
+  int stages = 0;          ///< number of stages
+  std::string stage_name;
+  JobProgress jobs;        ///< the running batch of simulations of that stage
+};
+
+struct CampaignOptions {
+  /// Folder of the outputs (created when missing). Required.
+  std::string output_dir;
+  /// Preset of the campaign file to run (apply_preset), e.g. "quick"; empty = as written.
+  std::string preset;
+  /// Simulations at once (0 = all cores). Results do not depend on it.
+  int jobs = 0;
+  /// Continue a run whose folder already holds simulations. Without it, a folder with earlier
+  /// simulations is refused (so that two campaigns are not mixed by mistake).
+  bool resume = false;
+  /// Write report.html (self-contained) next to results.json.
+  bool write_report = true;
+  std::function<void(const CampaignProgress&)> progress;
+  bool IsValid(std::string* error) const;
+};
+
+/// One lab measurement against its simulation with the final deck (validate stages) or at a
+/// stage's result.
+struct ComparisonRow {
+  std::string stage;         ///< the stage that simulated it
+  MeasurementRef ref;
+  const io::LabMeasurement* lab = nullptr;  ///< points into the campaign's lab data
+  Measurement simulated;
+  double relative_error = 0.0;  ///< |simulated - lab| / |lab|
+  std::optional<double> tolerance;  ///< SI absolute, resolved; nullopt = report only
+  bool within_tolerance = true;
+};
+
+/// One run of a steepest-ascent path or of a design.
+struct DesignRun {
+  Eigen::VectorXd actual;    ///< factor values, SI
+  Measurement simulated;
+  double response = 0.0;     ///< relative error, or the reading in display units (Response::value)
+  bool ok = false;           ///< false when every repeat failed (left out of the surface)
+};
+
+/// The outcome of one stage. Which optional parts are set depends on the method.
+struct StageOutcome {
+  const CampaignStage* stage = nullptr;   ///< points into the campaign (after the preset)
+  bool ok = false;
+  std::string message;                     ///< what was found, or why the stage failed
+  /// Parameters the stage set in the working deck: path -> SI value (before -> after in `before`).
+  std::map<std::string, double> set, before;
+  std::vector<SweepResult> sweeps;         ///< sweep: one; pick-closer: one per alternative
+  std::optional<int> chosen;               ///< pick-closer: index of the kept alternative
+  std::vector<double> closer_errors;       ///< pick-closer: the rule's relative error per alternative
+  std::optional<SolveResult> solve;
+  std::optional<Design> design;            ///< steepest-ascent (the path), box-behnken, ccd
+  std::vector<DesignRun> runs;             ///< of `design`, in run order
+  std::optional<int> best_run;             ///< steepest ascent: the step kept; optimize: the kept candidate
+  std::optional<RsmFit> surface;           ///< box-behnken, ccd
+  std::optional<SurfaceOptimum> optimum;   ///< optimize: the ranked candidates
+  std::vector<DesignRun> confirmations;    ///< optimize: each candidate simulated
+  std::vector<ComparisonRow> comparisons;  ///< validate (and the stage's own check where useful)
+  int simulations = 0;                     ///< repeats simulated or found in the store
+  double wall_time = 0.0;                  ///< s
+};
+
+struct CampaignResult {
+  CampaignFile campaign;            ///< as run (preset applied)
+  io::Deck initial_deck, final_deck;
+  std::vector<StageOutcome> stages;
+  int simulations = 0;              ///< over all stages
+  int reused = 0;                   ///< simulations found in the store (not simulated again)
+  int failed_stages = 0;
+  double wall_time = 0.0;           ///< s
+  std::string output_dir;
+
+  /// Every parameter that changed: path -> (initial, final), SI.
+  std::map<std::string, std::pair<double, double>> changes() const;
+  /// The summary a terminal shows at the end: stages with status, changed parameters, validation.
+  std::string text() const;
+  /// results.json: every simulation, fit, design, ANOVA, optimum and comparison.
+  std::string json() const;
+};
+
+/// Run every stage of the campaign (preset applied) and write the outputs of CampaignOptions.
+/// Throws std::invalid_argument for bad options, an unknown preset, or a folder that holds earlier
+/// simulations while resume is false; std::runtime_error when an output cannot be written.
+CampaignResult run_campaign(const CampaignFile& campaign, const io::Deck& deck, const io::LabData& lab,
+                            const CampaignOptions& options);
+
+/// The self-contained HTML report of a campaign (inline SVG plots and tables, no external files):
+/// each sweep with its fit and target, each solve, the steepest-ascent path, designs with their
+/// ANOVA, predicted vs actual and response-surface contours, the optimum candidates with their
+/// confirmation runs, the simulated pile profile against the lab angle, and the final table of lab
+/// value, simulated value and relative error for every measurement.
+std::string campaign_report_html(const CampaignResult& result);
+
+}  // namespace demcal::calib

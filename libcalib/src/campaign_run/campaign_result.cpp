@@ -1,0 +1,135 @@
+// CampaignResult's summaries (campaign.hpp): the changed parameters, the terminal text, results.json.
+#include <cmath>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "demcal/calib/campaign.hpp"
+#include "demcal/calib/param_path.hpp"
+
+namespace demcal::calib {
+
+namespace {
+
+using nlohmann::ordered_json;
+
+ordered_json number(double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); }
+
+ordered_json runs_json(const std::vector<DesignRun>& runs) {
+  ordered_json a = ordered_json::array();
+  for (const DesignRun& r : runs) {
+    ordered_json j;
+    j["actual_si"] = ordered_json::array();
+    for (Eigen::Index k = 0; k < r.actual.size(); ++k) j["actual_si"].push_back(r.actual(k));
+    j["ok"] = r.ok;
+    j["response"] = number(r.response);
+    j["measurement"] = ordered_json::parse(r.simulated.json());
+    a.push_back(j);
+  }
+  return a;
+}
+
+ordered_json comparison_json(const ComparisonRow& r) {
+  ordered_json j;
+  j["stage"] = r.stage;
+  j["measurement"] = r.ref.text();
+  j["lab_si"] = r.lab ? number(r.lab->value) : ordered_json(nullptr);
+  j["lab_std_si"] = r.lab && r.lab->std ? number(*r.lab->std) : ordered_json(nullptr);
+  j["simulated_si"] = number(r.simulated.value);
+  j["simulated_std_si"] = number(r.simulated.std_dev);
+  j["unit"] = r.simulated.display_unit;
+  j["relative_error"] = number(r.relative_error);
+  j["tolerance_si"] = r.tolerance ? number(*r.tolerance) : ordered_json(nullptr);
+  j["within_tolerance"] = r.within_tolerance;
+  j["repeats_ok"] = r.simulated.repeats_ok;
+  j["repeats_failed"] = r.simulated.repeats_failed;
+  return j;
+}
+
+}  // namespace
+
+std::map<std::string, std::pair<double, double>> CampaignResult::changes() const {
+  std::map<std::string, std::pair<double, double>> c;
+  for (const StageOutcome& s : stages)
+    for (const auto& [path, v] : s.set) {
+      const double before = get_parameter(initial_deck, path), after = get_parameter(final_deck, path);
+      if (before != after) c[path] = {before, after};
+    }
+  return c;
+}
+
+std::string CampaignResult::text() const {
+  std::string s = fmt::format("campaign {}: {} stages, {} failed\n", campaign.name, stages.size(), failed_stages);
+  for (const StageOutcome& o : stages)
+    s += fmt::format("  {:<24} {:<16} {:<6} {}\n", o.stage->name, stage_method_name(o.stage->method),
+                     o.ok ? "ok" : "FAILED", o.message);
+  const auto ch = changes();
+  if (!ch.empty()) s += "parameters changed (initial -> calibrated):\n";
+  for (const auto& [path, v] : ch) s += fmt::format("  {:<48} {:.4g} -> {:.4g}\n", path, v.first, v.second);
+  bool header = false;
+  for (const StageOutcome& o : stages)
+    for (const ComparisonRow& r : o.comparisons) {
+      if (o.stage->method != StageMethod::validate) continue;
+      if (!header) s += "validation (lab, simulated, relative error):\n";
+      header = true;
+      const double f = r.simulated.display_value() / (r.simulated.value != 0 ? r.simulated.value : 1);
+      s += fmt::format("  {:<40} {:>9.4g} {:>9.4g} {} {:>6.2f} %{}\n", r.ref.text(), r.lab->value * f, r.simulated.value * f,
+                       r.simulated.display_unit, 100 * r.relative_error,
+                       r.tolerance ? (r.within_tolerance ? "  ok" : "  OUT OF TOLERANCE") : "");
+    }
+  s += fmt::format("{} simulations ({} reused from the store), wall time {:.1f} s; outputs in {}\n", simulations, reused,
+                   wall_time, output_dir);
+  return s;
+}
+
+std::string CampaignResult::json() const {
+  ordered_json j;
+  j["campaign"] = campaign.name;
+  j["file"] = campaign.file;
+  j["simulations"] = simulations;
+  j["reused"] = reused;
+  j["failed_stages"] = failed_stages;
+  j["wall_time"] = wall_time;
+  j["changes"] = ordered_json::object();
+  for (const auto& [path, v] : changes()) j["changes"][path] = {{"initial_si", v.first}, {"calibrated_si", v.second}};
+  j["stages"] = ordered_json::array();
+  for (const StageOutcome& o : stages) {
+    ordered_json sj;
+    sj["name"] = o.stage->name;
+    sj["method"] = std::string(stage_method_name(o.stage->method));
+    sj["ok"] = o.ok;
+    sj["message"] = o.message;
+    sj["set_si"] = ordered_json::object();
+    for (const auto& [p, v] : o.set) sj["set_si"][p] = {{"before", number(o.before.at(p))}, {"after", number(v)}};
+    sj["simulations"] = o.simulations;
+    sj["wall_time"] = o.wall_time;
+    if (!o.sweeps.empty()) {
+      sj["sweeps"] = ordered_json::array();
+      for (const SweepResult& s : o.sweeps) sj["sweeps"].push_back(ordered_json::parse(s.json()));
+    }
+    if (o.chosen) {
+      sj["chosen"] = *o.chosen;
+      sj["closer_errors"] = ordered_json::array();
+      for (const double e : o.closer_errors) sj["closer_errors"].push_back(number(e));
+    }
+    if (o.solve) sj["solve"] = ordered_json::parse(o.solve->json());
+    if (o.design) {
+      sj["design"] = {{"description", o.design->description}, {"csv", o.design->csv()}};
+      sj["runs"] = runs_json(o.runs);
+    }
+    if (o.best_run) sj["best_run"] = *o.best_run;
+    if (o.surface) sj["surface"] = ordered_json::parse(o.surface->json());
+    if (o.optimum) {
+      sj["optimum"] = ordered_json::parse(o.optimum->json());
+      sj["confirmations"] = runs_json(o.confirmations);
+    }
+    if (!o.comparisons.empty()) {
+      sj["comparisons"] = ordered_json::array();
+      for (const ComparisonRow& r : o.comparisons) sj["comparisons"].push_back(comparison_json(r));
+    }
+    j["stages"].push_back(sj);
+  }
+  return j.dump(2) + "\n";
+}
+
+}  // namespace demcal::calib

@@ -1,0 +1,126 @@
+// run_campaign (campaign.hpp): the stages in order on one working deck, every simulation through
+// the on-disk store, partial results written after every stage, the outputs at the end.
+#include <chrono>
+#include <filesystem>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "demcal/calib/param_path.hpp"
+#include "demcal/calib/repeat_cache.hpp"
+#include "demcal/io/atomic_file.hpp"
+#include "demcal/io/deck_xml.hpp"
+#include "stage_context.hpp"
+
+namespace demcal::calib {
+
+namespace fs = std::filesystem;
+
+bool CampaignOptions::IsValid(std::string* error) const {
+  std::string e;
+  if (output_dir.empty()) e = "no output folder given";
+  else if (jobs < 0) e = fmt::format("jobs must be >= 0 (0 = all cores), got {}", jobs);
+  if (error) *error = e;
+  return e.empty();
+}
+
+namespace {
+
+void run_stage(campaign_run::StageContext& c, StageOutcome& out) {
+  switch (out.stage->method) {
+    case StageMethod::sweep: return campaign_run::run_sweep_stage(c, out);
+    case StageMethod::solve: return campaign_run::run_solve_stage(c, out);
+    case StageMethod::pick_closer: return campaign_run::run_pick_closer_stage(c, out);
+    case StageMethod::steepest_ascent: return campaign_run::run_ascent_stage(c, out);
+    case StageMethod::box_behnken:
+    case StageMethod::ccd: return campaign_run::run_design_stage(c, out);
+    case StageMethod::optimize: return campaign_run::run_optimize_stage(c, out);
+    case StageMethod::validate: return campaign_run::run_validate_stage(c, out);
+  }
+}
+
+bool has_entries(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_directory(dir, ec) && !fs::is_empty(dir, ec);
+}
+
+}  // namespace
+
+CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, const io::LabData& lab,
+                            const CampaignOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string error;
+  if (!options.IsValid(&error)) throw std::invalid_argument(error);
+  CampaignResult result;
+  result.campaign = options.preset.empty() ? file : apply_preset(file, options.preset);
+  result.output_dir = options.output_dir;
+  const fs::path out_dir(options.output_dir), store_dir = out_dir / "simulations";
+  if (has_entries(store_dir) && !options.resume)
+    throw std::invalid_argument(fmt::format(
+        "{} holds simulations of an earlier run: add --resume to continue it (finished simulations are reused), "
+        "or choose another output folder",
+        options.output_dir));
+  auto store = std::make_shared<DirectoryRepeatCache>(store_dir.string());
+  std::error_code ec;
+  fs::create_directories(out_dir / "plots", ec);
+  if (ec) throw std::runtime_error(fmt::format("{}: cannot create the folder: {}", (out_dir / "plots").string(), ec.message()));
+
+  result.initial_deck = deck;
+  io::Deck working = deck;
+  const auto fraction = result.campaign.defaults.time_step_fraction;
+  if (fraction) set_parameter(working, "simulation:time_step_fraction", *fraction);
+
+  const CampaignFile& campaign = result.campaign;
+  result.stages.reserve(campaign.stages.size());
+  for (std::size_t i = 0; i < campaign.stages.size(); ++i) {
+    const CampaignStage& stage = campaign.stages[i];
+    const auto ts = std::chrono::steady_clock::now();
+    const int hits_before = store->hits();
+    campaign_run::StageContext c{campaign, lab, working, {}, result.stages};
+    c.test.jobs = options.jobs;
+    c.test.cache = store;
+    if (options.progress)
+      c.test.progress = [&](const JobProgress& p) {
+        options.progress(CampaignProgress{static_cast<int>(i), static_cast<int>(campaign.stages.size()), stage.name, p});
+      };
+    StageOutcome out;
+    out.stage = &stage;
+    const io::Deck before = working;
+    try {
+      run_stage(c, out);
+    } catch (const std::exception& e) {
+      out.ok = false;
+      out.message = e.what();
+    }
+    if (!out.ok) {
+      working = before;  // a failed stage changes nothing
+      out.set.clear();
+      out.before.clear();
+      ++result.failed_stages;
+    }
+    out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
+    result.simulations += out.simulations;
+    result.reused += store->hits() - hits_before;
+    result.stages.push_back(std::move(out));
+    result.final_deck = working;
+    result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // What is finished is on disk after every stage, not only at the end.
+    io::write_file_atomic((out_dir / "results.json").string(), result.json());
+  }
+  result.final_deck = working;
+
+  io::DeckWriteOptions wo;
+  wo.relative_to = out_dir.string();
+  io::write_file_atomic((out_dir / "calibrated-deck.xml").string(), io::write_deck_string(working, wo));
+  for (const StageOutcome& s : result.stages) {
+    for (std::size_t k = 0; k < s.sweeps.size(); ++k)
+      s.sweeps[k].plot().write((out_dir / "plots" / fmt::format("{}{}.svg", s.stage->name, s.sweeps.size() > 1 ? fmt::format("-{}", k + 1) : "")).string());
+    if (s.solve) s.solve->plot().write((out_dir / "plots" / (s.stage->name + ".svg")).string());
+  }
+  result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  io::write_file_atomic((out_dir / "results.json").string(), result.json());
+  if (options.write_report) io::write_file_atomic((out_dir / "report.html").string(), campaign_report_html(result));
+  return result;
+}
+
+}  // namespace demcal::calib

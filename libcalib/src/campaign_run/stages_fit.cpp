@@ -1,0 +1,153 @@
+// The one-parameter stages: sweep (fit a curve, read it at the lab value), solve (direct inverse)
+// and pick-closer (two alternative measurements of one pair parameter, the closer result kept).
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "demcal/calib/param_path.hpp"
+#include "stage_context.hpp"
+
+namespace demcal::calib::campaign_run {
+
+namespace {
+
+SweepOptions sweep_options(const StageContext& c, const CampaignStage& s, const io::LabMeasurement& lab) {
+  SweepOptions o;
+  o.parameter = s.parameter->path;
+  o.values = s.parameter->values;
+  o.model = s.fit.model;
+  o.fit.loss = s.fit.loss;
+  o.direction = s.fit.x == FitSpec::Abscissa::measurement ? SweepOptions::Direction::parameter_of_measurement
+                                                          : SweepOptions::Direction::measurement_of_parameter;
+  o.target = lab.value;
+  o.target_std = lab.std.value_or(0.0);
+  o.test = c.options(s);
+  return o;
+}
+
+/// The sweep's estimate, or why there is none.
+std::optional<double> estimate_of(const SweepResult& r, std::string* why) {
+  if (!r.estimate_si) {
+    *why = r.estimate_message.empty() ? r.fit.message : r.estimate_message;
+    return std::nullopt;
+  }
+  return r.estimate_si;
+}
+
+/// The closed form of a test's reading, where one exists: sliding mu = tan(angle), drop
+/// e = sqrt(h / H). The paper compares calibrated values against these (Tables 2 and 4).
+double closed_form(const io::LabMeasurement& lab) {
+  if (lab.kind == io::LabKind::sliding) return std::tan(lab.value);
+  if (lab.kind == io::LabKind::drop) {
+    const auto h = lab.setup.find("drop_height");
+    return std::sqrt(lab.value / (h != lab.setup.end() ? h->second : 0.3));
+  }
+  throw std::invalid_argument("the closed-form rule needs a sliding or drop test");
+}
+
+}  // namespace
+
+void run_sweep_stage(StageContext& c, StageOutcome& out) {
+  const CampaignStage& s = *out.stage;
+  const io::LabMeasurement& lab = c.lab_of(s.measurements.at(0));
+  out.sweeps.push_back(run_sweep(c.stage_deck(s), test_spec(lab), sweep_options(c, s, lab)));
+  const SweepResult& r = out.sweeps.back();
+  out.simulations += r.simulations;
+  std::string why;
+  const auto e = estimate_of(r, &why);
+  if (!e) {
+    out.message = "no estimate: " + why;
+    return;
+  }
+  set_result(c, out, s.parameter->path, *e);
+  out.ok = true;
+  out.message = fmt::format("{} = {:.4g} +- {:.2g}{}", s.parameter->path, *e, r.estimate_std_error_si,
+                            r.estimate_inside_range ? "" : " (extrapolated beyond the swept range)");
+}
+
+void run_solve_stage(StageContext& c, StageOutcome& out) {
+  const CampaignStage& s = *out.stage;
+  const io::LabMeasurement& lab = c.lab_of(s.measurements.at(0));
+  SolveOptions o;
+  o.parameter = s.parameter->path;
+  o.lower = s.parameter->min->value;
+  o.upper = s.parameter->max->value;
+  o.target = lab.value;
+  if (s.tolerance) o.tolerance = s.tolerance->relative ? s.tolerance->value * std::abs(lab.value) : s.tolerance->value;
+  o.max_evaluations = std::max(3, s.max_evaluations);
+  o.test = c.options(s);
+  out.solve = solve_parameter(c.stage_deck(s), test_spec(lab), o);
+  out.simulations += out.solve->simulations;
+  if (!out.solve->converged) {
+    out.message = out.solve->message;
+    return;
+  }
+  set_result(c, out, s.parameter->path, out.solve->estimate);
+  out.ok = true;
+  out.message = fmt::format("{} = {:.4g} after {} simulations: {}", s.parameter->path, out.solve->estimate,
+                            out.solve->simulations, out.solve->message);
+}
+
+void run_pick_closer_stage(StageContext& c, StageOutcome& out) {
+  const CampaignStage& s = *out.stage;
+  const io::Deck deck = c.stage_deck(s);
+  std::vector<const io::LabMeasurement*> labs;
+  std::vector<std::optional<double>> estimates;
+  for (const MeasurementRef& ref : s.measurements) {
+    labs.push_back(&c.lab_of(ref));
+    out.sweeps.push_back(run_sweep(deck, test_spec(*labs.back()), sweep_options(c, s, *labs.back())));
+    out.simulations += out.sweeps.back().simulations;
+    std::string why;
+    estimates.push_back(estimate_of(out.sweeps.back(), &why));
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  out.closer_errors.assign(labs.size(), inf);
+  if (s.closer == CloserRule::closed_form) {
+    for (std::size_t i = 0; i < labs.size(); ++i)
+      if (estimates[i]) {
+        const double cf = closed_form(*labs[i]);
+        out.closer_errors[i] = std::abs(*estimates[i] - cf) / std::abs(cf);
+      }
+  } else {
+    // Each way's value run in the other way's test: which one reproduces the other lab reading?
+    std::vector<TestCase> cases;
+    std::vector<std::size_t> index;
+    for (std::size_t i = 0; i < labs.size(); ++i) {
+      if (!estimates[i]) continue;
+      TestCase tc{deck, test_spec(*labs[(i + 1) % labs.size()])};
+      set_parameter(tc.deck, s.parameter->path, *estimates[i]);
+      cases.push_back(std::move(tc));
+      index.push_back(i);
+    }
+    const std::vector<Measurement> ms = run_virtual_tests(cases, c.options(s));
+    for (std::size_t k = 0; k < ms.size(); ++k) {
+      const std::size_t i = index[k];
+      out.simulations += static_cast<int>(ms[k].repeats.size());
+      out.closer_errors[i] = relative_error(ms[k], *labs[(i + 1) % labs.size()]);
+      ComparisonRow row;
+      row.stage = s.name;
+      row.ref = s.measurements[(i + 1) % labs.size()];
+      row.lab = labs[(i + 1) % labs.size()];
+      row.simulated = ms[k];
+      row.relative_error = out.closer_errors[i];
+      out.comparisons.push_back(std::move(row));
+    }
+  }
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < labs.size(); ++i)
+    if (out.closer_errors[i] < out.closer_errors[best]) best = i;
+  if (!std::isfinite(out.closer_errors[best])) {
+    out.message = "no alternative gave an estimate (see the sweeps)";
+    return;
+  }
+  out.chosen = static_cast<int>(best);
+  set_result(c, out, s.parameter->path, *estimates[best]);
+  out.ok = true;
+  out.message = fmt::format("{} = {:.4g} from {} (relative error {:.3g} %{})", s.parameter->path, *estimates[best],
+                            s.measurements[best].text(), 100 * out.closer_errors[best],
+                            s.closer == CloserRule::closed_form ? " against the closed form" : " in the other test");
+}
+
+}  // namespace demcal::calib::campaign_run

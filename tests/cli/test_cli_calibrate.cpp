@@ -1,0 +1,118 @@
+// `demcal calibrate` as a user runs it: a campaign of every method on cheap tests of the Kung Pao
+// sample, its outputs, and resume after a kill giving the results of an uninterrupted run.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "run_command.hpp"
+
+using demcal::test::run_demcal;
+using demcal::test::slurp;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kCampaign = std::string(DEMCAL_TEST_DATA_DIR) + "/campaign-run/drop-campaign.xml";
+
+/// results.json without what legitimately differs between two runs of the same campaign: wall
+/// times and how many simulations came from the store.
+nlohmann::json stable(nlohmann::json j) {
+  if (j.is_object()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (auto& [k, v] : j.items())
+      if (k != "wall_time" && k != "reused") out[k] = stable(v);
+    return out;
+  }
+  if (j.is_array()) {
+    nlohmann::json out = nlohmann::json::array();
+    for (auto& v : j) out.push_back(stable(v));
+    return out;
+  }
+  return j;
+}
+
+nlohmann::json results(const std::string& dir) { return stable(nlohmann::json::parse(slurp(dir + "/results.json"))); }
+
+}  // namespace
+
+TEST_CASE("demcal calibrate: every method on one campaign, outputs a reviewer can read", "[cli][calibrate]") {
+  const std::string dir = demcal::test::fresh_temp_dir("calibrate") + "/out";
+  const auto r = run_demcal("calibrate " + kCampaign + " -o " + dir + " --jobs 2");
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  for (const char* f : {"calibrated-deck.xml", "results.json", "report.html", "plots/sf.svg", "plots/e-solve.svg"})
+    CHECK(fs::exists(dir + "/" + f));
+  const auto j = nlohmann::json::parse(slurp(dir + "/results.json"));
+  REQUIRE(j["stages"].size() == 6);
+  for (const auto& s : j["stages"]) CHECK(s["ok"] == true);
+  // Static friction from the sliding sweep: a flat-lying dice slides near tan(18.6 deg) = 0.3365.
+  const double mu = j["changes"]["interaction:Chicken:PMMA:static_friction"]["calibrated_si"].get<double>();
+  CHECK(mu == Approx(std::tan(18.6 * M_PI / 180)).margin(0.02));
+  // The Box-Behnken design: 12 edge runs and 3 centre runs whose seeds differ, so pure error exists.
+  const auto& bbd = j["stages"][3];
+  REQUIRE(bbd["runs"].size() == 15);
+  CHECK(bbd["surface"]["anova"]["pure_error"]["df"] == 2);
+  // The calibrated deck holds exactly the values results.json reports.
+  // (Both write the shortest decimal that reads back the same double, so the texts agree.)
+  CHECK(run_demcal("check " + dir + "/calibrated-deck.xml").exit_code == 0);
+  const std::string xml = slurp(dir + "/calibrated-deck.xml");
+  CHECK(xml.find("static_friction=\"" + nlohmann::json(mu).dump() + "\"") != std::string::npos);
+  // Validation: every row within the campaign's 10 %.
+  for (const auto& row : j["stages"][5]["comparisons"]) CHECK(row["within_tolerance"] == true);
+  const std::string html = slurp(dir + "/report.html");
+  CHECK(html.find("<html") != std::string::npos);
+  CHECK(html.find("<svg") != std::string::npos);
+  CHECK(r.out.find("validation (lab, simulated, relative error):") != std::string::npos);
+
+  SECTION("a second run into the same folder needs --resume, and then simulates nothing") {
+    const auto again = run_demcal("calibrate " + kCampaign + " -o " + dir);
+    CHECK(again.exit_code == 2);
+    CHECK(again.err.find("--resume") != std::string::npos);
+    const auto resumed = run_demcal("calibrate " + kCampaign + " -o " + dir + " --resume --json");
+    REQUIRE(resumed.exit_code == 0);
+    const auto rj = nlohmann::json::parse(resumed.out);
+    CHECK(rj["reused"] == rj["simulations"]);
+    CHECK(results(dir) == stable(j));
+  }
+}
+
+TEST_CASE("demcal calibrate: killed at any moment, --resume finishes with the same results", "[cli][calibrate][resume]") {
+  const std::string base = demcal::test::fresh_temp_dir("resume");
+  const std::string whole = base + "/whole", killed = base + "/killed";
+  REQUIRE(run_demcal("calibrate " + kCampaign + " -o " + whole + " --jobs 1").exit_code == 0);
+  const auto reference = results(whole);
+  // Kill -9 part way (no chance to clean up), at two different moments, then resume.
+  for (const char* when : {"0.7", "2.0"}) {
+    fs::remove_all(killed);
+    const std::string cmd = std::string("timeout -s KILL ") + when + " \"" + DEMCAL_BINARY + "\" calibrate " + kCampaign +
+                            " -o " + killed + " --jobs 2 >/dev/null 2>&1";
+    const int status = std::system(cmd.c_str());
+    INFO("killed after " << when << " s, status " << status);
+    const auto resumed = run_demcal("calibrate " + kCampaign + " -o " + killed + " --resume --jobs 2");
+    REQUIRE(resumed.exit_code == 0);
+    CHECK(results(killed) == reference);
+  }
+  // A store that lost entries (every other file deleted) is completed the same way.
+  int k = 0;
+  for (const auto& e : fs::directory_iterator(killed + "/simulations"))
+    if (k++ % 2 == 0) fs::remove(e.path());
+  REQUIRE(run_demcal("calibrate " + kCampaign + " -o " + killed + " --resume").exit_code == 0);
+  CHECK(results(killed) == reference);
+}
+
+TEST_CASE("demcal calibrate: a bad campaign is exit code 2 with file and line", "[cli][calibrate]") {
+  const std::string dir = demcal::test::fresh_temp_dir("badcampaign");
+  const auto missing = run_demcal("calibrate " + dir + "/none.xml -o " + dir + "/out");
+  CHECK(missing.exit_code == 2);
+  const auto broken = run_demcal("calibrate " + std::string(DEMCAL_TEST_DATA_DIR) +
+                                 "/campaigns/broken/" + fs::directory_iterator(std::string(DEMCAL_TEST_DATA_DIR) + "/campaigns/broken")->path().filename().string() +
+                                 " -o " + dir + "/out");
+  CHECK(broken.exit_code == 2);
+  CHECK(broken.err.find(".xml:") != std::string::npos);
+  CHECK(!fs::exists(dir + "/out/results.json"));
+}

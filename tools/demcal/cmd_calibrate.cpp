@@ -1,0 +1,66 @@
+// demcal calibrate CAMPAIGN.xml -o DIR [--preset quick] [--jobs N] [--resume] [--no-report] [--json]
+#include <cstdio>
+#include <memory>
+
+#include <fmt/core.h>
+
+#include "command.hpp"
+#include "common.hpp"
+#include "demcal/calib/campaign.hpp"
+#include "progress.hpp"
+
+namespace demcal::cli {
+
+void add_calibrate(CLI::App& app) {
+  struct Args {
+    std::string campaign, out, preset;
+    int jobs = 0;
+    bool resume = false, no_report = false, json = false;
+  };
+  auto a = std::make_shared<Args>();
+  app.description(
+      "Run a whole calibration campaign (format: docs/campaign-format.md): its stages in order, each\n"
+      "on the deck the earlier stages left (sweeps with fits, direct solves, pick-closer, steepest\n"
+      "ascent, Box-Behnken or central composite designs with response surfaces and ANOVA, optimum\n"
+      "candidates confirmed by simulation, validation). Writes DIR/calibrated-deck.xml,\n"
+      "DIR/results.json (every simulation, fit, design, ANOVA), DIR/report.html (self-contained) and\n"
+      "DIR/plots/*.svg. Every finished simulation is kept in DIR/simulations/: after a crash or a\n"
+      "kill, the same command with --resume simulates only what is missing and gives the same\n"
+      "results. A failed simulation or stage is recorded and the campaign goes on; the exit code is\n"
+      "1 when a stage failed, 2 for a bad campaign, deck or lab file.");
+  app.add_option("campaign", a->campaign, "Campaign file (XML)")->required();
+  app.add_option("-o,--output", a->out, "Output folder")->required();
+  app.add_option("--preset", a->preset, "A preset of the campaign file, e.g. quick (fewer repeats and points)");
+  app.add_option("--jobs", a->jobs, "Simulations at once (default 0 = all cores; results do not depend on it)")
+      ->check(CLI::Range(0, 1024));
+  app.add_flag("--resume", a->resume, "Continue a run in DIR, reusing its finished simulations");
+  app.add_flag("--no-report", a->no_report, "Do not write report.html");
+  app.add_flag("--json", a->json, "Print results.json instead of the summary");
+  app.callback([a] {
+    calib::CampaignLoadResult in = calib::load_campaign(a->campaign);
+    if (!in.campaign) throw io::InputError(in.diagnostics);
+    for (const auto& d : in.diagnostics.items) std::fprintf(stderr, "%s\n", d.format().c_str());
+    calib::CampaignOptions o;
+    o.output_dir = a->out;
+    o.preset = a->preset;
+    o.jobs = a->jobs;
+    o.resume = a->resume;
+    o.write_report = !a->no_report;
+    std::unique_ptr<JobProgressBar> bar;
+    int shown = -1;
+    o.progress = [&](const calib::CampaignProgress& p) {
+      if (p.stage != shown) {
+        if (bar) bar->finish();
+        bar = std::make_unique<JobProgressBar>(fmt::format("stage {}/{} {}", p.stage + 1, p.stages, p.stage_name));
+        shown = p.stage;
+      }
+      bar->update(p.jobs);
+    };
+    const calib::CampaignResult r = calib::run_campaign(*in.campaign, *in.deck, *in.lab, o);
+    if (bar) bar->finish();
+    print_result(a->json ? r.json() : r.text());
+    if (r.failed_stages > 0) throw std::runtime_error(fmt::format("{} stage(s) failed (see the summary and {}/report.html)", r.failed_stages, a->out));
+  });
+}
+
+}  // namespace demcal::cli
