@@ -24,39 +24,55 @@
   <defaults repeats="10" seed="1"/>
   <!-- A first look: every stage runs, with far fewer simulations. -->
   <preset name="quick" repeats="2" points="5" centre-points="2" solutions="2"/>
+  <!-- A first look in minutes: friction, rolling friction and restitution on the PMMA board only
+       (the cheap tests), checked by the PMMA validation. The README's first command runs this. -->
+  <preset name="first-look" repeats="2" points="5"
+          stages="sf-chicken-pmma sf-peanut-pmma sf-scallion-pmma rf-chicken-pmma rf-peanut-pmma rf-scallion-pmma
+                  e-chicken-pmma e-peanut-pmma e-scallion-pmma validation-pmma"/>
 
   <!-- ==== 3.2 Static friction: inclined plane, lab mu = tan(angle) ==============================
        The paper swept mu 0.1 .. 0.5 in steps of 0.05 and fitted mu as a quadratic of the sliding
        angle (mu = a + b theta + c theta^2), read at the lab angle. Its own results reach 0.809, far
        outside 0.1 .. 0.5 (an extrapolated quadratic); where the lab angle calls for more than ~0.45,
-       we keep the paper's 9 points but move them to 0.3 .. 1.1 so the fit brackets its reading. -->
+       we keep the paper's 9 points but move them to 0.3 .. 1.1 so the fit brackets its reading.
+       A lab piece slides as one body: it does not roll down the board. The model pieces are rounder
+       than the real ones (a peanut or scallion template rolls at about atan(mu_r), 9-13 deg, long
+       before the lab's 26-46 deg), so each sliding stage sets its pair's rolling friction to 2 for
+       its own runs (a body that cannot roll below 63 deg) and measures friction alone, the issue's
+       "sliding angle of a non-rolling body = atan(mu)". The calibrated rolling friction comes later. -->
   <stage name="sf-chicken-pmma" method="sweep" note="3.2.1, Figure 6a">
+    <set path="interaction:Chicken:PMMA:rolling_friction" value="2"/>
     <parameter path="interaction:Chicken:PMMA:static_friction" values="0.1:0.5:0.05"/>
     <measurement kind="sliding" particle="Chicken" surface="PMMA"/>
     <fit model="quadratic" x="measurement"/>
   </stage>
   <stage name="sf-peanut-pmma" method="sweep" note="3.2.1, Figure 6a">
+    <set path="interaction:Peanut:PMMA:rolling_friction" value="2"/>
     <parameter path="interaction:Peanut:PMMA:static_friction" values="0.1:0.5:0.05"/>
     <measurement kind="sliding" particle="Peanut" surface="PMMA"/>
     <fit model="quadratic" x="measurement"/>
   </stage>
   <stage name="sf-scallion-pmma" method="sweep" note="3.2.1, Figure 6a; lab tan(46.1 deg) = 1.04">
+    <set path="interaction:Scallion:PMMA:rolling_friction" value="2"/>
     <parameter path="interaction:Scallion:PMMA:static_friction" values="0.3:1.1:0.1"/>
     <measurement kind="sliding" particle="Scallion" surface="PMMA"/>
     <fit model="quadratic" x="measurement"/>
   </stage>
   <!-- Same material: the piece on a cluster board of its own kind (3.2.2 - 3.2.4). -->
   <stage name="sf-chicken-chicken" method="sweep" note="3.2.2, Figure 6b">
+    <set path="interaction:Chicken:Chicken:rolling_friction" value="2"/>
     <parameter path="interaction:Chicken:Chicken:static_friction" values="0.3:1.1:0.1"/>
     <measurement kind="sliding" particle="Chicken" surface="Chicken"/>
     <fit model="quadratic" x="measurement"/>
   </stage>
   <stage name="sf-peanut-peanut" method="sweep" note="3.2.3, Figure 6c">
+    <set path="interaction:Peanut:Peanut:rolling_friction" value="2"/>
     <parameter path="interaction:Peanut:Peanut:static_friction" values="0.3:1.1:0.1"/>
     <measurement kind="sliding" particle="Peanut" surface="Peanut"/>
     <fit model="quadratic" x="measurement"/>
   </stage>
   <stage name="sf-scallion-scallion" method="sweep" note="3.2.4, Figure 6d">
+    <set path="interaction:Scallion:Scallion:rolling_friction" value="2"/>
     <parameter path="interaction:Scallion:Scallion:static_friction" values="0.3:1.1:0.1"/>
     <measurement kind="sliding" particle="Scallion" surface="Scallion"/>
     <fit model="quadratic" x="measurement"/>
@@ -66,18 +82,21 @@
        relative error against the lab's tan(angle) of the same way (the asterisks of Table 2: peanut
        on chicken 0.667 vs 0.675, chicken on scallion 0.602 vs 0.589, peanut on scallion 0.727 vs 0.742). -->
   <stage name="sf-chicken-peanut" method="pick-closer" rule="closed-form" note="Table 2, kept: peanut on chicken board">
+    <set path="interaction:Chicken:Peanut:rolling_friction" value="2"/>
     <parameter path="interaction:Chicken:Peanut:static_friction" values="0.3:1.1:0.1"/>
     <measurement kind="sliding" particle="Chicken" surface="Peanut"/>
     <measurement kind="sliding" particle="Peanut" surface="Chicken"/>
     <fit model="quadratic" x="measurement"/>
   </stage>
   <stage name="sf-chicken-scallion" method="pick-closer" rule="closed-form" note="Table 2, kept: chicken on scallion board">
+    <set path="interaction:Chicken:Scallion:rolling_friction" value="2"/>
     <parameter path="interaction:Chicken:Scallion:static_friction" values="0.3:1.1:0.1"/>
     <measurement kind="sliding" particle="Chicken" surface="Scallion"/>
     <measurement kind="sliding" particle="Scallion" surface="Chicken"/>
     <fit model="quadratic" x="measurement"/>
   </stage>
   <stage name="sf-peanut-scallion" method="pick-closer" rule="closed-form" note="Table 2, kept: peanut on scallion board">
+    <set path="interaction:Peanut:Scallion:rolling_friction" value="2"/>
     <parameter path="interaction:Peanut:Scallion:static_friction" values="0.3:1.1:0.1"/>
     <measurement kind="sliding" particle="Peanut" surface="Scallion"/>
     <measurement kind="sliding" particle="Scallion" surface="Peanut"/>
@@ -142,52 +161,54 @@
   </stage>
 
   <!-- ==== 3.4 Restitution: dropped from 300 mm, rebound height h =================================
-       "Ten points were taken for each group", range not given: 0.05 .. 0.50 in steps of 0.05 brackets
-       every Table 4 value (0.118 .. 0.417). Quadratic fit e = a + b h + c h^2 read at the lab h
+       "Ten points were taken for each group", range not given. The Table 4 values are 0.118 .. 0.417,
+       but a multi-sphere piece landing on an edge turns part of its impact into spin and rebounds
+       lower than a sphere of the same restitution (chicken on PMMA: input 0.417 gives e = 0.28), so
+       the sweep runs 0.1 .. 0.9 in steps of 0.1 to bracket the lab's rebound heights. Quadratic fit e = a + b h + c h^2 read at the lab h
        (Figure 10; the conclusions' "exponential fitting" contradicts the printed equations). Nine
        pairs, one way each, as the lab measured them (lab.xml: "A-B" = A dropped on a B board). -->
   <stage name="e-chicken-pmma" method="sweep" note="Table 4">
-    <parameter path="interaction:Chicken:PMMA:restitution" values="0.05:0.5:0.05"/>
+    <parameter path="interaction:Chicken:PMMA:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Chicken" surface="PMMA"/>
     <fit model="quadratic" x="measurement"/>
   </stage>
   <stage name="e-peanut-pmma" method="sweep" note="Table 4">
-    <parameter path="interaction:Peanut:PMMA:restitution" values="0.05:0.5:0.05"/>
+    <parameter path="interaction:Peanut:PMMA:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Peanut" surface="PMMA"/>
     <fit model="quadratic" x="measurement"/>
   </stage>
   <stage name="e-scallion-pmma" method="sweep" note="Table 4">
-    <parameter path="interaction:Scallion:PMMA:restitution" values="0.05:0.5:0.05"/>
+    <parameter path="interaction:Scallion:PMMA:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Scallion" surface="PMMA"/>
     <fit model="quadratic" x="measurement"/>
   </stage>
   <stage name="e-chicken-chicken" method="sweep" note="Table 4">
-    <parameter path="interaction:Chicken:Chicken:restitution" values="0.05:0.5:0.05"/>
+    <parameter path="interaction:Chicken:Chicken:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Chicken" surface="Chicken"/>
     <fit model="quadratic" x="measurement"/>
   </stage>
   <stage name="e-peanut-peanut" method="sweep" note="Table 4">
-    <parameter path="interaction:Peanut:Peanut:restitution" values="0.05:0.5:0.05"/>
+    <parameter path="interaction:Peanut:Peanut:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Peanut" surface="Peanut"/>
     <fit model="quadratic" x="measurement"/>
   </stage>
   <stage name="e-scallion-scallion" method="sweep" note="Table 4">
-    <parameter path="interaction:Scallion:Scallion:restitution" values="0.05:0.5:0.05"/>
+    <parameter path="interaction:Scallion:Scallion:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Scallion" surface="Scallion"/>
     <fit model="quadratic" x="measurement"/>
   </stage>
   <stage name="e-chicken-peanut" method="sweep" note="Table 4">
-    <parameter path="interaction:Chicken:Peanut:restitution" values="0.05:0.5:0.05"/>
+    <parameter path="interaction:Chicken:Peanut:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Chicken" surface="Peanut"/>
     <fit model="quadratic" x="measurement"/>
   </stage>
   <stage name="e-chicken-scallion" method="sweep" note="Table 4">
-    <parameter path="interaction:Chicken:Scallion:restitution" values="0.05:0.5:0.05"/>
+    <parameter path="interaction:Chicken:Scallion:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Chicken" surface="Scallion"/>
     <fit model="quadratic" x="measurement"/>
   </stage>
   <stage name="e-peanut-scallion" method="sweep" note="Table 4">
-    <parameter path="interaction:Peanut:Scallion:restitution" values="0.05:0.5:0.05"/>
+    <parameter path="interaction:Peanut:Scallion:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Peanut" surface="Scallion"/>
     <fit model="quadratic" x="measurement"/>
   </stage>
@@ -247,6 +268,19 @@
   <!-- ==== Validation: the final deck against every pile of the lab ================================
        The mixture was the paper's only validation (0.05 %); the single-material piles check that the
        cross-pair energies did not undo the same-material ones. -->
+  <!-- The board tests on PMMA with the calibrated deck: does each stage's value still hold once the
+       others have changed (rolling friction after static friction, restitution after both)? -->
+  <stage name="validation-pmma" method="validate" repeats="10" tolerance="5 %">
+    <measurement kind="sliding" particle="Chicken" surface="PMMA"/>
+    <measurement kind="sliding" particle="Peanut" surface="PMMA"/>
+    <measurement kind="sliding" particle="Scallion" surface="PMMA"/>
+    <measurement kind="rolling" particle="Chicken" surface="PMMA"/>
+    <measurement kind="rolling" particle="Peanut" surface="PMMA"/>
+    <measurement kind="rolling" particle="Scallion" surface="PMMA"/>
+    <measurement kind="drop" particle="Chicken" surface="PMMA"/>
+    <measurement kind="drop" particle="Peanut" surface="PMMA"/>
+    <measurement kind="drop" particle="Scallion" surface="PMMA"/>
+  </stage>
   <stage name="validation" method="validate" repeats="10" tolerance="3 %" note="4.3.2, Figure 14">
     <measurement kind="repose" blend="Chicken Peanut Scallion" surface="PMMA"/>
     <measurement kind="repose" particle="Chicken" surface="PMMA"/>

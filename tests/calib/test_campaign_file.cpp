@@ -46,8 +46,8 @@ TEST_CASE("the Kung Pao campaign loads and validates against its deck and lab", 
   CHECK(r.diagnostics.items.empty());  // not even a warning
   const CampaignFile& c = *r.campaign;
   // 9 static friction + 9 rolling friction + 9 restitution + 3 surface energies + ascent, design,
-  // optimum, validation.
-  CHECK(c.stages.size() == 34);
+  // optimum, the PMMA board validation and the pile validation.
+  CHECK(c.stages.size() == 35);
   CHECK(c.defaults.repeats == 10);
   CHECK(c.deck_path == std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/deck.xml");
 
@@ -408,4 +408,34 @@ TEST_CASE("the example of docs/campaign-format.md reads and validates", "[campai
   const auto& val = stage(c, "validation");
   CHECK(val.measurements[1].tolerance->value == Approx(0.5 * kDeg));
   CHECK(calib::apply_preset(c, "quick").stages[3].steps == 4);  // ascent: min(5, 4)
+}
+
+TEST_CASE("a preset may run a subset of the stages, never one without what it builds on", "[campaign]") {
+  const CampaignFile& c = *sample().campaign;
+  const CampaignFile first = calib::apply_preset(c, "first-look");
+  REQUIRE(first.stages.size() == 10);
+  CHECK(first.stages.front().name == "sf-chicken-pmma");
+  CHECK(first.stages.back().name == "validation-pmma");
+  CHECK(first.stages[0].repeats == 2);
+  CHECK(first.stages[0].parameter->values.size() == 5);
+  // The sliding stages measure a body that cannot roll (their own <set>, not the deck's value).
+  REQUIRE(first.stages[0].settings.size() == 1);
+  CHECK(first.stages[0].settings[0].path == "interaction:Chicken:PMMA:rolling_friction");
+
+  const std::string head = R"(<campaign format="demcal-campaign" version="1"><deck href="d.xml"/><lab href="l.xml"/>)";
+  const std::string stages = R"(
+<stage name="path" method="steepest-ascent" steps="3">
+  <factor path="jkr:Chicken:Peanut:surface_energy" start="0.2" step="0.2"/>
+  <measurement kind="repose" particle="Chicken" surface="PMMA"/>
+</stage>
+<stage name="bbd" method="box-behnken">
+  <factor path="a:b:c:d" low="0" high="1"/><factor path="a:b:c:e" low="0" high="1"/><factor path="a:b:c:f" low="0" high="1"/>
+  <measurement kind="repose" particle="Chicken" surface="PMMA"/>
+</stage></campaign>)";
+  const auto unknown = calib::read_campaign_string(head + "\n<preset name=\"p\" stages=\"path nope\"/>" + stages, "c.xml");
+  CHECK_FALSE(unknown.campaign);
+  CHECK_THAT(unknown.diagnostics.format(), Catch::Contains("c.xml:2: preset@stages: found 'nope', expected the name of a stage"));
+  const auto fine = calib::read_campaign_string(head + "\n<preset name=\"p\" stages=\"path\"/>" + stages, "c.xml");
+  INFO(fine.diagnostics.format());
+  CHECK(fine.campaign);
 }

@@ -215,6 +215,12 @@ CampaignFile apply_preset(const CampaignFile& campaign, const std::string& name)
                                 (names.empty() ? std::string("none") : campaign_detail::join(names)));
   }
   CampaignFile out = campaign;
+  if (!p->stages.empty()) {
+    std::vector<CampaignStage> kept;
+    for (const auto& s : out.stages)
+      if (std::find(p->stages.begin(), p->stages.end(), s.name) != p->stages.end()) kept.push_back(s);
+    out.stages = std::move(kept);
+  }
   auto cap = [](int& v, const std::optional<int>& limit) {
     if (limit) v = std::min(v, *limit);
   };

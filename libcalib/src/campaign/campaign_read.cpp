@@ -288,7 +288,7 @@ class CampaignReader {
 
   void read_preset(const XMLElement* e) {
     check_attributes(e, {"name", "repeats", "points", "centre-points", "solutions", "steps",
-                         "time-step-fraction"});
+                         "time-step-fraction", "stages"});
     CampaignPreset p;
     p.source.line = e->GetLineNum();
     p.name = text(e, "name", true).value_or("");
@@ -300,6 +300,11 @@ class CampaignReader {
     p.solutions = integer(e, "solutions", 1);
     p.steps = integer(e, "steps", 2);
     p.time_step_fraction = time_step_fraction(e);
+    if (const char* v = e->Attribute("stages")) {
+      std::istringstream names(v);
+      for (std::string n; names >> n;) p.stages.push_back(n);
+      if (p.stages.empty()) error(e, "stages", quote(v), "stage names separated by spaces");
+    }
     c_.presets.push_back(std::move(p));
     preset_elements_.push_back(e);
   }
@@ -308,6 +313,7 @@ class CampaignReader {
   void check_presets() {
     for (std::size_t i = 0; i < c_.presets.size(); ++i) {
       const CampaignPreset& p = c_.presets[i];
+      check_preset_stages(preset_elements_[i], p);
       if (!p.points) continue;
       for (const CampaignStage& s : c_.stages) {
         if (!s.parameter || s.parameter->values.empty()) continue;
@@ -319,6 +325,25 @@ class CampaignReader {
                     std::to_string(n) + " points",
                 "at least " + std::to_string(need) + " points (the fewest its fit can use)");
       }
+    }
+  }
+
+  /// Every stage a preset names exists, and no stage it keeps refers to one it skips.
+  void check_preset_stages(const XMLElement* e, const CampaignPreset& p) {
+    if (p.stages.empty()) return;
+    const auto kept = [&](const std::string& n) { return std::find(p.stages.begin(), p.stages.end(), n) != p.stages.end(); };
+    for (const std::string& n : p.stages)
+      if (!c_.stage(n)) error(e, "stages", quote(n), "the name of a stage of this campaign");
+    for (const CampaignStage& s : c_.stages) {
+      if (!kept(s.name)) continue;
+      std::vector<std::string> refs;
+      if (!s.surface_stage.empty()) refs.push_back(s.surface_stage);
+      for (const StageFactor& f : s.factors)
+        if (!f.from_stage.empty()) refs.push_back(f.from_stage);
+      for (const std::string& r : refs)
+        if (!kept(r))
+          error(e, "stages", quote(s.name) + " without " + quote(r),
+                "every stage that " + quote(s.name) + " builds on (add " + quote(r) + ")");
     }
   }
 

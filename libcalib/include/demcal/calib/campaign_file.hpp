@@ -218,6 +218,9 @@ struct CampaignPreset {
   std::optional<int> solutions;      ///< optimum candidates at most
   std::optional<int> steps;          ///< steepest-ascent steps at most
   std::optional<double> time_step_fraction;  ///< replaces the defaults' (fraction of Rayleigh time)
+  /// Stages the preset runs, by name, in file order; empty = every stage. A first look can skip the
+  /// expensive piles; a kept stage may not depend on a skipped one.
+  std::vector<std::string> stages;
   io::SourceLine source;
   bool operator==(const CampaignPreset&) const = default;
 };
@@ -287,7 +290,7 @@ const io::LabMeasurement* find_lab_measurement(const io::LabData& lab, const Mea
 /// The virtual test of a lab measurement: its kind, particle or blend, surface and set-up values.
 TestSpec test_spec(const io::LabMeasurement& m);
 
-/// The campaign as preset `name` runs it: each stage's repeats, centre points, solutions and steps
+/// The campaign as preset `name` runs it: only the preset's stages when it names some; each stage's repeats, centre points, solutions and steps
 /// capped by the preset's, every sweep thinned to at most `points` values (evenly spaced over the
 /// written values, both ends kept), the time-step fraction replaced. Throws std::invalid_argument
 /// for an unknown preset name (listing the presets of the file).
