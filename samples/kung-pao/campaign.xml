@@ -26,9 +26,9 @@
   <preset name="quick" repeats="2" points="5" centre-points="2" solutions="2"/>
   <!-- A first look in minutes: friction, rolling friction and restitution on the PMMA board only
        (the cheap tests), checked by the PMMA validation. The README's first command runs this. -->
-  <preset name="first-look" repeats="2" points="5"
+  <preset name="first-look" repeats="10" points="5"
           stages="sf-chicken-pmma sf-peanut-pmma sf-scallion-pmma rf-chicken-pmma rf-peanut-pmma rf-scallion-pmma
-                  e-chicken-pmma e-peanut-pmma e-scallion-pmma validation-pmma"/>
+                  e-chicken-pmma e-peanut-pmma e-scallion-pmma validation-sliding validation-pmma"/>
 
   <!-- ==== 3.2 Static friction: inclined plane, lab mu = tan(angle) ==============================
        The paper swept mu 0.1 .. 0.5 in steps of 0.05 and fitted mu as a quadratic of the sliding
@@ -39,7 +39,10 @@
        than the real ones (a peanut or scallion template rolls at about atan(mu_r), 9-13 deg, long
        before the lab's 26-46 deg), so each sliding stage sets its pair's rolling friction to 2 for
        its own runs (a body that cannot roll below 63 deg) and measures friction alone, the issue's
-       "sliding angle of a non-rolling body = atan(mu)". The calibrated rolling friction comes later. -->
+       "sliding angle of a non-rolling body = atan(mu)". The calibrated rolling friction comes later.
+       The paper calibrates the surface energies last (4.1-4.3), so its board tests of food-food pairs
+       (3.2-3.4) ran without cohesion: those stages set the pair's JKR energy to 0 for their runs
+       (with the deck's 0.39 J/m2 a peanut stays on a peanut board up to 85 deg). -->
   <stage name="sf-chicken-pmma" method="sweep" note="3.2.1, Figure 6a">
     <set path="interaction:Chicken:PMMA:rolling_friction" value="2"/>
     <parameter path="interaction:Chicken:PMMA:static_friction" values="0.1:0.5:0.05"/>
@@ -61,18 +64,21 @@
   <!-- Same material: the piece on a cluster board of its own kind (3.2.2 - 3.2.4). -->
   <stage name="sf-chicken-chicken" method="sweep" note="3.2.2, Figure 6b">
     <set path="interaction:Chicken:Chicken:rolling_friction" value="2"/>
+    <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Chicken:static_friction" values="0.3:1.1:0.1"/>
     <measurement kind="sliding" particle="Chicken" surface="Chicken"/>
     <fit model="quadratic" x="measurement"/>
   </stage>
   <stage name="sf-peanut-peanut" method="sweep" note="3.2.3, Figure 6c">
     <set path="interaction:Peanut:Peanut:rolling_friction" value="2"/>
+    <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Peanut:static_friction" values="0.3:1.1:0.1"/>
     <measurement kind="sliding" particle="Peanut" surface="Peanut"/>
     <fit model="quadratic" x="measurement"/>
   </stage>
   <stage name="sf-scallion-scallion" method="sweep" note="3.2.4, Figure 6d">
     <set path="interaction:Scallion:Scallion:rolling_friction" value="2"/>
+    <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Scallion:Scallion:static_friction" values="0.3:1.1:0.1"/>
     <measurement kind="sliding" particle="Scallion" surface="Scallion"/>
     <fit model="quadratic" x="measurement"/>
@@ -83,6 +89,7 @@
        on chicken 0.667 vs 0.675, chicken on scallion 0.602 vs 0.589, peanut on scallion 0.727 vs 0.742). -->
   <stage name="sf-chicken-peanut" method="pick-closer" rule="closed-form" note="Table 2, kept: peanut on chicken board">
     <set path="interaction:Chicken:Peanut:rolling_friction" value="2"/>
+    <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Peanut:static_friction" values="0.3:1.1:0.1"/>
     <measurement kind="sliding" particle="Chicken" surface="Peanut"/>
     <measurement kind="sliding" particle="Peanut" surface="Chicken"/>
@@ -90,6 +97,7 @@
   </stage>
   <stage name="sf-chicken-scallion" method="pick-closer" rule="closed-form" note="Table 2, kept: chicken on scallion board">
     <set path="interaction:Chicken:Scallion:rolling_friction" value="2"/>
+    <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Scallion:static_friction" values="0.3:1.1:0.1"/>
     <measurement kind="sliding" particle="Chicken" surface="Scallion"/>
     <measurement kind="sliding" particle="Scallion" surface="Chicken"/>
@@ -97,6 +105,7 @@
   </stage>
   <stage name="sf-peanut-scallion" method="pick-closer" rule="closed-form" note="Table 2, kept: peanut on scallion board">
     <set path="interaction:Peanut:Scallion:rolling_friction" value="2"/>
+    <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Scallion:static_friction" values="0.3:1.1:0.1"/>
     <measurement kind="sliding" particle="Peanut" surface="Scallion"/>
     <measurement kind="sliding" particle="Scallion" surface="Peanut"/>
@@ -123,16 +132,19 @@
     <fit model="exponential" x="measurement"/>
   </stage>
   <stage name="rf-chicken-chicken" method="sweep" note="3.3.2, Figure 8b">
+    <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Chicken:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Chicken" surface="Chicken"/>
     <fit model="exponential" x="measurement"/>
   </stage>
   <stage name="rf-peanut-peanut" method="sweep" note="3.3.3, Figure 8c">
+    <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Peanut:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Peanut" surface="Peanut"/>
     <fit model="exponential" x="measurement"/>
   </stage>
   <stage name="rf-scallion-scallion" method="sweep" note="3.3.4, Figure 8d">
+    <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Scallion:Scallion:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Scallion" surface="Scallion"/>
     <fit model="exponential" x="measurement"/>
@@ -142,18 +154,21 @@
        gets wrong"), so there is no closed form to compare with. Instead each way's value is run in
        the other way's test and the one that reproduces the other lab distance better is kept. -->
   <stage name="rf-chicken-peanut" method="pick-closer" rule="cross-check" note="Table 3; paper kept peanut on chicken board">
+    <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Peanut:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Chicken" surface="Peanut"/>
     <measurement kind="rolling" particle="Peanut" surface="Chicken"/>
     <fit model="exponential" x="measurement"/>
   </stage>
   <stage name="rf-chicken-scallion" method="pick-closer" rule="cross-check" note="Table 3; paper kept scallion on chicken board">
+    <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Scallion:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Chicken" surface="Scallion"/>
     <measurement kind="rolling" particle="Scallion" surface="Chicken"/>
     <fit model="exponential" x="measurement"/>
   </stage>
   <stage name="rf-peanut-scallion" method="pick-closer" rule="cross-check" note="Table 3; paper kept scallion on peanut board">
+    <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Scallion:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Peanut" surface="Scallion"/>
     <measurement kind="rolling" particle="Scallion" surface="Peanut"/>
@@ -164,53 +179,63 @@
        "Ten points were taken for each group", range not given. The Table 4 values are 0.118 .. 0.417,
        but a multi-sphere piece landing on an edge turns part of its impact into spin and rebounds
        lower than a sphere of the same restitution (chicken on PMMA: input 0.417 gives e = 0.28), so
-       the sweep runs 0.1 .. 0.9 in steps of 0.1 to bracket the lab's rebound heights. Quadratic fit e = a + b h + c h^2 read at the lab h
+       the sweep runs 0.1 .. 0.9 in steps of 0.1 to bracket the lab's rebound heights. The rebound of
+       a piece scatters by half its mean from drop to drop; fitting e as a function of that noisy
+       height (the paper's way) flattens the curve (regression dilution: the first look read e = 0.38
+       for peanut on PMMA and the validation rebounded 13.2 mm for the lab's 21.2), so these stages
+       fit the height as a function of e and invert it (x="parameter": 22.6 mm). Quadratic fit e = a + b h + c h^2 read at the lab h
        (Figure 10; the conclusions' "exponential fitting" contradicts the printed equations). Nine
        pairs, one way each, as the lab measured them (lab.xml: "A-B" = A dropped on a B board). -->
   <stage name="e-chicken-pmma" method="sweep" note="Table 4">
     <parameter path="interaction:Chicken:PMMA:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Chicken" surface="PMMA"/>
-    <fit model="quadratic" x="measurement"/>
+    <fit model="quadratic" x="parameter"/>
   </stage>
   <stage name="e-peanut-pmma" method="sweep" note="Table 4">
     <parameter path="interaction:Peanut:PMMA:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Peanut" surface="PMMA"/>
-    <fit model="quadratic" x="measurement"/>
+    <fit model="quadratic" x="parameter"/>
   </stage>
   <stage name="e-scallion-pmma" method="sweep" note="Table 4">
     <parameter path="interaction:Scallion:PMMA:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Scallion" surface="PMMA"/>
-    <fit model="quadratic" x="measurement"/>
+    <fit model="quadratic" x="parameter"/>
   </stage>
   <stage name="e-chicken-chicken" method="sweep" note="Table 4">
+    <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Chicken:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Chicken" surface="Chicken"/>
-    <fit model="quadratic" x="measurement"/>
+    <fit model="quadratic" x="parameter"/>
   </stage>
   <stage name="e-peanut-peanut" method="sweep" note="Table 4">
+    <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Peanut:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Peanut" surface="Peanut"/>
-    <fit model="quadratic" x="measurement"/>
+    <fit model="quadratic" x="parameter"/>
   </stage>
   <stage name="e-scallion-scallion" method="sweep" note="Table 4">
+    <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Scallion:Scallion:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Scallion" surface="Scallion"/>
-    <fit model="quadratic" x="measurement"/>
+    <fit model="quadratic" x="parameter"/>
   </stage>
   <stage name="e-chicken-peanut" method="sweep" note="Table 4">
+    <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Peanut:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Chicken" surface="Peanut"/>
-    <fit model="quadratic" x="measurement"/>
+    <fit model="quadratic" x="parameter"/>
   </stage>
   <stage name="e-chicken-scallion" method="sweep" note="Table 4">
+    <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Scallion:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Chicken" surface="Scallion"/>
-    <fit model="quadratic" x="measurement"/>
+    <fit model="quadratic" x="parameter"/>
   </stage>
   <stage name="e-peanut-scallion" method="sweep" note="Table 4">
+    <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Scallion:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Peanut" surface="Scallion"/>
-    <fit model="quadratic" x="measurement"/>
+    <fit model="quadratic" x="parameter"/>
   </stage>
 
   <!-- ==== 4.1 Same-material surface energy: single-material piles on PMMA ========================
@@ -270,10 +295,16 @@
        cross-pair energies did not undo the same-material ones. -->
   <!-- The board tests on PMMA with the calibrated deck: does each stage's value still hold once the
        others have changed (rolling friction after static friction, restitution after both)? -->
-  <stage name="validation-pmma" method="validate" repeats="10" tolerance="5 %">
+  <stage name="validation-sliding" method="validate" repeats="10" tolerance="5 %"
+         note="as the sliding stages measured: a body that does not roll">
+    <set path="interaction:Chicken:PMMA:rolling_friction" value="2"/>
+    <set path="interaction:Peanut:PMMA:rolling_friction" value="2"/>
+    <set path="interaction:Scallion:PMMA:rolling_friction" value="2"/>
     <measurement kind="sliding" particle="Chicken" surface="PMMA"/>
     <measurement kind="sliding" particle="Peanut" surface="PMMA"/>
     <measurement kind="sliding" particle="Scallion" surface="PMMA"/>
+  </stage>
+  <stage name="validation-pmma" method="validate" repeats="10" tolerance="5 %">
     <measurement kind="rolling" particle="Chicken" surface="PMMA"/>
     <measurement kind="rolling" particle="Peanut" surface="PMMA"/>
     <measurement kind="rolling" particle="Scallion" surface="PMMA"/>

@@ -46,8 +46,8 @@ TEST_CASE("the Kung Pao campaign loads and validates against its deck and lab", 
   CHECK(r.diagnostics.items.empty());  // not even a warning
   const CampaignFile& c = *r.campaign;
   // 9 static friction + 9 rolling friction + 9 restitution + 3 surface energies + ascent, design,
-  // optimum, the PMMA board validation and the pile validation.
-  CHECK(c.stages.size() == 35);
+  // optimum, the PMMA board validations (sliding, rolling and drop) and the pile validation.
+  CHECK(c.stages.size() == 36);
   CHECK(c.defaults.repeats == 10);
   CHECK(c.deck_path == std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/deck.xml");
 
@@ -413,10 +413,10 @@ TEST_CASE("the example of docs/campaign-format.md reads and validates", "[campai
 TEST_CASE("a preset may run a subset of the stages, never one without what it builds on", "[campaign]") {
   const CampaignFile& c = *sample().campaign;
   const CampaignFile first = calib::apply_preset(c, "first-look");
-  REQUIRE(first.stages.size() == 10);
+  REQUIRE(first.stages.size() == 11);
   CHECK(first.stages.front().name == "sf-chicken-pmma");
   CHECK(first.stages.back().name == "validation-pmma");
-  CHECK(first.stages[0].repeats == 2);
+  CHECK(first.stages[0].repeats == 10);
   CHECK(first.stages[0].parameter->values.size() == 5);
   // The sliding stages measure a body that cannot roll (their own <set>, not the deck's value).
   REQUIRE(first.stages[0].settings.size() == 1);
