@@ -201,6 +201,11 @@ double ContactTable::interaction_range(int mat_i, int mat_j, double r_i, double 
 
 ContactResult ContactTable::compute(int mat_i, int mat_j, const ContactKinematics& k,
                                     double* history) const {
+  return compute(mat_i, mat_j, k, history, nullptr);
+}
+
+ContactResult ContactTable::compute(int mat_i, int mat_j, const ContactKinematics& k,
+                                    double* history, const contact::JkrConstants* jkr) const {
   const PairLaw& p = laws_[mat_i * n_ + mat_j];
   ContactResult out;
   const double R = contact::equivalent_radius(k.r_i, k.r_j);
@@ -216,7 +221,9 @@ ContactResult ContactTable::compute(int mat_i, int mat_j, const ContactKinematic
   switch (p.cohesion) {
     case CohesionKind::none: break;
     case CohesionKind::jkr:
-      patch = contact::jkr_patch(p.E_star, R, p.jkr_gamma, k.overlap, history + layout_.jkr);
+      patch = jkr && p.jkr_gamma > 0.0
+                  ? contact::jkr_patch(*jkr, p.E_star, R, p.jkr_gamma, k.overlap, history + layout_.jkr)
+                  : contact::jkr_patch(p.E_star, R, p.jkr_gamma, k.overlap, history + layout_.jkr);
       break;
   }
   if (!patch.touching) {

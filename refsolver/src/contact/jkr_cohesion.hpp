@@ -63,11 +63,31 @@ inline double jkr_pullout_force(double R_star, double gamma) {
   return 1.5 * std::numbers::pi * gamma * R_star;
 }
 
-/// Contact radius a on the stable branch for overlap d >= the minimum of d(a), m.
-inline double jkr_contact_radius(double E_star, double R_star, double gamma, double d) {
-  const double cR = std::sqrt(4.0 * std::numbers::pi * gamma / E_star) * R_star;
+/// The constants of a JKR contact that depend only on E*, R* and gamma (the engine computes them
+/// once per neighbour-list rebuild instead of per contact per step; results are the same bits).
+struct JkrConstants {
+  double critical_overlap = 0.0;  ///< d_c = jkr_critical_overlap, m (<= 0)
+  double cR = 0.0;                ///< sqrt(4 pi gamma / E*) R*, m^(3/2)
+  double s_floor = 0.0;           ///< cbrt(2 cR): Newton's lowest starting point for sqrt(a), m^(1/2)
+  double pullout2 = 0.0;          ///< 2 jkr_pullout_force(R*, gamma), N
+};
+
+/// JkrConstants for gamma > 0.
+inline JkrConstants jkr_constants(double E_star, double R_star, double gamma) {
+  JkrConstants c;
+  c.critical_overlap = jkr_critical_overlap(E_star, R_star, gamma);
+  c.cR = std::sqrt(4.0 * std::numbers::pi * gamma / E_star) * R_star;
+  c.s_floor = std::cbrt(2.0 * c.cR);
+  c.pullout2 = 2.0 * jkr_pullout_force(R_star, gamma);
+  return c;
+}
+
+/// Contact radius a on the stable branch for overlap d >= the minimum of d(a), m, with the pair's
+/// constants precomputed.
+inline double jkr_contact_radius(const JkrConstants& c, double R_star, double d) {
+  const double cR = c.cR;
   const double dR = d * R_star;
-  double s = std::max(std::cbrt(2.0 * cR), std::sqrt(std::sqrt(2.0 * std::max(dR, 0.0))));
+  double s = std::max(c.s_floor, std::sqrt(std::sqrt(2.0 * std::max(dR, 0.0))));
   for (int it = 0; it < 100; ++it) {
     const double s2 = s * s;
     const double f = s2 * s2 - cR * s - dR;
@@ -80,22 +100,33 @@ inline double jkr_contact_radius(double E_star, double R_star, double gamma, dou
   return s * s;
 }
 
-/// The JKR patch for overlap d; flag: the pair's 1-double touch history (0 or 1), updated.
-inline Patch jkr_patch(double E_star, double R_star, double gamma, double d, double* flag) {
-  if (gamma <= 0.0) return hertz_patch(E_star, R_star, d);
+/// Contact radius a on the stable branch for overlap d >= the minimum of d(a), m.
+inline double jkr_contact_radius(double E_star, double R_star, double gamma, double d) {
+  return jkr_contact_radius(jkr_constants(E_star, R_star, gamma), R_star, d);
+}
+
+/// The JKR patch for overlap d with the pair's constants (gamma > 0); flag as below.
+inline Patch jkr_patch(const JkrConstants& c, double E_star, double R_star, double gamma, double d,
+                       double* flag) {
   if (d > 0.0) *flag = 1.0;
   Patch p;
   if (*flag == 0.0) return p;
-  if (d < jkr_critical_overlap(E_star, R_star, gamma)) {
+  if (d < c.critical_overlap) {
     *flag = 0.0;
     return p;
   }
   p.touching = true;
-  p.a = jkr_contact_radius(E_star, R_star, gamma, d);
+  p.a = jkr_contact_radius(c, R_star, d);
   p.f_elastic = jkr_force(E_star, R_star, gamma, p.a);
   p.S_n = 2.0 * E_star * p.a;
-  p.load = std::max(0.0, p.f_elastic + 2.0 * jkr_pullout_force(R_star, gamma));
+  p.load = std::max(0.0, p.f_elastic + c.pullout2);
   return p;
+}
+
+/// The JKR patch for overlap d; flag: the pair's 1-double touch history (0 or 1), updated.
+inline Patch jkr_patch(double E_star, double R_star, double gamma, double d, double* flag) {
+  if (gamma <= 0.0) return hertz_patch(E_star, R_star, d);
+  return jkr_patch(jkr_constants(E_star, R_star, gamma), E_star, R_star, gamma, d, flag);
 }
 
 }  // namespace demcal::refsolver::contact

@@ -57,6 +57,8 @@ PairConst System::Impl::pair_constants(std::size_t k, double* cut2) const {
       break;
   }
   c.law = &law;
+  c.has_jkr = law.cohesion == CohesionKind::jkr && law.jkr_gamma > 0.0;
+  if (c.has_jkr) c.jkr = contact::jkr_constants(law.E_star, c.R_star, law.jkr_gamma);
   c.centred_i = bc.sphere_count[I] == 1 && sc.offset[i].isZero(0.0);
   c.centred_j = bc.sphere_count[J] == 1 && sc.offset[j].isZero(0.0);
   c.fast = law.normal == NormalKind::hertz && law.cohesion == CohesionKind::none &&
@@ -183,7 +185,9 @@ void System::Impl::pair_forces() {
     kin.dt = step_dt;
     kin.defer_rolling = true;
     double* h = history.data() + k * H;
-    const ContactResult r = pp.compute(sc.material[a], sc.material[b], kin, h);
+    const PairConst& pc = pair_const[k];
+    const ContactResult r =
+        pp.compute(sc.material[a], sc.material[b], kin, h, pc.has_jkr ? &pc.jkr : nullptr);
     if (!r.active) {
       if (touching[k]) std::fill_n(h, H, 0.0);
       touching[k] = 0;

@@ -86,28 +86,75 @@ void System::Impl::rebuild() {
   touching.swap(new_touching);
   slots.resize(np);
   slot_active.resize(np);
-  // Static walls: mark the spheres that may reach one before the next rebuild.
-  near_wall.assign(ns, walls_static ? 0 : 1);
-  if (walls_static && walls.size() > 0)
-    for (std::size_t s = 0; s < ns; ++s) {
-      hits.clear();
-      walls.query(st.spheres.position[s], sc.contact_radius[s], sphere_wall_range[s] + skin, hits);
-      near_wall[s] = hits.empty() ? 0 : 1;
-    }
-  if (any_fixed)  // fixed particles ignore walls
-    for (std::size_t s = 0; s < ns; ++s)
-      if (is_fixed(sc.body[s])) near_wall[s] = 0;
+  refresh_near_wall();
   ++summary.neighbour_rebuilds;
+}
+
+// The near-wall filter. A sphere whose surface was farther than its wall range + one skin from
+// every wall at the refresh cannot touch one while its own motion plus the wall's motion,
+// relative to each other, stays below that skin: the distance from a point to a fixed surface
+// changes at most by as much as the point moves (in the wall's own frame, where Walls::query
+// measures it). Without the filter, every sphere would query every wall every step; a funnel
+// mesh made that the costliest part of the step (more than the contacts).
+void System::Impl::refresh_near_wall() {
+  const std::size_t ns = st.sphere_count(), nw = walls.size();
+  const auto& sc = st.sphere_constants;
+  near_wall.assign(ns, 0);
+  wall_ref_position = st.spheres.position;
+  wall_ref_R.resize(nw);
+  wall_ref_T.resize(nw);
+  wall_ref_extent = 0.0;
+  wall_move = 0.0;
+  for (std::size_t w = 0; w < nw; ++w) {
+    wall_ref_R[w] = walls.rotation(static_cast<int>(w));
+    wall_ref_T[w] = walls.translation(static_cast<int>(w));
+  }
+  if (nw == 0) return;
+  for (std::size_t s = 0; s < ns; ++s) {
+    if (any_fixed && is_fixed(sc.body[s])) continue;  // fixed particles ignore walls
+    hits.clear();
+    walls.query(st.spheres.position[s], sc.contact_radius[s], sphere_wall_range[s] + skin, hits);
+    near_wall[s] = hits.empty() ? 0 : 1;
+  }
+  if (walls_static) return;
+  // Lever arm of a wall rotation: the largest distance of a sphere from a wall's origin.
+  for (std::size_t s = 0; s < ns; ++s)
+    for (std::size_t w = 0; w < nw; ++w)
+      wall_ref_extent = std::max(wall_ref_extent, (st.spheres.position[s] - wall_ref_T[w]).norm());
+}
+
+// A sphere at c, seen from wall w, is at R^T (c - T). Since the refresh (R0, T0, c0) that moved by
+//   R^T (c - c0) + (R - R0)^T (c0 - T0) + R^T (T0 - T),
+// so by at most |c - c0| + |R - R0|_F |c0 - T0| + |T - T0|; this returns the last two terms'
+// largest value over the walls (|c0 - T0| <= wall_ref_extent).
+double System::Impl::wall_motion_bound() const {
+  double bound = 0.0;
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    const double dT = (walls.translation(static_cast<int>(w)) - wall_ref_T[w]).norm();
+    const double dR = (walls.rotation(static_cast<int>(w)) - wall_ref_R[w]).norm();  // Frobenius
+    bound = std::max(bound, dT + dR * wall_ref_extent);
+  }
+  return bound;
 }
 
 void System::Impl::maybe_rebuild() {
   const std::size_t ns = st.sphere_count();
   const double limit2 = 0.25 * skin * skin;
-  for (std::size_t s = 0; s < ns; ++s)
-    if ((st.spheres.position[s] - ref_position[s]).squaredNorm() > limit2) {
-      rebuild();
+  // The near-wall filter expires once a sphere's motion plus the walls' motion reaches the skin
+  // (refresh_near_wall); 0.999 keeps rounding in the distances from mattering.
+  wall_move = walls_static ? 0.0 : wall_motion_bound();
+  const double room = 0.999 * skin - wall_move;
+  bool refresh = room <= 0.0;
+  const double room2 = refresh ? 0.0 : room * room;
+  for (std::size_t s = 0; s < ns; ++s) {
+    const Vec3& p = st.spheres.position[s];
+    if ((p - ref_position[s]).squaredNorm() > limit2) {
+      rebuild();  // refreshes the filter too
       return;
     }
+    if (!refresh && (p - wall_ref_position[s]).squaredNorm() >= room2) refresh = true;
+  }
+  if (refresh) refresh_near_wall();
 }
 
 void System::Impl::wall_forces() {

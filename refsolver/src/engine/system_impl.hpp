@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "body_forces/body_force.hpp"
+#include "contact/jkr_cohesion.hpp"
 #include "demcal/refsolver/contact/contact_law.hpp"
 #include "demcal/refsolver/geometry/walls.hpp"
 #include "demcal/refsolver/neighbours.hpp"
@@ -34,6 +35,10 @@ struct PairConst {
   double roll_i;   // deferred rolling limit per unit load on i, m (mu_r r_i, or mu_r R* for RVD)
   double roll_j;   // the same on j (0 for standard against a fixed body: it is not integrated)
   const PairLaw* law;
+  // JKR pairs (general path): d_c, Newton's start and the pull-out force for this pair's R*, so
+  // the contact does not recompute two cube roots and a square root every step.
+  contact::JkrConstants jkr;
+  bool has_jkr;
   bool fast;       // Hertz (+ EDEM damping, Mindlin, standard/RVD rolling): the inline kernel
   // The sphere is its body's only one, at the centre of mass (sphere centre == body position, as
   // update_sphere_positions copies it): the lever arm follows from n without reading the body's
@@ -82,7 +87,7 @@ struct System::Impl {
   State st;
   ContactTable pp, pg;
   Walls walls;
-  bool walls_static = true;  // no kinematics: the near-wall filter is valid between rebuilds
+  bool walls_static = true;  // no kinematics: the near-wall filter only expires with the spheres
   std::vector<std::unique_ptr<BodyForce>> body_forces;
   std::vector<double> body_mean_inertia;  // per body, mean principal moment (rolling laws)
   // Bodies with equal principal moments (single spheres): integrated with their world angular
@@ -122,7 +127,16 @@ struct System::Impl {
   std::vector<double> scratch_cutoff2;
 
   // --- walls ---
-  std::vector<unsigned char> near_wall;  // sphere may touch a static wall before the next rebuild
+  // Near-wall filter (engine/step.cpp, refresh_near_wall): near_wall[s] = 1 when sphere s may
+  // touch a wall before the filter expires. It was built from the spheres at wall_ref_position
+  // and the walls at the poses wall_ref_R, wall_ref_T, with a reach of one skin; it stays valid
+  // while a sphere's motion plus a wall's motion, relative to each other, stays below the skin.
+  std::vector<unsigned char> near_wall;
+  std::vector<Vec3> wall_ref_position;          // per sphere, m
+  std::vector<Eigen::Matrix3d> wall_ref_R;      // per wall
+  std::vector<Vec3> wall_ref_T;                 // per wall, m
+  double wall_ref_extent = 0.0;  // m, max |c - T| over spheres and moving walls at the refresh
+  double wall_move = 0.0;        // m, bound on the walls' motion since the refresh (this step)
   std::vector<WallHit> hits;
   std::vector<WallContact> wall_contacts, new_wall_contacts;
   std::vector<double> wall_history, new_wall_history;
@@ -151,6 +165,12 @@ struct System::Impl {
   /// Rebuild the Verlet list if some sphere moved more than skin / 2; keeps history by key.
   void maybe_rebuild();
   void rebuild();
+  /// Recompute near_wall from the current spheres and walls (done by rebuild, and when the walls'
+  /// motion since the last refresh uses up the skin).
+  void refresh_near_wall();
+  /// Upper bound on how far any sphere centre, seen in any moving wall's own frame, can have
+  /// moved because the wall moved since the last refresh, m (0 for static walls).
+  double wall_motion_bound() const;
   /// Forces and torques of the current state into st.bodies.force / torque.
   void compute_forces();
   void pair_forces();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <stdexcept>
 
@@ -181,18 +182,28 @@ void MeshIndex::collect(const Eigen::Vector3d& c, double range, std::vector<Raw>
     clo[a] = std::clamp(static_cast<int>(std::floor((qlo[a] - lo_[a]) / cell_[a])), 0, dims_[a] - 1);
     chi[a] = std::clamp(static_cast<int>(std::floor((qhi[a] - lo_[a]) / cell_[a])), 0, dims_[a] - 1);
   }
-  // Candidates from every cell of the query box, each once (sorted: also fixes the test order).
+  // Candidates from every cell of the query box, each once. A triangle crossing several cells is
+  // listed in each; a per-thread stamp per triangle (the query's number) skips the repeats, which
+  // costs less than sorting the list (the sort was a fifth of a funnel query). The order of the
+  // candidates does not matter: query() sorts the hits by feature and triangle.
   thread_local std::vector<int> candidates;
+  thread_local std::vector<std::uint64_t> stamp;
+  thread_local std::uint64_t query_number = 0;
+  // Numbers only grow, so stamps left by another mesh's queries never match this query's.
+  if (stamp.size() < tris_.size()) stamp.resize(tris_.size(), 0);
+  ++query_number;
   candidates.clear();
   for (int i = clo[0]; i <= chi[0]; ++i)
     for (int j = clo[1]; j <= chi[1]; ++j)
       for (int k = clo[2]; k <= chi[2]; ++k) {
         const std::size_t cell = (static_cast<std::size_t>(i) * dims_[1] + j) * dims_[2] + k;
-        candidates.insert(candidates.end(), cell_items_.begin() + cell_start_[cell],
-                          cell_items_.begin() + cell_start_[cell + 1]);
+        for (int c = cell_start_[cell]; c < cell_start_[cell + 1]; ++c) {
+          const int t = cell_items_[c];
+          if (stamp[t] == query_number) continue;
+          stamp[t] = query_number;
+          candidates.push_back(t);
+        }
       }
-  std::sort(candidates.begin(), candidates.end());
-  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
   const double range2 = range * range;
   for (const int t : candidates) {
     const auto& v = tris_[t];

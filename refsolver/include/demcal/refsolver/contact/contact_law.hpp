@@ -151,6 +151,10 @@ struct HistoryLayout {
 };
 
 /// A composed contact law chain for all material pairs of a deck.
+namespace contact {
+struct JkrConstants;  // contact/jkr_cohesion.hpp (engine-internal)
+}
+
 class ContactTable {
  public:
   /// Which contacts a chain is for; decides which material pairs must have an interaction.
@@ -179,6 +183,10 @@ class ContactTable {
   /// engine for a new contact, updated in place. Stateless otherwise; thread-safe for distinct
   /// histories.
   ContactResult compute(int mat_i, int mat_j, const ContactKinematics& k, double* history) const;
+  /// The same, with the pair's JKR constants precomputed for R* of k's radii (the engine keeps them
+  /// per neighbour pair; contact/jkr_cohesion.hpp). jkr may be null: then as above. Same bits.
+  ContactResult compute(int mat_i, int mat_j, const ContactKinematics& k, double* history,
+                        const contact::JkrConstants* jkr) const;
 
   /// The precomputed law of an ordered material pair (deck order indices).
   const PairLaw& pair(int mat_i, int mat_j) const { return laws_[mat_i * n_ + mat_j]; }
