@@ -127,6 +127,7 @@ TEST_CASE("the sample's stages are the paper's procedure", "[campaign]") {
   CHECK(spec.blend[0].type == "Chicken");
   CHECK(spec.blend[0].mass_fraction == 0.5);
   CHECK(spec.surface == "PMMA");
+  CHECK(spec.funnel == "Steel304");  // the lab's funnel is simulated, not the rig's guess
   CHECK(spec.setup.at("mass") == Approx(0.25));
   CHECK(spec.setup.at("lift_speed") == Approx(0.02));
 

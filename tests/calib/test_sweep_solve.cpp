@@ -180,3 +180,24 @@ TEST_CASE("solve: bounds that do not bracket the target say which way to widen",
   o.upper = 0.3;
   CHECK_THROWS_WITH(calib::solve_parameter(ball_deck(), drop_spec(), o), Catch::Contains("lower < upper"));
 }
+
+TEST_CASE("solve: the result does not depend on the number of jobs", "[solve][slow]") {
+  calib::SolveOptions o;
+  o.parameter = kRestitution;
+  o.lower = 0.2;
+  o.upper = 0.95;
+  o.target = 0.6 * 0.6 * kH;
+  o.test.repeats = 2;
+  o.test.jobs = 1;
+  const calib::SolveResult one = calib::solve_parameter(ball_deck(), drop_spec(), o);
+  o.test.jobs = 4;
+  const calib::SolveResult four = calib::solve_parameter(ball_deck(), drop_spec(), o);
+  REQUIRE(one.evaluations.size() == four.evaluations.size());
+  for (std::size_t i = 0; i < one.evaluations.size(); ++i) CHECK(one.evaluations[i].parameter == four.evaluations[i].parameter);
+  CHECK(one.estimate == four.estimate);
+  // More points per round take another path to the same root.
+  o.points_per_round = 3;
+  const calib::SolveResult three = calib::solve_parameter(ball_deck(), drop_spec(), o);
+  CHECK(three.converged);
+  CHECK(three.estimate == Approx(0.6).epsilon(0.01));
+}

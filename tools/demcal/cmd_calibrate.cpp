@@ -27,7 +27,8 @@ void add_calibrate(CLI::App& app) {
       "DIR/plots/*.svg. Every finished simulation is kept in DIR/simulations/: after a crash or a\n"
       "kill, the same command with --resume simulates only what is missing and gives the same\n"
       "results. A failed simulation or stage is recorded and the campaign goes on; the exit code is\n"
-      "1 when a stage failed, 2 for a bad campaign, deck or lab file.");
+      "1 when a stage failed, 2 for a bad campaign, deck or lab file. A validation outside its\n"
+      "tolerance is reported (OUT OF TOLERANCE), not a failure: the stages ran as written.");
   app.add_option("campaign", a->campaign, "Campaign file (XML)")->required();
   app.add_option("-o,--output", a->out, "Output folder")->required();
   app.add_option("--preset", a->preset, "A preset of the campaign file, e.g. quick (fewer repeats and points)");
@@ -59,7 +60,9 @@ void add_calibrate(CLI::App& app) {
     const calib::CampaignResult r = calib::run_campaign(*in.campaign, *in.deck, *in.lab, o);
     if (bar) bar->finish();
     print_result(a->json ? r.json() : r.text());
-    if (r.failed_stages > 0) throw std::runtime_error(fmt::format("{} stage(s) failed (see the summary and {}/report.html)", r.failed_stages, a->out));
+    if (r.failed_stages > 0)
+      throw std::runtime_error(fmt::format("{} stage(s) failed (see the summary and {}/{})", r.failed_stages, a->out,
+                                           a->no_report ? "results.json" : "report.html"));
   });
 }
 

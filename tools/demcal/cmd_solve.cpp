@@ -19,15 +19,16 @@ void add_solve(CLI::App& app) {
   struct Args {
     TestArgs test;
     std::string param, target, bounds, tolerance, plot;
-    int max_evaluations = 24;
+    int max_evaluations = 24, points = 1;
   };
   auto a = std::make_shared<Args>();
   app.description(
       "Direct inverse: find the value of one deck parameter at which the virtual test's mean\n"
       "measurement (over the same seeds at every value) equals the lab value. The bounds must\n"
-      "bracket it; the bracket then shrinks by regula falsi with bisection safeguards, several\n"
-      "points per round when there are more cores than repeats. Stops when the measurement is\n"
+      "bracket it; the bracket then shrinks by regula falsi with bisection safeguards. Stops when\n"
+      "the measurement is\n"
       "within --tolerance of the target (default 1 % of it) or the bracket is 1/1000 of the bounds.\n"
+      "--points-per-round N simulates N points per round (results then differ from N = 1).\n"
       "Prints every evaluation, the estimate with the standard error the repeats' scatter leaves in\n"
       "it, and how many simulations it took. Exit code 1 when it did not converge.\n" +
       setup_help());
@@ -38,6 +39,8 @@ void add_solve(CLI::App& app) {
   app.add_option("--tolerance", a->tolerance, "Accepted |measurement - target|, with its unit (default 1 % of the target)");
   app.add_option("--max-evaluations", a->max_evaluations, "Limit on evaluated parameter values (default 24)")
       ->check(CLI::Range(3, 10000));
+  app.add_option("--points-per-round", a->points, "Points simulated per round inside the bracket, 1-4 (default 1; more use more cores, results differ)")
+      ->check(CLI::Range(1, 4));
   app.add_option("--plot", a->plot, "Write the evaluations against the target to FILE.svg");
   app.callback([a] {
     const io::Deck deck = load_test_deck(a->test);
@@ -55,6 +58,7 @@ void add_solve(CLI::App& app) {
     o.target = parse_measurement(a->test.kind, a->target, "--target");
     if (!a->tolerance.empty()) o.tolerance = parse_measurement(a->test.kind, a->tolerance, "--tolerance");
     o.max_evaluations = a->max_evaluations;
+    o.points_per_round = a->points;
     o.test = test_options(a->test);
     JobProgressBar bar(fmt::format("solve {}", a->test.kind));
     o.test.progress = [&bar](const calib::JobProgress& p) { bar.update(p); };

@@ -77,6 +77,7 @@ void add_test_args(CLI::App& app, TestArgs& a, int default_repeats) {
   app.add_option("--particle", a.particle, "Particle type tested");
   app.add_option("--surface", a.surface, "Material of the board (equipment: a plate; bulk: a cluster board)")
       ->required();
+  app.add_option("--funnel", a.funnel, "Repose: material of the funnel (default: the deck's first steel, else first other equipment)");
   app.add_option("--blend", a.blend, "Repose of a mixture: \"TYPE:FRACTION,...\" by mass (instead of --particle)");
   app.add_option("--setup", a.setup, "Set-up value NAME=VALUE (with a unit), repeatable")->take_all();
   app.add_option("--set", a.set, "Change a deck parameter first, PATH=VALUE (as in demcal check), repeatable")
@@ -102,6 +103,7 @@ calib::TestSpec test_spec(const TestArgs& a) {
   spec.kind = a.kind;
   spec.particle = a.particle;
   spec.surface = a.surface;
+  spec.funnel = a.funnel;
   if (!a.blend.empty()) {
     if (!a.particle.empty()) throw UsageError("give --particle or --blend, not both");
     spec.blend = calib::parse_blend(a.blend);

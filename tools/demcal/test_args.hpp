@@ -14,7 +14,7 @@
 namespace demcal::cli {
 
 struct TestArgs {
-  std::string kind, deck, particle, surface, blend, vtk;
+  std::string kind, deck, particle, surface, funnel, blend, vtk;
   std::vector<std::string> setup, set;
   int repeats = 1, jobs = 0;
   unsigned long seed = 1;

@@ -11,23 +11,13 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "demcal/calib/jobs.hpp"
 #include "demcal/calib/param_path.hpp"
 #include "demcal/calib/sweep.hpp"
+#include "json_number.hpp"
 
 namespace demcal::calib {
 
 namespace {
-
-double factor(const std::string& unit, io::Dimension d) {
-  if (unit.empty()) return 1.0;
-  const auto f = io::unit_factor(unit, d);
-  return f ? *f : 1.0;
-}
-
-nlohmann::ordered_json finite_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
-}
 
 /// Points to simulate next inside the bracket [a, b] with residuals fa, fb of opposite signs.
 /// The regula-falsi root, kept 5 % of the width away from the ends (a root at an end makes no
@@ -55,6 +45,7 @@ bool SolveOptions::IsValid(std::string* error) const {
   else if (!std::isfinite(target)) e = "the target must be finite";
   else if (!(tolerance >= 0) || !(parameter_tolerance >= 0)) e = "tolerances must be >= 0";
   else if (max_evaluations < 3) e = fmt::format("max_evaluations must be >= 3, got {}", max_evaluations);
+  else if (points_per_round < 1 || points_per_round > 4) e = fmt::format("points_per_round must be 1..4, got {}", points_per_round);
   else test.IsValid(&e);
   if (error) *error = e;
   return e.empty();
@@ -106,7 +97,7 @@ SolveResult solve_parameter(const io::Deck& deck, const TestSpec& spec, const So
 
   evaluate({options.lower, options.upper});
   const double f_lo = r.evaluations[0].residual, f_hi = r.evaluations[1].residual;
-  const double mf = factor(r.measurement_unit, r.measurement_dimension);
+  const double mf = io::display_factor(r.measurement_unit, r.measurement_dimension);
   const std::string unit = r.measurement_unit.empty() ? "" : " " + r.measurement_unit;
   if (!std::isfinite(f_lo) || !std::isfinite(f_hi))
     return finish(false, fmt::format("every repeat failed at the {} bound: {}", std::isfinite(f_lo) ? "upper" : "lower",
@@ -122,8 +113,7 @@ SolveResult solve_parameter(const io::Deck& deck, const TestSpec& spec, const So
                                      lo_closer ? "lower" : "upper"));
   }
 
-  const int threads = resolve_threads(options.test.jobs, 1 << 20);
-  const int per_round = std::clamp(threads / options.test.repeats, 1, 4);
+  const int per_round = std::clamp(options.points_per_round, 1, 4);
   double a = options.lower, fa = f_lo, b = options.upper, fb = f_hi;
   bool bisect = false;
   std::string end;
@@ -180,9 +170,9 @@ SolveResult solve_parameter(const io::Deck& deck, const TestSpec& spec, const So
 }
 
 std::string SolveResult::text() const {
-  const double mf = factor(measurement_unit, measurement_dimension);
+  const double mf = io::display_factor(measurement_unit, measurement_dimension);
   const std::string pu = parameter_display_unit(parameter_dimension);
-  const double pf = factor(pu, parameter_dimension);
+  const double pf = io::display_factor(pu, parameter_dimension);
   const std::string mu = measurement_unit.empty() ? "" : " " + measurement_unit;
   std::string s = fmt::format("solve {} for {} = {:.5g}{} ({} test)\n", parameter, quantity, target / mf, mu, spec.kind);
   s += fmt::format("  {:>4}  {:>14}  {:>16}  {:>10}  {}\n", "#", pu.empty() ? "value" : pu, quantity,
@@ -224,9 +214,9 @@ std::string SolveResult::json() const {
 }
 
 Plot SolveResult::plot() const {
-  const double mf = factor(measurement_unit, measurement_dimension);
+  const double mf = io::display_factor(measurement_unit, measurement_dimension);
   const std::string pu = parameter_display_unit(parameter_dimension);
-  const double pf = factor(pu, parameter_dimension);
+  const double pf = io::display_factor(pu, parameter_dimension);
   Plot plot;
   plot.title = fmt::format("{} test: solving {}", spec.kind, parameter);
   plot.x_label = parameter + (pu.empty() ? "" : " [" + pu + "]");

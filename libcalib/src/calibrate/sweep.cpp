@@ -11,25 +11,16 @@
 #include <nlohmann/json.hpp>
 
 #include "demcal/calib/param_path.hpp"
+#include "json_number.hpp"
 
 namespace demcal::calib {
 
 namespace {
 
-double unit_factor_or_one(const std::string& unit, io::Dimension d) {
-  if (unit.empty()) return 1.0;
-  const auto f = io::unit_factor(unit, d);
-  return f ? *f : 1.0;
-}
-
 double parse_one(const std::string& text, io::Dimension d, const std::string& whole) {
   const io::ParsedValue v = io::parse_scalar(text, d);
   if (!v.value) throw std::invalid_argument(fmt::format("values '{}': '{}': {}", whole, text, v.error));
   return *v.value;
-}
-
-nlohmann::ordered_json finite_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
 
 }  // namespace
@@ -119,8 +110,8 @@ SweepResult run_sweep(const io::Deck& deck, const TestSpec& spec, const SweepOpt
     s.points.push_back(std::move(p));
   }
 
-  const double pf = unit_factor_or_one(s.parameter_unit, s.parameter_dimension);
-  const double mf = unit_factor_or_one(s.measurement_unit, s.measurement_dimension);
+  const double pf = io::display_factor(s.parameter_unit, s.parameter_dimension);
+  const double mf = io::display_factor(s.measurement_unit, s.measurement_dimension);
   const bool paper_way = options.direction == SweepOptions::Direction::parameter_of_measurement;
   std::vector<double> x, y;
   for (const SweepPoint& p : s.points) {
@@ -135,7 +126,9 @@ SweepResult run_sweep(const io::Deck& deck, const TestSpec& spec, const SweepOpt
     s.fit.message = fmt::format("no fit: {} ({} of {} points succeeded)", e.what(), x.size(), s.points.size());
   }
 
-  if (options.target && s.fit.parameters.size() > 0) {
+  if (options.target && s.fit.parameters.size() > 0 && !s.fit.converged) {
+    s.estimate_message = "no estimate: the fit did not converge: " + s.fit.message;
+  } else if (options.target && s.fit.parameters.size() > 0) {
     const double target = *options.target / mf, target_std = options.target_std / mf;
     if (paper_way) {
       const Prediction pr = predict(s.fit, target, s.fit.confidence);
@@ -168,8 +161,8 @@ SweepResult run_sweep(const io::Deck& deck, const TestSpec& spec, const SweepOpt
 }
 
 std::string SweepResult::text() const {
-  const double pf = unit_factor_or_one(parameter_unit, parameter_dimension);
-  const double mf = unit_factor_or_one(measurement_unit, measurement_dimension);
+  const double pf = io::display_factor(parameter_unit, parameter_dimension);
+  const double mf = io::display_factor(measurement_unit, measurement_dimension);
   const std::string pu = parameter_unit.empty() ? "" : " [" + parameter_unit + "]";
   std::string s = fmt::format("sweep of {} ({} test)\n", parameter, spec.kind);
   s += fmt::format("  {:>14}  {:>16}  {:>10}  {}\n", parameter_unit.empty() ? "value" : parameter_unit,
@@ -208,7 +201,7 @@ std::string SweepResult::text() const {
 
 std::string SweepResult::json() const {
   using nlohmann::ordered_json;
-  const double pf = unit_factor_or_one(parameter_unit, parameter_dimension);
+  const double pf = io::display_factor(parameter_unit, parameter_dimension);
   ordered_json j;
   j["parameter"] = parameter;
   j["parameter_unit"] = parameter_unit;
@@ -239,8 +232,8 @@ std::string SweepResult::json() const {
 }
 
 Plot SweepResult::plot() const {
-  const double pf = unit_factor_or_one(parameter_unit, parameter_dimension);
-  const double mf = unit_factor_or_one(measurement_unit, measurement_dimension);
+  const double pf = io::display_factor(parameter_unit, parameter_dimension);
+  const double mf = io::display_factor(measurement_unit, measurement_dimension);
   const bool paper_way = direction == SweepOptions::Direction::parameter_of_measurement;
   const std::string p_label = parameter + (parameter_unit.empty() ? "" : " [" + parameter_unit + "]");
   const std::string m_label = quantity + " [" + measurement_unit + "]";

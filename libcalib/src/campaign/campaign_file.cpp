@@ -15,18 +15,9 @@ namespace demcal::calib {
 
 namespace campaign_detail {
 
-std::string quote(std::string_view s) {
-  constexpr std::size_t kMax = 60;
-  std::string out = "'";
-  out += s.size() > kMax ? std::string(s.substr(0, kMax)) + "..." : std::string(s);
-  return out + "'";
-}
+std::string quote(std::string_view s) { return io::quote_found(s); }
 
-std::string join(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
+std::string join(const std::vector<std::string>& names) { return io::join_names(names); }
 
 std::string a_dimension(io::Dimension d) {
   const std::string name(io::dimension_name(d));
@@ -186,6 +177,7 @@ TestSpec test_spec(const io::LabMeasurement& m) {
   spec.particle = m.particle;
   for (const auto& c : m.blend) spec.blend.push_back({c.type, c.fraction});
   spec.surface = m.surface;
+  spec.funnel = m.funnel;
   spec.setup = m.setup;
   return spec;
 }

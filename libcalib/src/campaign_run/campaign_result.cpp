@@ -6,6 +6,7 @@
 
 #include "demcal/calib/campaign.hpp"
 #include "demcal/calib/param_path.hpp"
+#include "json_number.hpp"
 
 namespace demcal::calib {
 
@@ -13,7 +14,7 @@ namespace {
 
 using nlohmann::ordered_json;
 
-ordered_json number(double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); }
+ordered_json number(double v) { return finite_or_null(v); }
 
 ordered_json runs_json(const std::vector<DesignRun>& runs) {
   ordered_json a = ordered_json::array();
@@ -72,7 +73,7 @@ std::string CampaignResult::text() const {
       if (o.stage->method != StageMethod::validate) continue;
       if (!header) s += "validation (lab, simulated, relative error):\n";
       header = true;
-      const double f = r.simulated.display_value() / (r.simulated.value != 0 ? r.simulated.value : 1);
+      const double f = 1.0 / io::display_factor(r.simulated.display_unit, r.simulated.dimension);
       s += fmt::format("  {:<40} {:>9.4g} {:>9.4g} {} {:>6.2f} %{}\n", r.ref.text(), r.lab->value * f, r.simulated.value * f,
                        r.simulated.display_unit, 100 * r.relative_error,
                        r.tolerance ? (r.within_tolerance ? "  ok" : "  OUT OF TOLERANCE") : "");

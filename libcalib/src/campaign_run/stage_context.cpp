@@ -41,11 +41,7 @@ double relative_error(const Measurement& m, const io::LabMeasurement& lab) {
   return std::abs(m.value - lab.value) / std::abs(lab.value);
 }
 
-double display(const Measurement& m, double si) {
-  if (m.display_unit.empty()) return si;
-  const auto f = io::unit_factor(m.display_unit, m.dimension);
-  return f ? si / *f : si;
-}
+double display(const Measurement& m, double si) { return si / io::display_factor(m.display_unit, m.dimension); }
 
 void set_result(StageContext& c, StageOutcome& out, const std::string& path, double value) {
   if (!out.before.count(path)) out.before[path] = get_parameter(c.deck, path);

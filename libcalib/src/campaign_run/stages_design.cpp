@@ -122,10 +122,25 @@ void run_design_stage(StageContext& c, StageOutcome& out) {
       const auto it = std::find_if(ps.factors.begin(), ps.factors.end(), [&](const StageFactor& g) { return g.path == f.path; });
       const auto pj = static_cast<Eigen::Index>(it - ps.factors.begin());
       const double centre = path->runs[static_cast<std::size_t>(*path->best_run)].actual(pj);
-      const double d = std::abs(it->step->value);
+      // One step either side; halved until every point the design will run (the axial points of a
+      // rotatable CCD lie alpha half-ranges out) is a value the parameter accepts.
+      const bool rotatable = s.method == StageMethod::ccd && s.alpha == CcdAlpha::rotatable;
+      const double reach = rotatable ? std::pow(std::pow(2.0, static_cast<double>(s.factors.size())), 0.25) : 1.0;
+      double d = std::abs(it->step->value);
+      const auto valid = [&](double v) {
+        io::Deck probe = c.deck;
+        try {
+          set_parameter(probe, f.path, v);
+          return true;
+        } catch (const std::invalid_argument&) {
+          return false;
+        }
+      };
+      int halvings = 0;
+      while (halvings < 40 && !(valid(centre - reach * d) && valid(centre + reach * d))) d /= 2, ++halvings;
+      if (halvings == 40) throw std::runtime_error(fmt::format("factor {}: no valid range around {}", f.path, centre));
       lo = centre - d;
       hi = centre + d;
-      if (lo < 0 && it->start->value >= 0) lo = 0;  // a path of non-negative values stays non-negative
     }
     factors.push_back({letter(j), lo, hi, unit_label(c.deck, f.path)});
     paths.push_back(f.path);
@@ -201,7 +216,9 @@ void run_optimize_stage(StageContext& c, StageOutcome& out) {
   CampaignStage confirm = ds;
   confirm.repeats = s.repeats;
   confirm.seed = s.seed;
-  confirm.settings = s.settings;
+  // On the deck the surface was fitted on (the design's <set> values), then the optimize stage's own.
+  confirm.settings = ds.settings;
+  confirm.settings.insert(confirm.settings.end(), s.settings.begin(), s.settings.end());
   out.confirmations = simulate_runs(c, confirm, paths, actual, lab, out.simulations);
   std::size_t best = 0;
   for (std::size_t i = 1; i < out.confirmations.size(); ++i)

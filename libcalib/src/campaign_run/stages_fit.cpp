@@ -76,7 +76,7 @@ void run_solve_stage(StageContext& c, StageOutcome& out) {
   o.upper = s.parameter->max->value;
   o.target = lab.value;
   if (s.tolerance) o.tolerance = s.tolerance->relative ? s.tolerance->value * std::abs(lab.value) : s.tolerance->value;
-  o.max_evaluations = std::max(3, s.max_evaluations);
+  o.max_evaluations = std::max(3, s.max_evaluations);  // the bounds and at least one point between
   o.test = c.options(s);
   out.solve = solve_parameter(c.stage_deck(s), test_spec(lab), o);
   out.simulations += out.solve->simulations;

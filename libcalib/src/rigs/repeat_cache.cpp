@@ -18,7 +18,7 @@ namespace demcal::calib {
 namespace {
 
 // Bump when the engine or a rig changes what a repeat returns: old entries then miss.
-constexpr const char* kKeyVersion = "demcal-repeat-v1";
+constexpr const char* kKeyVersion = "demcal-repeat-v2";
 
 std::uint64_t fnv1a(std::string_view text, std::uint64_t h = 1469598103934665603ULL) {
   for (const unsigned char c : text) {
@@ -39,7 +39,8 @@ double number(const nlohmann::json& j) {
 std::string repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
   std::string text = kKeyVersion;
   text += '\n' + io::write_deck_string(deck);
-  text += fmt::format("\nkind={}\nparticle={}\nsurface={}\nseed={}\n", spec.kind, spec.particle, spec.surface, seed);
+  text += fmt::format("\nkind={}\nparticle={}\nsurface={}\nfunnel={}\nseed={}\n", spec.kind, spec.particle, spec.surface,
+                      spec.funnel, seed);
   for (const auto& b : spec.blend) text += fmt::format("blend={}:{:.17g}\n", b.type, b.mass_fraction);
   for (const auto& [name, v] : spec.setup) text += fmt::format("setup={}={:.17g}\n", name, v);
   return fmt::format("{:016x}", fnv1a(text));

@@ -80,7 +80,12 @@ bool contains_steel(const std::string& name) {
 }
 
 /// The funnel's material (see the notes at the top).
-std::string funnel_material(const io::Deck& deck, const std::string& surface) {
+std::string funnel_material(const io::Deck& deck, const std::string& surface, const std::string& asked) {
+  if (!asked.empty()) {
+    for (const auto& m : deck.materials)
+      if (m.name == asked) return asked;
+    throw std::invalid_argument("repose: the deck has no material '" + asked + "' for the funnel");
+  }
   for (const auto& m : deck.materials)
     if (m.type == io::MaterialType::equipment && contains_steel(m.name)) return m.name;
   for (const auto& m : deck.materials)
@@ -203,7 +208,7 @@ RigScene build(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
     throw std::invalid_argument("funnel_outlet_diameter must be smaller than funnel_top_diameter");
 
   std::vector<Component> comps = components(deck, spec);
-  const std::string funnel_mat = funnel_material(deck, spec.surface);
+  const std::string funnel_mat = funnel_material(deck, spec.surface, spec.funnel);
   rig_util::require_material(deck, spec.surface);
   for (const auto& c : comps) {
     rig_util::require_interaction(deck, c.type->material, spec.surface);

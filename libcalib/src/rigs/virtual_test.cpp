@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
@@ -32,12 +33,6 @@ std::string setup_names(const Rig& rig) {
   std::string s;
   for (const auto& p : rig.setup) s += (s.empty() ? "" : ", ") + std::string(p.name);
   return s.empty() ? "none" : s;
-}
-
-double display_factor(io::Dimension d, const std::string& unit) {
-  if (unit.empty()) return 1.0;
-  const auto f = io::unit_factor(unit, d);
-  return f ? *f : 1.0;
 }
 
 /// One repeat: run the scene on the bundled engine (one thread), measure it, fill `out`. Throws
@@ -68,6 +63,9 @@ void run_repeat(const Rig& rig, RigScene& scene, const std::string& vtk_dir, int
       out.ok = std::isfinite(out.result.value);
       if (!out.ok) out.failure = "the measurement is not a finite number";
     }
+  } catch (const std::bad_alloc&) {
+    out.failure = "out of memory";
+    out.transient = true;
   } catch (const std::exception& e) {
     out.failure = e.what();
   }
@@ -129,10 +127,10 @@ double setup_value(const Rig& rig, const TestSpec& spec, std::string_view name) 
                                           rig.kind, name, setup_names(rig)));
 }
 
-double Measurement::display_value() const { return value / display_factor(dimension, display_unit); }
+double Measurement::display_value() const { return value / io::display_factor(display_unit, dimension); }
 
 std::string Measurement::text() const {
-  const double f = display_factor(dimension, display_unit);
+  const double f = io::display_factor(display_unit, dimension);
   const std::string unit = display_unit.empty() ? "" : " " + display_unit;
   std::string s = fmt::format("{} {:.4g}{} +- {:.2g} ({} repeat{}", quantity, value / f, unit,
                               std_dev / f, repeats_ok, repeats_ok == 1 ? "" : "s");
@@ -146,7 +144,7 @@ std::string Measurement::text() const {
 
 std::string Measurement::json() const {
   using nlohmann::ordered_json;
-  const double f = display_factor(dimension, display_unit);
+  const double f = io::display_factor(display_unit, dimension);
   ordered_json j;
   j["kind"] = kind;
   j["quantity"] = quantity;
@@ -169,6 +167,7 @@ std::string Measurement::json() const {
   sp["blend"] = ordered_json::array();
   for (const auto& b : spec.blend) sp["blend"].push_back({{"type", b.type}, {"mass_fraction", b.mass_fraction}});
   sp["surface"] = spec.surface;
+  if (!spec.funnel.empty()) sp["funnel"] = spec.funnel;
   sp["setup"] = ordered_json::object();
   for (const auto& [k, v] : spec.setup) sp["setup"][k] = v;
   j["spec"] = sp;
@@ -279,6 +278,8 @@ std::vector<Measurement> run_virtual_tests(const std::vector<TestCase>& cases, c
     }
   }
 
+  std::mutex store_mutex;
+  std::string store_error;  // the first failure to keep a finished repeat: the store is incomplete
   const auto status = run_jobs(
       static_cast<int>(jobs.size()), options.jobs,
       [&](int j) {
@@ -290,11 +291,20 @@ std::vector<Measurement> run_virtual_tests(const std::vector<TestCase>& cases, c
                                   : (std::filesystem::path(options.vtk_dir) / fmt::format("case_{}", job.test)).string();
         run_repeat(*rig_of[job.test], job.scene, vtk, static_cast<int>(job.repeat), r);
         job.scene = RigScene{};  // free the scene's memory as soon as it has run
-        if (options.cache) options.cache->store(job.key, r);
+        if (options.cache && !r.transient) {
+          try {
+            options.cache->store(job.key, r);
+          } catch (const std::exception& e) {
+            const std::lock_guard<std::mutex> lock(store_mutex);
+            if (store_error.empty()) store_error = e.what();
+          }
+        }
         if (!r.ok) throw std::runtime_error(r.failure);  // counted as failed by the pool's progress
       },
       options.progress);
   (void)status;  // run_repeat already recorded every failure in the repeats
+  if (!store_error.empty())
+    throw std::runtime_error("cannot keep finished simulations in the store (a resume would redo them): " + store_error);
   for (Measurement& m : out) summarise(m);
   return out;
 }

@@ -14,7 +14,7 @@
 //   calib::SolveResult r = calib::solve_parameter(deck, spec, o);
 //   if (r.converged) use(r.estimate);   // r.simulations says what it cost
 //
-// With more threads than repeats, several points of the bracket are simulated at once.
+// With points_per_round > 1, several points of the bracket are simulated in each round.
 #pragma once
 
 #include <string>
@@ -36,6 +36,10 @@ struct SolveOptions {
   double parameter_tolerance = 0.0;
   /// Limit on evaluations (each = `test.repeats` simulations), bounds included.
   int max_evaluations = 24;
+  /// Points simulated per round inside the bracket (1..4): more points use more cores per round
+  /// but take a different path to the root. A fixed number, never derived from the core count,
+  /// so that results do not depend on `test.jobs` or the machine.
+  int points_per_round = 1;
   /// Repeats, seed, jobs, progress (per evaluation batch), cache.
   TestOptions test;
   bool IsValid(std::string* error) const;

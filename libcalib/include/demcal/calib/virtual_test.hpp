@@ -49,6 +49,9 @@ struct TestSpec {
   /// ramp_angle, release_distance, start_angle, tilt_rate, mass, lift_speed, ...). A value left out
   /// takes the rig's default (Rig::setup).
   std::map<std::string, double> setup;
+  /// repose only: material of the funnel; empty = the rig's choice (first equipment material
+  /// named "steel", else the first equipment material other than the surface).
+  std::string funnel;
 };
 
 /// Parse "Chicken:0.6,Peanut:0.4" (fractions must sum to 1 within 0.5 %; throws std::invalid_argument).
@@ -108,6 +111,9 @@ struct RepeatResult {
   unsigned long seed = 0;
   bool ok = false;
   std::string failure;        ///< why the repeat failed (instability message, no rebound seen, ...)
+  /// The failure came from the machine (out of memory), not from the inputs: it is not kept in a
+  /// RepeatCache, so a resumed run tries again.
+  bool transient = false;
   RepeatValue result;
   double wall_time = 0;       ///< s
   double simulated_time = 0;  ///< s
