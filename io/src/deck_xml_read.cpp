@@ -33,12 +33,7 @@ using tinyxml2::XMLElement;
 /// Larger decks are refused up front: the reader's memory stays bounded by a small multiple of this.
 constexpr std::size_t kMaxDeckBytes = 64u << 20;
 
-std::string quote(std::string_view s) {
-  constexpr std::size_t kMax = 60;
-  std::string out = "'";
-  out += s.size() > kMax ? std::string(s.substr(0, kMax)) + "..." : std::string(s);
-  return out + "'";
-}
+std::string quote(std::string_view s) { return quote_found(s); }
 
 /// Inclusive/exclusive bounds of a value and the words for its message.
 struct Range {

@@ -58,4 +58,17 @@ std::string Diagnostics::format() const {
   return s;
 }
 
+std::string quote_found(std::string_view s) {
+  constexpr std::size_t kMax = 60;
+  std::string out = "'";
+  out += s.size() > kMax ? std::string(s.substr(0, kMax)) + "..." : std::string(s);
+  return out + "'";
+}
+
+std::string join_names(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
 }  // namespace demcal::io

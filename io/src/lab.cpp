@@ -115,18 +115,9 @@ Dimension value_dimension(LabKind k) {
   return (k == LabKind::sliding || k == LabKind::repose) ? Dimension::angle : Dimension::length;
 }
 
-std::string quote(std::string_view s) {
-  constexpr std::size_t kMax = 60;
-  std::string out = "'";
-  out += s.size() > kMax ? std::string(s.substr(0, kMax)) + "..." : std::string(s);
-  return out + "'";
-}
+std::string quote(std::string_view s) { return quote_found(s); }
 
-std::string join(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s;
-}
+std::string join(const std::vector<std::string>& names) { return join_names(names); }
 
 class LabReader {
  public:

@@ -380,4 +380,10 @@ std::string format_percent(double fraction) {
   return sign + out;
 }
 
+double display_factor(std::string_view unit, Dimension d) {
+  if (unit.empty()) return 1.0;
+  const auto f = unit_factor(unit, d);
+  return f ? *f : 1.0;
+}
+
 }  // namespace demcal::io

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace demcal::io {
@@ -41,6 +42,11 @@ struct Diagnostics {
   /// All diagnostics, one per line.
   std::string format() const;
 };
+
+/// "'text'", shortened to 60 characters: how readers quote a found value in a diagnostic.
+std::string quote_found(std::string_view text);
+/// "a, b, c": how readers list the names that would have been accepted.
+std::string join_names(const std::vector<std::string>& names);
 
 /// Thrown where a caller asked for a value and the input was bad (e.g. read_deck_or_throw);
 /// carries every diagnostic. The demcal command maps it to exit code 2.

@@ -45,6 +45,9 @@ ParsedValue parse_scalar(std::string_view text, Dimension d);
 ParsedVector parse_vector(std::string_view text, Dimension d);
 /// Conversion factor to SI of a unit name for dimension d (nullopt if unknown or wrong dimension).
 std::optional<double> unit_factor(std::string_view unit, Dimension d);
+/// The factor of a display unit (SI per unit), 1 for an empty or unknown unit: value_si / factor
+/// is the value to show.
+double display_factor(std::string_view unit, Dimension d);
 
 /// Shortest text that reads back as the same double ("%.17g" trimmed), followed by the SI unit.
 /// A fraction is written as a percentage ("20 %"), so that "time_step" keeps its meaning.
