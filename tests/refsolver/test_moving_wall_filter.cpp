@@ -83,3 +83,38 @@ TEST_CASE("moving-wall filter: a rotating plane reaches a resting sphere on time
   CHECK(t > a_star / w);
   CHECK(t <= a_star / w + dt * (1 + 1e-9));
 }
+
+TEST_CASE("energy check: a body a slow wall lifted may fall back without being called unstable",
+          "[engine][walls][energy]") {
+  // A frictionless sphere on a small block that rises 0.1 m at 20 mm/s (as a funnel lifts a grain
+  // stuck in it), then slides out from under it at 20 mm/s: the sphere falls 0.1 m onto the floor.
+  // Its impact energy m g 0.1 is far above the walls' push bound 2 M v_w^2 and gravity's net work
+  // (zero: it ends where it started), but it is energy the block gave it against gravity.
+  io::Deck d = test::engine_deck(1e7, 0.3, 1000.0, 0.5, 0.0);  // mu = 0: the block cannot carry it sideways
+  test::add_sphere_type(d, "Ball", kR);
+  test::add_plane(d, "floor", {0, 0, 0}, {0, 0, 1});
+  io::Geometry block;
+  block.name = "block";
+  block.material = "Steel";
+  block.kind = io::Geometry::Kind::box;
+  block.min = {-0.01, -0.01, 0.0};
+  block.max = {0.01, 0.01, 0.002};
+  io::Kinematic up, aside;
+  up.velocity = {0, 0, 0.02};
+  up.end = 5.0;
+  aside.velocity = {0.02, 0, 0};
+  aside.start = 5.0;
+  block.kinematics = {up, aside};
+  d.geometries.push_back(block);
+  test::add_particle(d, "Ball", {0, 0, 0.002 + kR});
+  d.simulation.duration = 7.0;
+  refsolver::Options o;
+  o.threads = 1;
+  const refsolver::RunResult r = refsolver::run(d, o);
+  INFO(r.summary.message);
+  REQUIRE(r.summary.termination != refsolver::Termination::unstable);
+  // It did fall: resting on the floor at the end, not on the block 0.1 m up.
+  refsolver::System s(d);
+  while (s.time() < 6.9) s.step();
+  CHECK(s.position(0)[2] == Approx(kR).margin(5e-4));
+}

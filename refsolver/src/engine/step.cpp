@@ -344,11 +344,25 @@ double System::Impl::gravity_work() const {
 }
 
 // The kinetic energy can only come from the initial kinetic energy, the work of gravity (positive
-// while bodies descend) and the work of moving walls and fixed particles following geometries
-// (bounded by 2 M v_w^2: a wall at speed v_w can give a body at most a speed 2 v_w). Contacts
-// dissipate, except for the elastic energy of initial overlaps, which the floor covers.
+// while bodies descend) and the work of moving walls and fixed particles following geometries:
+// their push (bounded by 2 M v_w^2: a wall at speed v_w can give a body at most a speed 2 v_w) and
+// what they lifted against gravity, which a body gets back as it falls (each body's highest rise,
+// summed). Contacts dissipate, except for the elastic energy of initial overlaps (the floor).
 void System::Impl::check_energy() const {
-  const double budget = energy_budget_base + std::max(0.0, gravity_work()) +
+  const std::size_t nb = st.body_count();
+  if (lift_peak.size() < nb) {
+    for (std::size_t i = lift_peak.size(); i < nb; ++i)
+      gravity_moment_first.push_back(st.body_constants.mass[i] * gravity.dot(st.bodies.position[i]));
+    lift_peak.resize(nb, 0.0);
+  }
+  double lifted = 0.0;
+  for (std::size_t i = 0; i < nb; ++i) {
+    if (is_fixed(i)) continue;
+    const double rise = gravity_moment_first[i] - st.body_constants.mass[i] * gravity.dot(st.bodies.position[i]);
+    lift_peak[i] = std::max(lift_peak[i], rise);
+    lifted += lift_peak[i];
+  }
+  const double budget = energy_budget_base + std::max(0.0, gravity_work()) + lifted +
                         2.0 * total_mass * v_wall_max * v_wall_max;
   const double ke = kinetic_energy();
   if (ke <= options.kinetic_energy_factor * budget) return;

@@ -104,6 +104,10 @@ struct System::Impl {
   double energy_budget_base = 0.0;  // J: KE0 + floor
   Vec3 gravity = Vec3::Zero();      // m/s^2, deck.simulation.gravity
   double gravity_moment0 = 0.0;     // J: g . sum m x over the mobile bodies at t = 0
+  // Per body: g . m x when first seen, and the largest rise since (J), i.e. energy that walls or
+  // contacts gave it against gravity and that it can turn back into kinetic energy (a grain the
+  // funnel carried up, then dropped). Updated by check_energy.
+  mutable std::vector<double> gravity_moment_first, lift_peak;
   double total_mass = 0.0;
   Summary summary;
 
