@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "run_command.hpp"
@@ -129,4 +130,23 @@ TEST_CASE("demcal rsm prints the ANOVA and equations and finds the surface's min
   CHECK(r.err.find("X9") != std::string::npos);
   r = run_demcal("rsm \"" + data + "\" --factor X1 --factor X2 --factor X3 --response error --order 5");
   CHECK(r.exit_code == 2);
+}
+
+TEST_CASE("demcal rsm on the seed paper's Table 7 reproduces its Table 8", "[cli][rsm]") {
+  // Table 8 was computed from unrounded errors; Table 7 prints them to 0.01 %: F within 2 %.
+  const auto r = demcal::test::run_demcal("rsm " + std::string(DEMCAL_SOURCE_DIR) +
+                                          "/samples/kung-pao/table7-box-behnken.csv --factor X1 X2 X3 --response error --json");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["r_squared"].get<double>() == Approx(0.992).margin(0.0005));
+  CHECK(j["anova"]["model"]["f"].get<double>() == Approx(96.31).epsilon(0.02));
+  const std::map<std::string, double> table8 = {{"X1", 298.62},   {"X2", 0.3082},  {"X3", 182.56},
+                                                {"X1*X2", 17.56}, {"X1*X3", 27.46}, {"X2*X3", 26.94},
+                                                {"X1^2", 157.13}, {"X2^2", 114.93}, {"X3^2", 14.64}};
+  REQUIRE(j["anova"]["terms"].size() == 9);
+  for (const auto& t : j["anova"]["terms"]) {
+    INFO(t["source"]);
+    CHECK(t["f"].get<double>() == Approx(table8.at(t["source"].get<std::string>())).epsilon(0.02));
+  }
+  CHECK(j["anova"]["lack_of_fit"]["p"].get<double>() == Approx(0.9836).margin(0.002));
 }
