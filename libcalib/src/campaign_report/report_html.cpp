@@ -7,23 +7,11 @@
 
 #include "campaign_report/report_internal.hpp"
 #include "demcal/calib/param_path.hpp"
+#include "demcal/calib/svg_plot.hpp"
 
 namespace demcal::calib::report_detail {
 
-std::string escape(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string escape(std::string_view text) { return xml_escape(text); }
 
 std::string num(double v) {
   if (!std::isfinite(v)) return "-";

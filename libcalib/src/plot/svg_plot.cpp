@@ -17,19 +17,6 @@ namespace {
 // Colour-blind-safe palette (Okabe-Ito), in the order series are added.
 const char* const palette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000"};
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 double nice_step(double span, int target) {
   const double raw = span / std::max(1, target);
@@ -58,6 +45,21 @@ struct Range {
 };
 
 }  // namespace
+
+std::string xml_escape(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
 
 std::vector<double> nice_ticks(double lo, double hi, int target) {
   if (!std::isfinite(lo) || !std::isfinite(hi)) throw std::invalid_argument("nice_ticks needs finite limits");
@@ -133,7 +135,7 @@ std::string Plot::svg() const {
       width, height, left, top, right - left, bottom - top);
   if (!title.empty())
     o += fmt::format("<text x=\"{:.1f}\" y=\"28\" text-anchor=\"middle\" font-size=\"16\" font-weight=\"bold\">{}</text>\n",
-                     0.5 * (left + right), escape(title));
+                     0.5 * (left + right), xml_escape(title));
 
   // Grid, ticks and tick labels.
   o += "<g stroke=\"#e5e5e5\" stroke-width=\"1\">\n";
@@ -159,10 +161,10 @@ std::string Plot::svg() const {
                    left, top, right - left, bottom - top);
   if (!x_label.empty())
     o += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{}</text>\n", 0.5 * (left + right),
-                     height - 16.0, escape(x_label));
+                     height - 16.0, xml_escape(x_label));
   if (!y_label.empty())
     o += fmt::format("<text x=\"18\" y=\"{0:.1f}\" text-anchor=\"middle\" transform=\"rotate(-90 18 {0:.1f})\">{1}</text>\n",
-                     0.5 * (top + bottom), escape(y_label));
+                     0.5 * (top + bottom), xml_escape(y_label));
 
   // Data, clipped to the axes.
   struct LegendRow {
@@ -182,10 +184,10 @@ std::string Plot::svg() const {
     if (!r.label.empty()) {
       if (r.horizontal)
         o += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"11\" fill=\"{}\">{}</text>\n", left + 6, py(r.value) - 4,
-                         r.color, escape(r.label));
+                         r.color, xml_escape(r.label));
       else
         o += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"11\" fill=\"{}\">{}</text>\n", px(r.value) + 4, bottom - 6,
-                         r.color, escape(r.label));
+                         r.color, xml_escape(r.label));
       legend_rows.push_back({r.label, r.color, true, r.dashed, false});
     }
   }
@@ -251,7 +253,7 @@ std::string Plot::svg() const {
       else
         o += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"3.5\" fill=\"{}\" stroke=\"{}\"/>\n", lx + 17, cy,
                          r.hollow ? "white" : r.color, r.color);
-      o += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\">{}</text>\n", lx + 34, cy + 4, escape(r.label));
+      o += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\">{}</text>\n", lx + 34, cy + 4, xml_escape(r.label));
     }
     o += "</g>\n";
   }

@@ -17,6 +17,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace demcal::calib {
@@ -24,6 +25,9 @@ namespace demcal::calib {
 /// About `target` evenly spaced tick positions with a step of 1, 2, 2.5 or 5 times a power of
 /// ten, from the largest multiple of the step <= lo to the smallest >= hi. lo == hi is widened.
 std::vector<double> nice_ticks(double lo, double hi, int target = 6);
+
+/// Text safe inside XML/HTML text and attribute values (& < > " escaped).
+std::string xml_escape(std::string_view text);
 
 struct PlotSeries {
   enum class Kind { line, scatter };
