@@ -11,7 +11,8 @@
 
   Cost (simulations = points x repeats): static friction 12 sweeps x 9 x 10 = 1080 sliding runs;
   rolling friction 12 x 10 x 10 = 1200 rolling runs
-  and 3 x 2 x 10 = 60 cross-checks; restitution 9 x 10 x 10 = 900 drops;
+  and 3 x 2 x 10 = 60 cross-checks; restitution 9 x 10 x 10 = 900 drops; their second pass on
+  PMMA 6 x 10 x 10 = 600;
   surface energy 3 x 10 x 3 = 90 single-material piles, then up to 5 x 3 + 17 + 5 x 10 = 82
   mixture piles, and 4 x 10 validation piles. The piles dominate. The preset "quick" runs 2 repeats, 5 points
   per sweep, 2 centre points and 2 candidate optima instead: about a tenth of the simulations.
@@ -28,7 +29,9 @@
        (the cheap tests), checked by the PMMA validation. The README's first command runs this. -->
   <preset name="first-look" repeats="10" points="5"
           stages="sf-chicken-pmma sf-peanut-pmma sf-scallion-pmma rf-chicken-pmma rf-peanut-pmma rf-scallion-pmma
-                  e-chicken-pmma e-peanut-pmma e-scallion-pmma validation-sliding validation-pmma"/>
+                  e-chicken-pmma e-peanut-pmma e-scallion-pmma
+                  rf-chicken-pmma-2 rf-peanut-pmma-2 rf-scallion-pmma-2 e-chicken-pmma-2 e-peanut-pmma-2 e-scallion-pmma-2
+                  validation-sliding validation-pmma"/>
 
   <!-- ==== 3.2 Static friction: inclined plane, lab mu = tan(angle) ==============================
        The paper swept mu 0.1 .. 0.5 in steps of 0.05 and fitted mu as a quadratic of the sliding
@@ -238,6 +241,42 @@
     <fit model="quadratic" x="parameter"/>
   </stage>
 
+  <!-- ==== Second pass on the PMMA board: rolling friction and restitution are coupled ==========
+       A piece's rebound depends on its rolling friction (it resists the spin an edge impact starts)
+       and its roll-out depends on its restitution (it lands at the foot of the ramp). Calibrated once
+       in the paper's order, the rolling distances drift by 19-40 % once restitution changes; the
+       other order makes the drops drift instead. One more pass of each, on the values the first
+       pass found (Gauss-Seidel), before anything builds on them. -->
+  <stage name="rf-chicken-pmma-2" method="sweep" note="second pass">
+    <parameter path="interaction:Chicken:PMMA:rolling_friction" values="0.02:0.38:0.04"/>
+    <measurement kind="rolling" particle="Chicken" surface="PMMA"/>
+    <fit model="exponential" x="measurement"/>
+  </stage>
+  <stage name="rf-peanut-pmma-2" method="sweep" note="second pass">
+    <parameter path="interaction:Peanut:PMMA:rolling_friction" values="0.02:0.38:0.04"/>
+    <measurement kind="rolling" particle="Peanut" surface="PMMA"/>
+    <fit model="exponential" x="measurement"/>
+  </stage>
+  <stage name="rf-scallion-pmma-2" method="sweep" note="second pass">
+    <parameter path="interaction:Scallion:PMMA:rolling_friction" values="0.02:0.38:0.04"/>
+    <measurement kind="rolling" particle="Scallion" surface="PMMA"/>
+    <fit model="exponential" x="measurement"/>
+  </stage>
+  <stage name="e-chicken-pmma-2" method="sweep" note="second pass">
+    <parameter path="interaction:Chicken:PMMA:restitution" values="0.1:0.9:0.1"/>
+    <measurement kind="drop" particle="Chicken" surface="PMMA"/>
+    <fit model="quadratic" x="parameter"/>
+  </stage>
+  <stage name="e-peanut-pmma-2" method="sweep" note="second pass">
+    <parameter path="interaction:Peanut:PMMA:restitution" values="0.1:0.9:0.1"/>
+    <measurement kind="drop" particle="Peanut" surface="PMMA"/>
+    <fit model="quadratic" x="parameter"/>
+  </stage>
+  <stage name="e-scallion-pmma-2" method="sweep" note="second pass">
+    <parameter path="interaction:Scallion:PMMA:restitution" values="0.1:0.9:0.1"/>
+    <measurement kind="drop" particle="Scallion" surface="PMMA"/>
+    <fit model="quadratic" x="parameter"/>
+  </stage>
   <!-- ==== 4.1 Same-material surface energy: single-material piles on PMMA ========================
        "Contact energies ... approximately within 2 J/m2, tested at intervals of 0.2 J/m2": 0.2 .. 2.0,
        10 points. The paper gives neither the fitted model nor the repeats of these runs: the fit is

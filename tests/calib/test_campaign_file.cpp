@@ -46,8 +46,9 @@ TEST_CASE("the Kung Pao campaign loads and validates against its deck and lab", 
   CHECK(r.diagnostics.items.empty());  // not even a warning
   const CampaignFile& c = *r.campaign;
   // 9 static friction + 9 rolling friction + 9 restitution + 3 surface energies + ascent, design,
-  // optimum, the PMMA board validations (sliding, rolling and drop) and the pile validation.
-  CHECK(c.stages.size() == 36);
+  // optimum, a second pass of rolling friction and restitution on PMMA, the PMMA board validations
+  // (sliding, rolling and drop) and the pile validation.
+  CHECK(c.stages.size() == 42);
   CHECK(c.defaults.repeats == 10);
   CHECK(c.deck_path == std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/deck.xml");
 
@@ -414,7 +415,7 @@ TEST_CASE("the example of docs/campaign-format.md reads and validates", "[campai
 TEST_CASE("a preset may run a subset of the stages, never one without what it builds on", "[campaign]") {
   const CampaignFile& c = *sample().campaign;
   const CampaignFile first = calib::apply_preset(c, "first-look");
-  REQUIRE(first.stages.size() == 11);
+  REQUIRE(first.stages.size() == 17);
   CHECK(first.stages.front().name == "sf-chicken-pmma");
   CHECK(first.stages.back().name == "validation-pmma");
   CHECK(first.stages[0].repeats == 10);
