@@ -1,5 +1,6 @@
 // demcal: calibrate DEM material parameters. See `demcal --help`.
 #include <cstdio>
+#include <string>
 #include <exception>
 
 #include <fmt/core.h>
@@ -19,7 +20,16 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "demcal 0.1.0");
   app.footer("Exit codes: 0 success, 1 internal failure, 2 bad input, 3 unstable simulation.\n"
              "Run `demcal <command> --help` for the options of a command.");
-  for (const auto& c : cli::commands()) c.add(*app.add_subcommand(c.name, c.summary));
+  for (const auto& c : cli::commands()) {
+    CLI::App* sub = app.add_subcommand(c.name, c.summary);
+    c.add(*sub);
+    // `demcal --help` lists one line per command; a command's long text belongs to its own --help.
+    const std::string text = sub->get_description();
+    if (text != c.summary) {
+      sub->description(c.summary);
+      sub->footer(text);
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
