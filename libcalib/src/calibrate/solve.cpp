@@ -13,6 +13,7 @@
 
 #include "demcal/calib/param_path.hpp"
 #include "demcal/calib/sweep.hpp"
+#include "calibrate/parameter_cases.hpp"
 #include "json_number.hpp"
 
 namespace demcal::calib {
@@ -68,20 +69,8 @@ SolveResult solve_parameter(const io::Deck& deck, const TestSpec& spec, const So
   r.target = options.target;
   r.tolerance = options.tolerance > 0 ? options.tolerance : 0.01 * std::abs(options.target);
   const double xtol = options.parameter_tolerance > 0 ? options.parameter_tolerance : 1e-3 * (options.upper - options.lower);
-  // Both bounds must be values the parameter accepts: check before simulating anything.
-  for (const double v : {options.lower, options.upper}) {
-    io::Deck d = deck;
-    set_parameter(d, options.parameter, v);
-  }
-
   const auto evaluate = [&](const std::vector<double>& values) {
-    std::vector<TestCase> cases;
-    for (const double v : values) {
-      TestCase c{deck, spec};
-      set_parameter(c.deck, options.parameter, v);
-      cases.push_back(std::move(c));
-    }
-    std::vector<Measurement> ms = run_virtual_tests(cases, options.test);
+    std::vector<Measurement> ms = run_virtual_tests(cases_at(deck, spec, options.parameter, values), options.test);
     for (std::size_t i = 0; i < ms.size(); ++i) {
       r.simulations += static_cast<int>(ms[i].repeats.size());
       const double res = ms[i].repeats_ok > 0 ? ms[i].value - options.target : std::numeric_limits<double>::quiet_NaN();
@@ -95,6 +84,7 @@ SolveResult solve_parameter(const io::Deck& deck, const TestSpec& spec, const So
     return r;
   };
 
+  // The bounds first: cases_at throws for a bound the parameter does not accept, before any run.
   evaluate({options.lower, options.upper});
   const double f_lo = r.evaluations[0].residual, f_hi = r.evaluations[1].residual;
   const double mf = io::display_factor(r.measurement_unit, r.measurement_dimension);

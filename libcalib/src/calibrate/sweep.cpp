@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "demcal/calib/param_path.hpp"
+#include "calibrate/parameter_cases.hpp"
 #include "json_number.hpp"
 
 namespace demcal::calib {
@@ -96,13 +97,8 @@ SweepResult run_sweep(const io::Deck& deck, const TestSpec& spec, const SweepOpt
   s.direction = options.direction;
   s.target_si = options.target;
 
-  std::vector<TestCase> cases;
-  for (const double v : options.values) {
-    TestCase c{deck, spec};
-    set_parameter(c.deck, options.parameter, v);  // throws naming the path and the valid range
-    cases.push_back(std::move(c));
-  }
-  std::vector<Measurement> measured = run_virtual_tests(cases, options.test);
+  std::vector<Measurement> measured =
+      run_virtual_tests(cases_at(deck, spec, options.parameter, options.values), options.test);
   for (std::size_t i = 0; i < measured.size(); ++i) {
     s.simulations += static_cast<int>(measured[i].repeats.size());
     SweepPoint p{options.values[i], std::move(measured[i]), false};

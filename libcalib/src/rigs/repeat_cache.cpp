@@ -12,6 +12,7 @@
 
 #include "demcal/io/atomic_file.hpp"
 #include "demcal/io/deck_xml.hpp"
+#include "json_number.hpp"
 
 namespace demcal::calib {
 
@@ -28,12 +29,6 @@ std::uint64_t fnv1a(std::string_view text, std::uint64_t h = 1469598103934665603
   return h;
 }
 
-// JSON has no NaN or infinity: store null and read null back as NaN.
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-double number(const nlohmann::json& j) {
-  return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
-}
-
 }  // namespace
 
 std::string repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
@@ -47,17 +42,17 @@ std::string repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long
 }
 
 std::string repeat_to_json(const RepeatResult& r) {
-  nlohmann::json j;
+  nlohmann::ordered_json j;
   j["seed"] = r.seed;
   j["ok"] = r.ok;
   j["failure"] = r.failure;
-  j["value"] = number(r.result.value);
-  j["extras"] = nlohmann::json::object();
-  for (const auto& [k, v] : r.result.extras) j["extras"][k] = number(v);
-  j["series"] = nlohmann::json::object();
+  j["value"] = finite_or_null(r.result.value);
+  j["extras"] = nlohmann::ordered_json::object();
+  for (const auto& [k, v] : r.result.extras) j["extras"][k] = finite_or_null(v);
+  j["series"] = nlohmann::ordered_json::object();
   for (const auto& [k, values] : r.result.series) {
-    auto& a = j["series"][k] = nlohmann::json::array();
-    for (const double v : values) a.push_back(number(v));
+    auto& a = j["series"][k] = nlohmann::ordered_json::array();
+    for (const double v : values) a.push_back(finite_or_null(v));
   }
   j["wall_time"] = r.wall_time;
   j["simulated_time"] = r.simulated_time;
@@ -72,11 +67,11 @@ RepeatResult repeat_from_json(const std::string& text) {
     r.seed = j.at("seed").get<unsigned long>();
     r.ok = j.at("ok").get<bool>();
     r.failure = j.at("failure").get<std::string>();
-    r.result.value = number(j.at("value"));
-    for (const auto& [k, v] : j.at("extras").items()) r.result.extras[k] = number(v);
+    r.result.value = number_or_nan(j.at("value"));
+    for (const auto& [k, v] : j.at("extras").items()) r.result.extras[k] = number_or_nan(v);
     for (const auto& [k, values] : j.at("series").items()) {
       auto& out = r.result.series[k];
-      for (const auto& v : values) out.push_back(number(v));
+      for (const auto& v : values) out.push_back(number_or_nan(v));
     }
     r.wall_time = j.at("wall_time").get<double>();
     r.simulated_time = j.at("simulated_time").get<double>();
