@@ -10,6 +10,7 @@
 #include <set>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "demcal/calib/campaign_file.hpp"
 
@@ -254,7 +255,7 @@ TEST_CASE("each broken campaign gives one error, on its line", "[campaign]") {
       {"no-lab-measurement",
        "8: measurement: found no sliding Chicken on Steel304 in ../../../../samples/kung-pao/lab.xml, expected a measurement of the lab file, e.g. sliding Chicken on PMMA, sliding Chicken on Chicken, sliding Chicken on Peanut, sliding Chicken on Scallion"},
       {"other-method-attribute",
-       "6: stage@centre-points: found an attribute sweep stages do not take, expected one of name, method, repeats, seed, note"},
+       "6: stage@centre-points: found an attribute sweep stages do not take, expected one of name, method, repeats, seed, note, engine, mpi"},
       {"out-of-range",
        "7: parameter@values: found '0.5:1.5:0.1' (value 1.1), expected a finite value > 0 and <= 1 (interaction:Chicken:PMMA:restitution)"},
       {"pick-closer-one-measurement",
@@ -407,6 +408,10 @@ TEST_CASE("the example of docs/campaign-format.md reads and validates", "[campai
   REQUIRE(ccd.settings.size() == 1);
   CHECK(ccd.settings[0].value.value == 0.15);
   CHECK(stage(c, "bbd").centre_points == 5);
+  CHECK(stage(c, "bbd").engine == "liggghts");
+  CHECK(stage(c, "bbd").mpi_ranks == 2);
+  CHECK(stage(c, "ascent").engine == "bundled");
+  CHECK(stage(c, "ascent").mpi_ranks == 1);
   const auto& val = stage(c, "validation");
   CHECK(val.measurements[1].tolerance->value == Approx(0.5 * kDeg));
   CHECK(calib::apply_preset(c, "quick").stages[3].steps == 4);  // ascent: min(5, 4)
@@ -440,4 +445,68 @@ TEST_CASE("a preset may run a subset of the stages, never one without what it bu
   const auto fine = calib::read_campaign_string(head + "\n<preset name=\"p\" stages=\"path\"/>" + stages, "c.xml");
   INFO(fine.diagnostics.format());
   CHECK(fine.campaign);
+}
+
+TEST_CASE("a stage's engine and MPI ranks: the stage's, else the defaults'; ranks only for LIGGGHTS", "[campaign]") {
+  const std::string validate = R"(method="validate"><measurement kind="sliding" particle="Chicken" surface="PMMA"/></stage>
+)";
+  auto read = [&](const std::string& defaults, const std::vector<std::string>& stage_attributes) {
+    std::string text = "<campaign format=\"demcal-campaign\" version=\"1\">\n  <deck href=\"deck.xml\"/>\n"
+                       "  <lab href=\"lab.xml\"/>\n  <defaults " + defaults + "/>\n";
+    for (std::size_t i = 0; i < stage_attributes.size(); ++i)
+      text += "  <stage name=\"s" + std::to_string(i) + "\" " + stage_attributes[i] + " " + validate;
+    return calib::read_campaign_string(text + "</campaign>\n", "e.xml");
+  };
+
+  SECTION("defaults: bundled, one rank") {
+    const auto r = read("repeats=\"2\"", {"", "engine=\"liggghts\"", "engine=\"liggghts\" mpi=\"3\""});
+    INFO(r.diagnostics.format());
+    REQUIRE(r.campaign);
+    CHECK(r.diagnostics.items.empty());
+    const auto& st = r.campaign->stages;
+    CHECK(st[0].engine == "bundled");
+    CHECK(st[0].mpi_ranks == 1);
+    CHECK(st[1].engine == "liggghts");
+    CHECK(st[1].mpi_ranks == 1);
+    CHECK(st[2].mpi_ranks == 3);
+  }
+  SECTION("a LIGGGHTS campaign: the defaults' ranks go with the defaults' engine") {
+    const auto r = read("engine=\"liggghts\" mpi=\"4\"", {"", "mpi=\"2\"", "engine=\"bundled\""});
+    INFO(r.diagnostics.format());
+    REQUIRE(r.campaign);
+    const auto& st = r.campaign->stages;
+    CHECK(r.campaign->defaults.engine == "liggghts");
+    CHECK(r.campaign->defaults.mpi_ranks == 4);
+    CHECK((st[0].engine == "liggghts" && st[0].mpi_ranks == 4));
+    CHECK((st[1].engine == "liggghts" && st[1].mpi_ranks == 2));
+    CHECK((st[2].engine == "bundled" && st[2].mpi_ranks == 1));  // explicit bundled: no ranks
+  }
+  SECTION("each mistake is one error naming file, line, element, attribute, found and expected") {
+    struct Case {
+      std::string defaults, stage, message;
+    };
+    const Case cases[] = {
+        {"", "engine=\"edem\"", "e.xml:5: stage@engine: found 'edem', expected one of bundled, liggghts"},
+        {"engine=\"LIGGGHTS\"", "", "e.xml:4: defaults@engine: found 'LIGGGHTS', expected one of bundled, liggghts"},
+        {"", "engine=\"liggghts\" mpi=\"0\"", "e.xml:5: stage@mpi: found '0', expected an integer >= 1"},
+        {"", "engine=\"liggghts\" mpi=\"two\"", "e.xml:5: stage@mpi: found 'two', expected an integer >= 1"},
+        {"", "mpi=\"2\"",
+         "e.xml:5: stage@mpi: found '2' for a stage on the bundled engine, expected engine=\"liggghts\" (on the "
+         "stage or in <defaults>) with mpi, or no mpi: MPI ranks are LIGGGHTS' only"},
+        {"engine=\"liggghts\"", "engine=\"bundled\" mpi=\"2\"",
+         "e.xml:5: stage@mpi: found '2' for a stage on the bundled engine, expected engine=\"liggghts\" (on the "
+         "stage or in <defaults>) with mpi, or no mpi: MPI ranks are LIGGGHTS' only"},
+        {"mpi=\"2\"", "",
+         "e.xml:4: defaults@mpi: found '2' for <defaults> on the bundled engine, expected engine=\"liggghts\" (on "
+         "the stage or in <defaults>) with mpi, or no mpi: MPI ranks are LIGGGHTS' only"},
+    };
+    for (const Case& c : cases) {
+      const auto r = read(c.defaults, {c.stage});
+      INFO(c.defaults << " | " << c.stage << "\n" << r.diagnostics.format());
+      CHECK_FALSE(r.campaign);
+      CHECK(r.diagnostics.warning_count() == 0);
+      REQUIRE(r.diagnostics.error_count() == 1);
+      CHECK(r.diagnostics.items[0].format() == c.message);
+    }
+  }
 }

@@ -1,4 +1,4 @@
-// demcal calibrate CAMPAIGN.xml -o DIR [--preset quick] [--jobs N] [--resume] [--no-report] [--json]
+// demcal calibrate CAMPAIGN.xml -o DIR [--preset quick] [--jobs N] [--resume] [--liggghts PATH] [--no-report] [--json]
 #include <cstdio>
 #include <memory>
 
@@ -16,6 +16,7 @@ void add_calibrate(CLI::App& app) {
     std::string campaign, out, preset;
     int jobs = 0;
     bool resume = false, no_report = false, json = false;
+    std::string liggghts;
   };
   auto a = std::make_shared<Args>();
   app.description(
@@ -35,6 +36,8 @@ void add_calibrate(CLI::App& app) {
   app.add_option("--jobs", a->jobs, "Simulations at once (default 0 = all cores; results do not depend on it)")
       ->check(CLI::Range(0, 1024));
   app.add_flag("--resume", a->resume, "Continue a run in DIR, reusing its finished simulations");
+  app.add_option("--liggghts", a->liggghts,
+                 "Stages with engine=\"liggghts\": the LIGGGHTS executable (default: liggghts on PATH)");
   app.add_flag("--no-report", a->no_report, "Do not write report.html");
   app.add_flag("--json", a->json, "Print results.json instead of the summary");
   app.callback([a] {
@@ -46,6 +49,7 @@ void add_calibrate(CLI::App& app) {
     o.preset = a->preset;
     o.jobs = a->jobs;
     o.resume = a->resume;
+    o.liggghts_command = a->liggghts;
     o.write_report = !a->no_report;
     std::unique_ptr<JobProgressBar> bar;
     int shown = -1;

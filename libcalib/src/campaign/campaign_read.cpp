@@ -30,7 +30,8 @@ using tinyxml2::XMLElement;
 
 /// Attributes every stage takes, then those of each method. An attribute of another method is an
 /// error, not a warning: `centre-points` on a sweep would otherwise be silently meaningless.
-const std::vector<std::string> kCommonStageAttributes = {"name", "method", "repeats", "seed", "note"};
+const std::vector<std::string> kCommonStageAttributes = {"name", "method", "repeats", "seed", "note",
+                                                         "engine", "mpi"};
 std::vector<std::string> method_attributes(StageMethod m) {
   switch (m) {
     case StageMethod::sweep: return {};
@@ -270,10 +271,29 @@ class CampaignReader {
   }
 
   void read_defaults(const XMLElement* e) {
-    check_attributes(e, {"repeats", "seed", "time-step-fraction"});
+    check_attributes(e, {"repeats", "seed", "time-step-fraction", "engine", "mpi"});
     if (auto r = integer(e, "repeats", 1)) c_.defaults.repeats = *r;
     if (auto s = integer(e, "seed", 0)) c_.defaults.seed = static_cast<unsigned long>(*s);
     c_.defaults.time_step_fraction = time_step_fraction(e);
+    c_.defaults.engine = engine(e).value_or("bundled");
+    c_.defaults.mpi_ranks = mpi_ranks(e, c_.defaults.engine, "<defaults>").value_or(1);
+  }
+
+  /// engine="bundled" | "liggghts" (TestOptions::engine's names).
+  std::optional<std::string> engine(const XMLElement* e) {
+    return choice<std::string>(e, "engine", {{"bundled", "bundled"}, {"liggghts", "liggghts"}});
+  }
+
+  /// mpi="N" (ranks >= 1). Ranks are LIGGGHTS' alone: given where the engine is the bundled one,
+  /// they would be silently meaningless, so that is an error (as an attribute of another method).
+  std::optional<int> mpi_ranks(const XMLElement* e, const std::string& engine, const char* where) {
+    const auto n = integer(e, "mpi", 1);
+    if (n && engine != "liggghts") {
+      error(e, "mpi", quote(e->Attribute("mpi")) + " for " + where + " on the " + engine + " engine",
+            "engine=\"liggghts\" (on the stage or in <defaults>) with mpi, or no mpi: MPI ranks are LIGGGHTS' only");
+      return std::nullopt;
+    }
+    return n;
   }
 
   std::optional<double> time_step_fraction(const XMLElement* e) {
@@ -366,6 +386,11 @@ class CampaignReader {
     s.seed = static_cast<unsigned long>(
         integer(e, "seed", 0).value_or(static_cast<int>(c_.defaults.seed)));
     s.note = text(e, "note", false).value_or("");
+    s.engine = engine(e).value_or(c_.defaults.engine);
+    // The defaults' ranks belong to the defaults' engine: a stage that says engine="bundled" in a
+    // LIGGGHTS campaign runs without ranks, whatever <defaults mpi> says.
+    s.mpi_ranks = mpi_ranks(e, s.engine, "a stage")
+                      .value_or(s.engine == "liggghts" ? c_.defaults.mpi_ranks : 1);
     if (!method) {
       // Without a method neither the attributes nor the children it needs are known.
       c_.stages.push_back(std::move(s));

@@ -33,11 +33,14 @@ std::string stage_header(const CampaignResult& r, const StageOutcome& s, std::si
     for (const MeasurementRef& m : s.stage->measurements) refs += (refs.empty() ? "" : "; ") + m.text();
     if (!refs.empty()) f.push_back({"measurements", refs});
     f.push_back({"repeats per test", std::to_string(s.stage->repeats)});
+    f.push_back({"engine", stage_engine_text(*s.stage)});
     for (const ParameterSetting& p : s.stage->settings)
       f.push_back({"fixed for this stage", p.path + " = " +
                                                parameter_value(p.value.value, parameter_dimension_or_none(r.initial_deck, p.path))});
   }
   f.push_back({"simulations", std::to_string(s.simulations)});
+  if (s.failed_simulations > 0)
+    f.push_back({"failed simulations", fmt::format("{}: {}", s.failed_simulations, s.failures_text())});
   f.push_back({"wall time", fmt::format("{:.1f} s", s.wall_time)});
   o += facts(f);
   if (!s.set.empty()) {

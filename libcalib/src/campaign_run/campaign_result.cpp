@@ -49,6 +49,19 @@ ordered_json comparison_json(const ComparisonRow& r) {
 
 }  // namespace
 
+std::string stage_engine_text(const CampaignStage& s) {
+  if (s.engine != "liggghts") return s.engine;
+  return s.mpi_ranks > 1 ? fmt::format("LIGGGHTS, {} MPI ranks", s.mpi_ranks) : std::string("LIGGGHTS");
+}
+
+std::string StageOutcome::failures_text(std::size_t shown) const {
+  std::string t;
+  for (std::size_t i = 0; i < failure_reasons.size() && i < shown; ++i)
+    t += fmt::format("{}{} (x{})", i ? "; " : "", failure_reasons[i].first, failure_reasons[i].second);
+  if (failure_reasons.size() > shown) t += fmt::format("; {} more (results.json)", failure_reasons.size() - shown);
+  return t;
+}
+
 std::map<std::string, std::pair<double, double>> CampaignResult::changes() const {
   std::map<std::string, std::pair<double, double>> c;
   for (const StageOutcome& s : stages)
@@ -61,9 +74,15 @@ std::map<std::string, std::pair<double, double>> CampaignResult::changes() const
 
 std::string CampaignResult::text() const {
   std::string s = fmt::format("campaign {}: {} stages, {} failed\n", campaign.name, stages.size(), failed_stages);
-  for (const StageOutcome& o : stages)
-    s += fmt::format("  {:<24} {:<16} {:<6} {}\n", o.stage->name, stage_method_name(o.stage->method),
-                     o.ok ? "ok" : "FAILED", o.message);
+  for (const StageOutcome& o : stages) {
+    // The engine is said only where it is not the bundled one: a bundled campaign reads as before.
+    const std::string engine = o.stage->engine == "bundled" ? "" : fmt::format("[{}] ", stage_engine_text(*o.stage));
+    s += fmt::format("  {:<24} {:<16} {:<6} {}{}\n", o.stage->name, stage_method_name(o.stage->method),
+                     o.ok ? "ok" : "FAILED", engine, o.message);
+    if (o.failed_simulations > 0)
+      s += fmt::format("  {:<24} {} of {} simulations failed: {}\n", "", o.failed_simulations, o.simulations,
+                       o.failures_text());
+  }
   const auto ch = changes();
   if (!ch.empty()) s += "parameters changed (initial -> calibrated):\n";
   for (const auto& [path, v] : ch) s += fmt::format("  {:<48} {:.4g} -> {:.4g}\n", path, v.first, v.second);
@@ -91,6 +110,7 @@ std::string CampaignResult::json() const {
   j["reused"] = reused;
   j["failed_stages"] = failed_stages;
   j["wall_time"] = wall_time;
+  if (!liggghts_executable.empty()) j["liggghts"] = liggghts_executable;
   j["changes"] = ordered_json::object();
   for (const auto& [path, v] : changes()) j["changes"][path] = {{"initial_si", v.first}, {"calibrated_si", v.second}};
   j["stages"] = ordered_json::array();
@@ -102,7 +122,12 @@ std::string CampaignResult::json() const {
     sj["message"] = o.message;
     sj["set_si"] = ordered_json::object();
     for (const auto& [p, v] : o.set) sj["set_si"][p] = {{"before", number(o.before.at(p))}, {"after", number(v)}};
+    sj["engine"] = o.stage->engine;
+    if (o.stage->engine == "liggghts") sj["mpi_ranks"] = o.stage->mpi_ranks;
     sj["simulations"] = o.simulations;
+    sj["failed_simulations"] = o.failed_simulations;
+    sj["failures"] = ordered_json::array();
+    for (const auto& [reason, n] : o.failure_reasons) sj["failures"].push_back({{"reason", reason}, {"count", n}});
     sj["wall_time"] = o.wall_time;
     if (!o.sweeps.empty()) {
       sj["sweeps"] = ordered_json::array();

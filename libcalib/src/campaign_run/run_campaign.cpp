@@ -1,11 +1,13 @@
 // run_campaign (campaign.hpp): the stages in order on one working deck, every simulation through
 // the on-disk store, partial results written after every stage, the outputs at the end.
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "demcal/calib/liggghts_engine.hpp"
 #include "demcal/calib/param_path.hpp"
 #include "demcal/calib/repeat_cache.hpp"
 #include "demcal/io/atomic_file.hpp"
@@ -39,6 +41,62 @@ void run_stage(campaign_run::StageContext& c, StageOutcome& out) {
   }
 }
 
+/// The LIGGGHTS executable the campaign's liggghts stages will run ("" when none does). A missing
+/// executable (or mpirun for ranks > 1) refuses the campaign before anything runs: an EDEM user
+/// expects a wrong installation to stop the job at once, not a stage to fail after hours of the
+/// stages before it. The message names the first stage that needs it and the package.
+std::string check_engines(const CampaignFile& campaign, const CampaignOptions& options) {
+  std::string exe;
+  bool mpirun = false;
+  for (const CampaignStage& s : campaign.stages) {
+    if (s.engine != "liggghts") continue;
+    const std::string where = fmt::format("{}:{}: stage '{}' runs on LIGGGHTS", campaign.file, s.source.line, s.name);
+    if (exe.empty()) {
+      try {
+        exe = find_liggghts(options.liggghts_command);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(where + ", but " + e.what());
+      }
+    }
+    if (s.mpi_ranks > 1 && !mpirun) {
+      try {
+        find_liggghts("mpirun");  // the engine's own lookup: a name on PATH, as run_liggghts finds it
+        mpirun = true;
+      } catch (const std::invalid_argument&) {
+        throw std::invalid_argument(fmt::format("{} with mpi=\"{}\", but mpirun is not on PATH (Debian package "
+                                                "`openmpi-bin`: apt-get install openmpi-bin)",
+                                                where, s.mpi_ranks));
+      }
+    }
+  }
+  return exe;
+}
+
+/// The failed repeats of every test the stage simulated, by reason (an optimize stage's comparison
+/// repeats its kept confirmation and is not counted twice).
+void record_failures(StageOutcome& o) {
+  std::vector<const Measurement*> ms;
+  for (const SweepResult& s : o.sweeps)
+    for (const SweepPoint& p : s.points) ms.push_back(&p.measurement);
+  if (o.solve)
+    for (const SolveEvaluation& e : o.solve->evaluations) ms.push_back(&e.measurement);
+  for (const DesignRun& r : o.runs) ms.push_back(&r.simulated);
+  for (const DesignRun& r : o.confirmations) ms.push_back(&r.simulated);
+  if (o.stage->method != StageMethod::optimize)
+    for (const ComparisonRow& c : o.comparisons) ms.push_back(&c.simulated);
+  for (const Measurement* m : ms)
+    for (const RepeatResult& r : m->repeats) {
+      if (r.ok) continue;
+      ++o.failed_simulations;
+      // An engine's log line may end in a newline; the summary shows reasons on one line.
+      const std::string why = r.failure.substr(0, r.failure.find_last_not_of(" \t\r\n") + 1);
+      auto it = std::find_if(o.failure_reasons.begin(), o.failure_reasons.end(),
+                             [&](const auto& f) { return f.first == why; });
+      if (it == o.failure_reasons.end()) o.failure_reasons.emplace_back(why, 1);
+      else ++it->second;
+    }
+}
+
 bool has_entries(const fs::path& dir) {
   std::error_code ec;
   return fs::is_directory(dir, ec) && !fs::is_empty(dir, ec);
@@ -54,6 +112,7 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
   CampaignResult result;
   result.campaign = options.preset.empty() ? file : apply_preset(file, options.preset);
   result.output_dir = options.output_dir;
+  result.liggghts_executable = check_engines(result.campaign, options);  // before anything is written
   const fs::path out_dir(options.output_dir), store_dir = out_dir / "simulations";
   if (has_entries(store_dir) && !options.resume)
     throw std::invalid_argument(fmt::format(
@@ -79,6 +138,7 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
     campaign_run::StageContext c{campaign, lab, working, {}, result.stages};
     c.test.jobs = options.jobs;
     c.test.cache = store;
+    c.test.liggghts_command = result.liggghts_executable;  // the one resolved above, for every stage
     if (options.progress)
       c.test.progress = [&](const JobProgress& p) {
         options.progress(CampaignProgress{static_cast<int>(i), static_cast<int>(campaign.stages.size()), stage.name, p});
@@ -92,6 +152,7 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
       out.ok = false;
       out.message = e.what();
     }
+    record_failures(out);
     if (!out.ok) {
       working = before;  // a failed stage changes nothing
       out.set.clear();

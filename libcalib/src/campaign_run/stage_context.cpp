@@ -21,6 +21,8 @@ TestOptions StageContext::options(const CampaignStage& s) const {
   TestOptions o = test;
   o.repeats = s.repeats;
   o.seed = s.seed;
+  o.engine = s.engine;  // every method runs its tests through here: one place for the engine
+  o.mpi_ranks = s.mpi_ranks;
   return o;
 }
 

@@ -19,7 +19,8 @@ struct StageContext {
 
   /// The working deck with this stage's <set> values (for its runs only).
   io::Deck stage_deck(const CampaignStage& s) const;
-  /// Options with the stage's repeats and seed.
+  /// Options with the stage's repeats, seed, engine and MPI ranks (the LIGGGHTS executable is the
+  /// campaign's, in `test`).
   TestOptions options(const CampaignStage& s) const;
   /// The lab measurement a reference selects (the campaign was validated: exactly one).
   const io::LabMeasurement& lab_of(const MeasurementRef& ref) const;

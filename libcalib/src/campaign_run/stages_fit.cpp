@@ -58,7 +58,7 @@ void run_sweep_stage(StageContext& c, StageOutcome& out) {
   std::string why;
   const auto e = estimate_of(r, &why);
   if (!e) {
-    out.message = "no estimate: " + why;
+    out.message = why.rfind("no estimate", 0) == 0 ? why : "no estimate: " + why;  // said once
     return;
   }
   set_result(c, out, s.parameter->path, *e);

@@ -29,16 +29,29 @@ std::uint64_t fnv1a(std::string_view text, std::uint64_t h = 1469598103934665603
   return h;
 }
 
-}  // namespace
-
-std::string repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
+/// The text a bundled repeat's key hashes (deck, spec, seed). Any change here changes every
+/// stored key: bump kKeyVersion instead when a result must be recomputed.
+std::string key_text(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
   std::string text = kKeyVersion;
   text += '\n' + io::write_deck_string(deck);
   text += fmt::format("\nkind={}\nparticle={}\nsurface={}\nfunnel={}\nseed={}\n", spec.kind, spec.particle, spec.surface,
                       spec.funnel, seed);
   for (const auto& b : spec.blend) text += fmt::format("blend={}:{:.17g}\n", b.type, b.mass_fraction);
   for (const auto& [name, v] : spec.setup) text += fmt::format("setup={}={:.17g}\n", name, v);
-  return fmt::format("{:016x}", fnv1a(text));
+  return text;
+}
+
+}  // namespace
+
+std::string repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
+  return fmt::format("{:016x}", fnv1a(key_text(deck, spec, seed)));
+}
+
+std::string repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long seed, const std::string& engine,
+                       int mpi_ranks) {
+  if (engine == "bundled") return repeat_key(deck, spec, seed);
+  // Appended after the bundled text, so the bundled keys stay what they were.
+  return fmt::format("{:016x}", fnv1a(key_text(deck, spec, seed) + fmt::format("engine={}\nmpi_ranks={}\n", engine, mpi_ranks)));
 }
 
 std::string repeat_to_json(const RepeatResult& r) {

@@ -299,8 +299,7 @@ std::vector<Measurement> run_virtual_tests(const std::vector<TestCase>& cases, c
       m.repeats[k].seed = seed;
       std::string key;
       if (options.cache) {
-        key = repeat_key(c.deck, c.spec, seed);
-        if (options.engine != "bundled") key += "|engine=" + options.engine;  // engines differ
+        key = repeat_key(c.deck, c.spec, seed, options.engine, options.mpi_ranks);  // engines differ
         if (auto hit = options.cache->find(key)) {
           m.repeats[k] = *hit;
           continue;

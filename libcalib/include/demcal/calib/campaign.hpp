@@ -10,12 +10,14 @@
 //   // out/calibrated-deck.xml, out/results.json, out/report.html, out/plots/*.svg,
 //   // out/simulations/ (one file per finished simulation: the resume store)
 //
-// Resume: a simulation is a pure function of (deck, test, seed), stored under a key of exactly
-// those (repeat_cache.hpp). Running the same campaign again into the same folder finds every
-// finished simulation and simulates only the rest, so a run killed at any moment and started again
-// ends with the same results as an uninterrupted run. A simulation that fails (unstable, nothing to
-// measure) is recorded with its reason; a stage that cannot reach a result (no bracket, no fit) is
-// recorded as failed, the parameters it would have set keep their values and the campaign goes on.
+// Resume: a simulation is a pure function of (deck, test, seed, engine and its MPI ranks), stored
+// under a key of exactly those (repeat_cache.hpp). Running the same campaign again into the same
+// folder finds every finished simulation and simulates only the rest, so a run killed at any
+// moment and started again ends with the same results as an uninterrupted run. A simulation that
+// fails (unstable, nothing to measure, a LIGGGHTS error) is recorded with its reason; a stage that
+// cannot reach a result (no bracket, no fit) is recorded as failed, the parameters it would have
+// set keep their values and the campaign goes on. A stage runs on the bundled engine or, with
+// engine="liggghts", on LIGGGHTS (docs/campaign-format.md, "Engines").
 #pragma once
 
 #include <functional>
@@ -54,6 +56,9 @@ struct CampaignOptions {
   bool resume = false;
   /// Write report.html (self-contained) next to results.json.
   bool write_report = true;
+  /// The LIGGGHTS executable of the stages with engine="liggghts": a path, or a name looked up on
+  /// PATH ("" = "liggghts"); TestOptions::liggghts_command. Unused when no stage runs on LIGGGHTS.
+  std::string liggghts_command;
   std::function<void(const CampaignProgress&)> progress;
   bool IsValid(std::string* error) const;
 };
@@ -97,8 +102,20 @@ struct StageOutcome {
   std::vector<DesignRun> confirmations;    ///< optimize: each candidate simulated
   std::vector<ComparisonRow> comparisons;  ///< validate (and the stage's own check where useful)
   int simulations = 0;                     ///< repeats simulated or found in the store
+  /// Repeats of `simulations` that failed (unstable, nothing to measure, the engine's error), and
+  /// each distinct reason with how many repeats gave it, in order of first occurrence.
+  int failed_simulations = 0;
+  std::vector<std::pair<std::string, int>> failure_reasons;
   double wall_time = 0.0;                  ///< s
+
+  /// The first `shown` failure reasons with their counts on one line ("no rebound (x2); ..."),
+  /// "" when no repeat failed.
+  std::string failures_text(std::size_t shown = 3) const;
 };
+
+/// How summaries and the report name a stage's engine: "bundled", "LIGGGHTS",
+/// "LIGGGHTS, 2 MPI ranks".
+std::string stage_engine_text(const CampaignStage& s);
 
 struct CampaignResult {
   CampaignFile campaign;            ///< as run (preset applied)
@@ -109,6 +126,8 @@ struct CampaignResult {
   int failed_stages = 0;
   double wall_time = 0.0;           ///< s
   std::string output_dir;
+  /// The LIGGGHTS executable the liggghts stages ran (resolved path); empty when none did.
+  std::string liggghts_executable;
 
   /// Every parameter that changed: path -> (initial, final), SI.
   std::map<std::string, std::pair<double, double>> changes() const;
@@ -119,8 +138,13 @@ struct CampaignResult {
 };
 
 /// Run every stage of the campaign (preset applied) and write the outputs of CampaignOptions.
-/// Throws std::invalid_argument for bad options, an unknown preset, or a folder that holds earlier
-/// simulations while resume is false; std::runtime_error when an output cannot be written.
+/// Throws std::invalid_argument for bad options, an unknown preset, a folder that holds earlier
+/// simulations while resume is false, or a stage on LIGGGHTS (engine="liggghts") when the
+/// executable (or, for mpi > 1, mpirun) is not found: refused before anything runs or is written,
+/// naming the stage and the package to install, rather than failing that stage hours in. A LIGGGHTS
+/// run that fails (its exit status, no dump, an unusable trajectory) is a failed repeat like a
+/// bundled one: kept in the store with its reason and counted in StageOutcome::failure_reasons.
+/// std::runtime_error when an output cannot be written.
 CampaignResult run_campaign(const CampaignFile& campaign, const io::Deck& deck, const io::LabData& lab,
                             const CampaignOptions& options);
 

@@ -174,6 +174,14 @@ struct CampaignStage {
   /// Seed of repeat 0 (repeat k uses seed + k; the same seeds for every run of the stage).
   unsigned long seed = 1;
   std::string note;  ///< free text
+  /// Engine every simulated test of the stage runs on (TestOptions::engine): "bundled" (the
+  /// reference solver) or "liggghts" (LIGGGHTS 3.8, liggghts_engine.hpp); the stage's attribute,
+  /// else the defaults'.
+  std::string engine = "bundled";
+  /// MPI ranks of each LIGGGHTS simulation (TestOptions::mpi_ranks, >= 1; > 1 runs mpirun -np N):
+  /// the stage's `mpi`, else the defaults' when the stage runs on LIGGGHTS; always 1 on the
+  /// bundled engine.
+  int mpi_ranks = 1;
   std::vector<ParameterSetting> settings;     ///< <set>: fixed for this stage's runs only
   std::vector<MeasurementRef> measurements;   ///< one; two for pick-closer; one or more for validate
   std::optional<StageParameter> parameter;    ///< sweep, pick-closer, solve
@@ -205,6 +213,10 @@ struct CampaignDefaults {
   /// Time step of every simulation as a fraction of the Rayleigh time (simulation:time_step_fraction);
   /// nullopt = the deck's.
   std::optional<double> time_step_fraction;
+  /// Engine of the stages that do not name one: "bundled" or "liggghts".
+  std::string engine = "bundled";
+  /// MPI ranks of the LIGGGHTS stages that do not say (>= 1; given only with engine "liggghts").
+  int mpi_ranks = 1;
   bool operator==(const CampaignDefaults&) const = default;
 };
 
@@ -254,7 +266,8 @@ struct CampaignReadResult {
 /// attributes, an attribute or element of another method, a stage without what its method needs,
 /// duplicate stage, preset or factor names, a reference to a stage that is not an earlier stage of
 /// the right method, a sweep grid that is not FROM:TO:STEP or has fewer points than its fit needs
-/// (also after a preset's thinning), the closed-form rule on a test without a closed form. Unknown
+/// (also after a preset's thinning), the closed-form rule on a test without a closed form, an
+/// engine other than bundled or liggghts, MPI ranks (`mpi`) for the bundled engine. Unknown
 /// elements and attributes are warnings. Nothing outside the file is read: see validate_campaign and load_campaign.
 CampaignReadResult read_campaign(const std::string& path);
 /// Read campaign text; `file_name` is used in messages and hrefs resolve against its folder.

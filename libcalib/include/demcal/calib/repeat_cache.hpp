@@ -43,6 +43,15 @@ class RepeatCache {
 /// that a change of engine or rig invalidates old entries.
 std::string repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long seed);
 
+/// The key of one repeat on an engine (TestOptions::engine, mpi_ranks). "bundled" gives exactly
+/// repeat_key(deck, spec, seed), so stores written before there was a second engine still answer;
+/// any other engine hashes the same text plus the engine's name and the MPI ranks, so a LIGGGHTS
+/// repeat is never answered by a bundled one, nor a 2-rank run by a 1-rank one (the domain
+/// decomposition changes the order of force sums, hence the rounding and any chaotic outcome).
+/// The executable is not part of the key: the same engine at another path is the same engine.
+std::string repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long seed,
+                       const std::string& engine, int mpi_ranks);
+
 /// One JSON file per repeat in a directory (created when missing), written atomically (temp file +
 /// rename), so a kill at any moment leaves either the whole entry or none. An unreadable entry
 /// (e.g. from another version) counts as missing and is simulated again.
