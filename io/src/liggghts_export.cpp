@@ -101,6 +101,11 @@ struct Chain {
     if (!rolling.empty()) s += " rolling_friction " + rolling;
     return s;
   }
+  /// Keywords after the models (pair_style: right after them; wall/gran: at the end of the line).
+  /// cdt subtracts the spin about the contact normal by default; demcal's RVD and EDEM's standard
+  /// torque oppose the whole (relative) spin, so a piece spinning about the vertical on a plate
+  /// slows down. Without torsionTorque a Kung Pao peanut kept spinning at 10.75 rad/s for 10 s.
+  std::string keywords() const { return rolling == "cdt" ? " torsionTorque on" : ""; }
 };
 
 }  // namespace
@@ -411,7 +416,7 @@ LiggghtsExport export_liggghts(const Deck& deck, const LiggghtsExportOptions& op
     for (const auto& p : missing) list += (list.empty() ? "" : ", ") + p;
     warn("no interaction for " + list + ": EDEM's defaults written (restitution 0.5, friction 0.5, rolling 0)");
   }
-  line("pair_style gran " + pp.models());
+  line("pair_style gran " + pp.models() + pp.keywords());
   line("pair_coeff * *");
   line("timestep " + num(dt));
   const double g = norm(deck.simulation.gravity);
@@ -422,12 +427,13 @@ LiggghtsExport export_liggghts(const Deck& deck, const LiggghtsExportOptions& op
 
   // Geometry.
   for (std::size_t i = 0; i < geo.primitive_walls.size(); ++i)
-    line(fmt::format("fix wall{} all wall/gran {} primitive {}", i + 1, pg.models(), geo.primitive_walls[i]));
+    line(fmt::format("fix wall{} all wall/gran {} primitive {}{}", i + 1, pg.models(), geo.primitive_walls[i], pg.keywords()));
   for (const auto& c : geo.mesh_commands) line(c);
   if (!geo.mesh_ids.empty()) {
     std::string ids;
     for (const auto& id : geo.mesh_ids) ids += " " + id;
-    line(fmt::format("fix meshwalls all wall/gran {} mesh n_meshes {} meshes{}", pg.models(), geo.mesh_ids.size(), ids));
+    line(fmt::format("fix meshwalls all wall/gran {} mesh n_meshes {} meshes{}{}", pg.models(), geo.mesh_ids.size(), ids,
+                     pg.keywords()));
   }
 
   // Explicit single spheres, then fixed particles' spheres (plain atoms, placed exactly).
@@ -587,6 +593,23 @@ LiggghtsExport export_liggghts(const Deck& deck, const LiggghtsExportOptions& op
                      "all_in yes vel constant {} {} {} {} region r_f{}",
                      n, multi ? "all" : "singles", primes.from(f.seed + 1), n, num(f.velocity[0]), num(f.velocity[1]),
                      num(f.velocity[2]), amount, n));
+  }
+
+  // LIGGGHTS stops at the first run ("Atom types must start from 1 for granular simulations")
+  // unless the smallest atom type among atoms, walls, meshes and insertion distributions is 1;
+  // our types are the deck's materials, so a scene without anything of the first material (a
+  // peanut drop on the Kung Pao deck: types 2 and 4) gets a distribution of one type-1 template
+  // that no insertion uses.
+  bool type1_used = false;
+  const std::string& first = deck.materials.front().name;
+  for (const auto& geom : deck.geometries) type1_used = type1_used || geom.material == first;
+  for (const auto& p : deck.particles) type1_used = type1_used || deck.particle_type(p.type)->material == first;
+  for (const auto& f : deck.factories) type1_used = type1_used || deck.particle_type(f.type)->material == first;
+  if (!type1_used) {
+    line(fmt::format("fix pt_type1 all particletemplate/sphere {} atom_type 1 density constant {} radius constant {}  "
+                     "# never inserted: makes type 1 the smallest type in use, as LIGGGHTS requires",
+                     primes.next(), num(deck.materials.front().density), num(rmin)));
+    line(fmt::format("fix pd_type1 all particledistribution/discrete/numberbased {} 1 pt_type1 1.0", primes.next()));
   }
 
   // Integration.

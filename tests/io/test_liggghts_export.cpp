@@ -82,10 +82,11 @@ TEST_CASE("LIGGGHTS export: types in deck order, E = 2 (1 + nu) G, pair matrices
   // 3.45 MPa is below LIGGGHTS' 5 MPa and 2.97 GPa above its 1 GPa: both switches.
   CHECK(line_with(s, "soft_particles yes").size() > 0);
   CHECK(line_with(s, "hard_particles yes").size() > 0);
-  CHECK(line_with(s, "pair_style gran") == "pair_style gran model hertz tangential history rolling_friction cdt");
+  CHECK(line_with(s, "pair_style gran") == "pair_style gran model hertz tangential history rolling_friction cdt torsionTorque on");
   // The level board is an exact primitive wall of type 2 (PMMA) at z = 0.
   CHECK(line_with(s, "fix wall1 ") ==
-        "fix wall1 all wall/gran model hertz tangential history rolling_friction cdt primitive type 2 zplane 0");
+        "fix wall1 all wall/gran model hertz tangential history rolling_friction cdt primitive type 2 zplane 0 "
+        "torsionTorque on");
   // Standard rolling friction has no twin: a warning, also a comment in the script.
   REQUIRE(ex.warnings.size() == 2);  // one per chain
   CHECK(ex.warnings[0].find("no LIGGGHTS twin") != std::string::npos);
@@ -117,7 +118,7 @@ TEST_CASE("LIGGGHTS export: JKR becomes SJKR with EDEM's pull-off force", "[io][
   const io::LiggghtsExport ex = io::export_liggghts(d);
   const std::string& s = ex.files.at(ex.main_file);
   CHECK(line_with(s, "pair_style gran") ==
-        "pair_style gran model hertz tangential history cohesion sjkr rolling_friction cdt");
+        "pair_style gran model hertz tangential history cohesion sjkr rolling_friction cdt torsionTorque on");
   // Walls have no JKR in this deck: no cohesion there.
   CHECK(line_with(s, "fix wall1 ").find("sjkr") == std::string::npos);
   const auto k = numbers_after(line_with(s, "fix m_cohesionEnergyDensity "), "peratomtypepair");
@@ -181,4 +182,31 @@ TEST_CASE("LIGGGHTS export: multi-sphere template, tilted moving plane as an STL
   CHECK(std::stod(mv.substr(mv.find("period ") + 7)) == Approx(2 * std::numbers::pi / 0.1));
   CHECK(s.find("run 20000") < s.find("fix mv2_1"));
   CHECK(s.find("fix mv2_1") < s.find("run 30000"));
+}
+
+TEST_CASE("LIGGGHTS export: a scene without the first material still starts its types at 1", "[io][liggghts]") {
+  // LIGGGHTS refuses to run ("Atom types must start from 1") unless something in use has type 1:
+  // a PMMA-only scene of a deck whose first material is Food gets an unused type-1 distribution.
+  io::Deck d = two_material_deck();
+  const std::string with_food = io::export_liggghts(d).files.at("main.in");
+  CHECK(with_food.find("pt_type1") == std::string::npos);  // the Food ball is type 1
+  d.materials.push_back(test::material("Pea", io::MaterialType::bulk, 0.3, 1e7, 1000));
+  d.interactions.push_back(test::interaction("Pea", "Pea", 0.5, 0.5, 0.1));
+  d.interactions.push_back(test::interaction("Pea", "PMMA", 0.5, 0.5, 0.1));
+  d.interactions.push_back(test::interaction("Pea", "Food", 0.5, 0.5, 0.1));
+  io::ParticleType pea;
+  pea.name = "PeaBall";
+  pea.material = "Pea";
+  pea.spheres = {test::sphere({0, 0, 0}, 0.004)};
+  d.particle_types.push_back(pea);
+  d.particles[0].type = "PeaBall";
+  const io::LiggghtsExport ex = io::export_liggghts(d);
+  const std::string& s = ex.files.at(ex.main_file);
+  CHECK(line_with(s, "create_atoms 3 single").size() > 0);
+  const std::string t = line_with(s, "fix pt_type1 all particletemplate/sphere");
+  REQUIRE(!t.empty());
+  CHECK(t.find(" atom_type 1 ") != std::string::npos);
+  CHECK(line_with(s, "fix pd_type1 all particledistribution/discrete/numberbased").find(" 1 pt_type1 1.0") !=
+        std::string::npos);
+  CHECK(s.find("insert/pack") == std::string::npos);  // nothing inserts from it
 }
