@@ -297,7 +297,7 @@ TEST_CASE("campaign: a LIGGGHTS run that fails is a recorded failure, kept and r
   REQUIRE(s.failure_reasons.size() == 1);  // one reason, three repeats
   CHECK(s.failure_reasons[0].second == 3);
   const std::string reason = s.failure_reasons[0].first;
-  CHECK(reason.find("LIGGGHTS failed (exit status") == 0);
+  CHECK(reason.find("LIGGGHTS failed (exit code 3)") == 0);
   CHECK(reason.find("ERROR: Lost atoms: original 1 current 0") != std::string::npos);
   // The bundled stage's estimate stays in the deck; the failed stage set nothing.
   CHECK(s.set.empty());
@@ -311,7 +311,7 @@ TEST_CASE("campaign: a LIGGGHTS run that fails is a recorded failure, kept and r
   CHECK(js.at("failures")[0].at("count") == 3);
   CHECK(js.at("sweeps")[0].at("points")[0].at("measurement").at("repeats")[0].at("failure") == reason);
   CHECK(io::read_file((dir / "report.html").string()).find("Lost atoms") != std::string::npos);
-  CHECK(r.text().find("3 of 3 simulations failed: LIGGGHTS failed (exit status") != std::string::npos);
+  CHECK(r.text().find("3 of 3 simulations failed: LIGGGHTS failed (exit code 3)") != std::string::npos);
 
   // A failure is as deterministic as a success: kept, and a resumed run does not run it again.
   calib::CampaignOptions again = o;
@@ -329,10 +329,33 @@ TEST_CASE("campaign: a LIGGGHTS run that fails is a recorded failure, kept and r
   REQUIRE(r3.stages.size() == 2);
   CHECK_FALSE(r3.stages[1].ok);
   CHECK(r3.stages[1].failed_simulations == 3);
-  // Each reason names its run's own (temporary) folder: three reasons of one repeat each.
-  CHECK(r3.stages[1].failure_reasons.size() == 3);
-  for (const auto& [why, n] : r3.stages[1].failure_reasons) {
-    CHECK(why.find("particles.dump is missing") != std::string::npos);
-    CHECK(n == 1);
-  }
+  // The reason names the file, not the run's temporary folder: one reason for the three repeats.
+  REQUIRE(r3.stages[1].failure_reasons.size() == 1);
+  CHECK(r3.stages[1].failure_reasons[0].first.find("particles.dump is missing") != std::string::npos);
+  CHECK(r3.stages[1].failure_reasons[0].first.find("demcal-liggghts-") == std::string::npos);
+  CHECK(r3.stages[1].failure_reasons[0].second == 3);
+}
+
+TEST_CASE("campaign: a LIGGGHTS run ended by a signal is not kept, and resume runs it again", "[campaign]") {
+  // The out-of-memory killer or a kill says nothing about the scene: the repeat fails now (the
+  // stage records why) but is not stored, so a resumed run simulates it again.
+  const calib::CampaignFile campaign = two_engine_campaign();
+  const Scratch tmp("signal");
+  calib::CampaignOptions o = options_in(tmp.dir);
+  o.liggghts_command = fake_liggghts(tmp.bin, "kill -KILL $$");
+  const calib::CampaignResult r = calib::run_campaign(campaign, ball_deck(), drop_lab(), o);
+  INFO(r.text());
+  REQUIRE(r.stages.size() == 2);
+  CHECK(r.stages[0].ok);
+  CHECK_FALSE(r.stages[1].ok);
+  REQUIRE(r.stages[1].failure_reasons.size() == 1);
+  CHECK(r.stages[1].failure_reasons[0].first == "LIGGGHTS was ended by signal 9 (Killed)");
+  CHECK(entries(tmp.dir / "simulations") == 3);  // only the bundled stage's repeats are kept
+
+  calib::CampaignOptions again = o;
+  again.resume = true;
+  const calib::CampaignResult r2 = calib::run_campaign(campaign, ball_deck(), drop_lab(), again);
+  CHECK(r2.reused == 3);                          // the bundled stage's
+  CHECK(r2.stages[1].simulations == 3);           // the signalled ones, run again
+  CHECK(r2.stages[1].failed_simulations == 3);
 }

@@ -2,6 +2,7 @@
 // bodies) into a refsolver::Trajectory: the header of liggghts_engine.hpp says what is read how.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -46,7 +47,10 @@ struct Block {
 /// Blocks of a dump custom ("ITEM: ATOMS ...") or dump local ("ITEM: ENTRIES ...") file.
 std::vector<Block> read_blocks(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(fmt::format("LIGGGHTS dump {} is missing (did the run fail?)", path));
+  // The file name only: the run's folder is a fresh temporary one, and a reason that differs on
+  // every run could not be grouped with its like in a campaign's failure records.
+  const std::string name = std::filesystem::path(path).filename().string();
+  if (!in) throw std::runtime_error(fmt::format("LIGGGHTS dump {} is missing (did the run fail?)", name));
   std::vector<Block> blocks;
   std::string line;
   long count = 0;

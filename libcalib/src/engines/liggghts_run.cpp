@@ -1,9 +1,13 @@
 // Running LIGGGHTS on a deck (liggghts_engine.hpp): export into a folder, one process (or mpirun),
 // its log checked for the ERROR line, the dumps read back.
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -119,7 +123,17 @@ LiggghtsRun run_liggghts(const io::Deck& deck, const refsolver::Options& options
   if (status != 0) {
     const std::string why = log_error(dir / "screen.liggghts");
     cleanup();
-    throw std::runtime_error(fmt::format("LIGGGHTS failed (exit status {}): {}", status, why));
+    // The shell reports a child ended by signal N as exit code 128 + N; the shell itself may be
+    // signalled too (Ctrl-C reaches the whole foreground group).
+    int signal = 0;
+    if (WIFSIGNALED(status)) signal = WTERMSIG(status);
+    else if (WIFEXITED(status) && WEXITSTATUS(status) > 128) signal = WEXITSTATUS(status) - 128;
+    if (signal != 0) {
+      if (signal == SIGINT) std::raise(SIGINT);
+      throw LiggghtsInterrupted(fmt::format("LIGGGHTS was ended by signal {} ({})", signal, ::strsignal(signal)));
+    }
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : status;
+    throw std::runtime_error(fmt::format("LIGGGHTS failed (exit code {}): {}", code, why));
   }
   try {
     out.trajectory = read_liggghts_dumps(deck, out.script, dir.string());

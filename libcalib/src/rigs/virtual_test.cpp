@@ -37,7 +37,7 @@ std::string setup_names(const Rig& rig) {
 }
 
 /// Run `body` (which simulates and fills `out`) and record its wall time; every exception ends up
-/// in out.failure (out of memory marked transient), so a repeat never throws.
+/// in out.failure (out of memory and a signalled LIGGGHTS marked transient), so a repeat never throws.
 template <class Body>
 void guarded_repeat(RepeatResult& out, Body&& body) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -45,6 +45,9 @@ void guarded_repeat(RepeatResult& out, Body&& body) {
     body();
   } catch (const std::bad_alloc&) {
     out.failure = "out of memory";
+    out.transient = true;
+  } catch (const LiggghtsInterrupted& e) {
+    out.failure = e.what();
     out.transient = true;
   } catch (const std::exception& e) {
     out.failure = e.what();

@@ -18,6 +18,7 @@
 // RigScene do not run: the run goes to the scene's duration.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 
 #include "demcal/io/deck.hpp"
@@ -55,9 +56,18 @@ struct LiggghtsRun {
 /// (the command maps it to exit code 2).
 std::string find_liggghts(const std::string& command = "");
 
+/// A LIGGGHTS process ended by a signal (the out-of-memory killer, a kill, Ctrl-C), not by its own
+/// error: the run says nothing about the scene, so a campaign does not keep it as a finished
+/// repeat and simulates it again on resume. After Ctrl-C (SIGINT) run_liggghts raises SIGINT in the
+/// calling process as well, since std::system ignores it there while the child runs.
+struct LiggghtsInterrupted : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 /// Export `deck` with `options` (duration, save_interval, time_step override the deck's when > 0),
-/// run it, read the dumps. Throws std::runtime_error when LIGGGHTS is missing or fails (with the
-/// ERROR line of its log) and std::invalid_argument for invalid run options.
+/// run it, read the dumps. Throws std::runtime_error when LIGGGHTS is missing or fails (with its
+/// exit code and the ERROR line of its log), LiggghtsInterrupted when a signal ended it, and
+/// std::invalid_argument for invalid run options.
 LiggghtsRun run_liggghts(const io::Deck& deck, const refsolver::Options& options,
                          const LiggghtsRunOptions& run = {});
 
