@@ -7,6 +7,9 @@
 //      No LIGGGHTS run needed.
 //  (b) EDEM standard rolling friction (bundled) against cdt (LIGGGHTS): the rolling test of the
 //      three foods on PMMA, the deck as it is, one repeat (seed 1) on each engine.
+//  (c) The rolling models' own difference between two pieces, where it shows: standard against
+//      RVD (the bundled twin of cdt, agreeing with LIGGGHTS to 0.76 % in test_liggghts_engine.cpp)
+//      for a chicken rolling on a chicken cluster board, 30 seeds on the bundled engine.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -18,6 +21,7 @@
 
 #include "contact/jkr_cohesion.hpp"
 #include "demcal/calib/liggghts_engine.hpp"
+#include "demcal/calib/param_path.hpp"
 #include "demcal/calib/virtual_test.hpp"
 #include "demcal/io/deck_xml.hpp"
 #include "demcal/io/liggghts_export.hpp"
@@ -194,4 +198,35 @@ TEST_CASE("liggghts on Kung Pao: peanut rolling on PMMA, standard vs cdt", "[lig
 
 TEST_CASE("liggghts on Kung Pao: scallion rolling on PMMA, standard vs cdt", "[liggghts][kungpao]") {
   rolling_on_pmma("Scallion");
+}
+
+TEST_CASE("Kung Pao: standard rolling friction against RVD (cdt's twin) between two pieces", "[kungpao]") {
+  // On a cluster board the board piece is fixed, so both models resist the rolling piece's own
+  // spin; standard with the contact distance R_i, RVD / cdt with R* = R_i R_j / (R_i + R_j), half of
+  // it between two equal spheres. The export maps standard to cdt (docs/liggghts.md), so on
+  // LIGGGHTS a piece rolling on a board of its own kind meets about half the rolling torque.
+  // Measured (chicken on a chicken board, jkr off as in the rolling stages, seeds 1-30):
+  // standard 21.8 +- 2.6 mm, RVD 33.2 +- 4.7 mm (mean +- standard error), ratio 1.52; peanut 33.9
+  // -> 46.3 mm (1.37), scallion 112 -> 126 mm (1.12, within its spread); a chicken pile on PMMA
+  // 31.2 +- 1.8 -> 24.1 +- 1.2 deg without cohesion, 38.1 +- 2.7 -> 28.0 +- 1.8 deg with the
+  // deck's 0.88 J/m2 (16 seeds each; docs/liggghts.md). The bound: RVD rolls farther by a ratio in
+  // [1.2, 2.0] (the torque ratio is 2 at most; the measured 1.52 with a standard error of ~0.25).
+  io::Deck deck = io::read_deck_or_throw(kDeck);
+  calib::set_parameter(deck, "jkr:Chicken:Chicken:surface_energy", 0.0);
+  calib::TestSpec spec;
+  spec.kind = "rolling";
+  spec.particle = "Chicken";
+  spec.surface = "Chicken";
+  calib::TestOptions options;
+  options.repeats = 30;
+  options.jobs = 1;
+  const calib::Measurement standard = calib::run_virtual_test(deck, spec, options);
+  for (auto* chain : {&deck.physics.particle_particle, &deck.physics.particle_geometry})
+    chain->find("rolling-friction")->type = "rvd";
+  const calib::Measurement rvd = calib::run_virtual_test(deck, spec, options);
+  INFO(standard.text() << "\n" << rvd.text());
+  REQUIRE(standard.repeats_ok == 30);
+  REQUIRE(rvd.repeats_ok == 30);
+  CHECK(rvd.value / standard.value > 1.2);
+  CHECK(rvd.value / standard.value < 2.0);
 }
