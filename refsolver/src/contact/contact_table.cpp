@@ -226,7 +226,10 @@ ContactResult ContactTable::compute(int mat_i, int mat_j, const ContactKinematic
   contact::Patch patch;
   switch (p.normal) {
     case NormalKind::none: return out;
-    case NormalKind::hertz: patch = contact::hertz_patch(p.E_star, R, k.overlap); break;
+    case NormalKind::hertz:
+      // JKR below replaces the patch whatever it is: no Hertz patch to compute first.
+      if (p.cohesion != CohesionKind::jkr) patch = contact::hertz_patch(p.E_star, R, k.overlap);
+      break;
   }
   // 2. Cohesion (may keep the contact alive at a gap and reshape the patch).
   switch (p.cohesion) {

@@ -70,6 +70,10 @@ struct JkrConstants {
   double cR = 0.0;                ///< sqrt(4 pi gamma / E*) R*, m^(3/2)
   double s_floor = 0.0;           ///< cbrt(2 cR): Newton's lowest starting point for sqrt(a), m^(1/2)
   double pullout2 = 0.0;          ///< 2 jkr_pullout_force(R*, gamma), N
+  // jkr_force's factors, each the same first operations jkr_force does (so the same bits):
+  double force_a32 = 0.0;         ///< -4 sqrt(pi gamma E*), N m^(-3/2)
+  double force_e4 = 0.0;          ///< 4 E*, Pa
+  double force_r3 = 0.0;          ///< 3 R*, m
 };
 
 /// JkrConstants for gamma > 0.
@@ -79,7 +83,16 @@ inline JkrConstants jkr_constants(double E_star, double R_star, double gamma) {
   c.cR = std::sqrt(4.0 * std::numbers::pi * gamma / E_star) * R_star;
   c.s_floor = std::cbrt(2.0 * c.cR);
   c.pullout2 = 2.0 * jkr_pullout_force(R_star, gamma);
+  c.force_a32 = -4.0 * std::sqrt(std::numbers::pi * gamma * E_star);
+  c.force_e4 = 4.0 * E_star;
+  c.force_r3 = 3.0 * R_star;
   return c;
+}
+
+/// jkr_force(E*, R*, gamma, a) from the pair's constants, N: the same operations in the same
+/// order, without recomputing sqrt(pi gamma E*).
+inline double jkr_force(const JkrConstants& c, double a) {
+  return c.force_a32 * a * std::sqrt(a) + c.force_e4 * a * a * a / c.force_r3;
 }
 
 /// Contact radius a on the stable branch for overlap d >= the minimum of d(a), m, with the pair's
@@ -98,6 +111,47 @@ inline double jkr_contact_radius(const JkrConstants& c, double R_star, double d)
     if (!(step > 1e-15 * s)) break;  // monotone from the right: step >= 0 until converged
   }
   return s * s;
+}
+
+/// jkr_contact_radius for N contacts at once (lanes): lane b has constants *c[b], R*[b] and
+/// overlap d[b]; its contact radius goes to a[b], m. Every lane runs exactly the iterations the
+/// one-contact loop runs, with the same operations, so each result is the same bits; a lane that
+/// has stopped keeps its iterate while the others go on. Why: one contact's Newton steps form a
+/// single chain of dependent divisions, and its loop exit is hard to predict; N independent
+/// chains in one loop keep the divider busy. A lane with `live` false is padding (no result).
+template <int N>
+inline void jkr_contact_radius_lanes(const JkrConstants* const c[N], const double R_star[N],
+                                     const double d[N], const bool live[N], double a[N]) {
+  double s[N], cR[N], dR[N];
+  bool go[N];
+  for (int b = 0; b < N; ++b) {
+    go[b] = live[b];
+    if (!live[b]) {
+      s[b] = 1.0, cR[b] = 0.0, dR[b] = 0.0;
+      continue;
+    }
+    cR[b] = c[b]->cR;
+    dR[b] = d[b] * R_star[b];
+    s[b] = std::max(c[b]->s_floor, std::sqrt(std::sqrt(2.0 * std::max(dR[b], 0.0))));
+  }
+  for (int it = 0; it < 100; ++it) {
+    bool any = false;
+    for (int b = 0; b < N; ++b) {
+      const double s2 = s[b] * s[b];
+      const double f = s2 * s2 - cR[b] * s[b] - dR[b];
+      const double fp = 4.0 * s2 * s[b] - cR[b];
+      const double step = f / fp;
+      const double next = s[b] - step;
+      // The one-contact loop: stop at the fold (fp <= 0) keeping s, else step, then stop once
+      // the step is below 1e-15 s.
+      const bool moves = go[b] && fp > 0.0;
+      s[b] = moves ? next : s[b];
+      go[b] = moves && step > 1e-15 * next;
+      any = any || go[b];
+    }
+    if (!any) break;
+  }
+  for (int b = 0; b < N; ++b) a[b] = s[b] * s[b];
 }
 
 /// Contact radius a on the stable branch for overlap d >= the minimum of d(a), m.

@@ -1,6 +1,6 @@
 // Sphere-sphere contact forces: per-pair constants at list rebuild, and the per-step pass.
 //
-// Two paths compute one candidate pair, with the same equations (docs/contact-laws.md):
+// Three paths compute one candidate pair, with the same equations (docs/contact-laws.md):
 //  - the inline kernel (PairConst::fast) for the laws almost every deck uses: Hertz normal force,
 //    EDEM damping, Mindlin tangential force, standard or RVD rolling friction (deferred to
 //    engine/rolling.cpp), and the diagnosis' viscoelastic damping, kinetic friction and viscous
@@ -9,10 +9,14 @@
 //    pair's constants (computed once per rebuild instead of per contact per step), takes
 //    sqrt(S m*) as c sqrt(a) with c = factor sqrt(2 E* m*) (or sqrt(8 G* m*)), and compares the
 //    tangential spring force with the Coulomb limit squared (a square root only when sliding);
-//  - ContactTable::compute for everything else (JKR, type C rolling, pairs without a normal law,
-//    a squeeze film, which also acts at a gap: ContactTable::interaction_range gives the pair's
-//    cut-off and compute returns the film force alone while the surfaces are apart).
-// Both produce the same PairSlot (force on i, total torques on both bodies including lever arms),
+//  - the JKR kernel (PairConst::jkr_fast: Hertz + JKR with EDEM damping, Mindlin and standard/RVD
+//    rolling, i's body mobile, i.e. every food pair of the Kung Pao deck): ContactTable::compute's
+//    operations written out, with R* and m* from the pair's constants; the one-thread pass solves
+//    the JKR contact radii of 8 contacts together (contact::jkr_contact_radius_lanes);
+//  - ContactTable::compute for everything else (other JKR pairs, type C rolling, pairs without a
+//    normal law, a squeeze film, which also acts at a gap: ContactTable::interaction_range gives
+//    the pair's cut-off and compute returns the film force alone while the surfaces are apart).
+// All produce the same PairSlot (force on i, total torques on both bodies including lever arms),
 // summed in list order, so results are bitwise identical for any thread count.
 //
 // Fixed particles are infinitely heavy: m* is the mobile body's mass. ContactTable::compute reads
@@ -23,7 +27,10 @@
 
 #include <fmt/format.h>
 
+#include "contact/edem_damping.hpp"
+#include "contact/jkr_cohesion.hpp"
 #include "contact/kinetic_friction.hpp"
+#include "contact/mindlin_tangential.hpp"
 #include "contact/patch.hpp"
 #include "contact/rolling_rvd.hpp"
 #include "contact/viscoelastic_damping.hpp"
@@ -31,6 +38,16 @@
 #include "engine/system_impl.hpp"
 
 namespace demcal::refsolver {
+namespace {
+
+// JKR's contact radius out of line for the one-pair kernel: inlined into it, the Newton loop (the
+// costliest part of a JKR contact) ran short of registers and moved its iterate through integer
+// registers.
+[[gnu::noinline]] double jkr_radius_of(const contact::JkrConstants& c, double R_star, double d) {
+  return contact::jkr_contact_radius(c, R_star, d);
+}
+
+}  // namespace
 
 PairConst System::Impl::pair_constants(std::size_t k, double* cut2) const {
   const auto& sc = st.sphere_constants;
@@ -74,6 +91,12 @@ PairConst System::Impl::pair_constants(std::size_t k, double* cut2) const {
   c.centred_j = bc.sphere_count[J] == 1 && sc.offset[j].isZero(0.0);
   c.fast = law.normal == NormalKind::hertz && law.cohesion == CohesionKind::none &&
            law.extra == ExtraKind::none && law.rolling != RollingKind::type_c;
+  c.m_star = m_star;
+  c.jkr_fast = law.normal == NormalKind::hertz && c.has_jkr && !fi &&
+               law.viscoelastic == ViscoelasticKind::none &&
+               law.kinetic_friction == KineticFrictionKind::none &&
+               law.viscous_rolling == ViscousRollingKind::none && law.extra == ExtraKind::none &&
+               law.rolling != RollingKind::type_c;
   return c;
 }
 
@@ -236,6 +259,79 @@ void System::Impl::pair_forces() {
     return true;
   };
 
+  // ContactTable::compute's operations for a JKR pair whose i is mobile (PairConst::jkr_fast),
+  // written out as the general path runs them, in the same order and with the same expressions,
+  // so the results are the same bits: it skips the Hertz patch that JKR's replaces, the two
+  // divisions of R* and m* (from the pair's constants: the same products and sums, which commute
+  // exactly), and building the ContactKinematics and ContactResult. The zero torques compute
+  // adds (no pure-torque law here) are added too: x + 0 turns -0 into +0. In three parts so that
+  // the one-thread pass can solve several contacts' radii together (contact radius in between).
+  //
+  // 1. jkr_patch's flag and cut-off: true when the contact acts (its radius is needed), else the
+  //    history is cleared.
+  const int jkr_off = pp.history_layout().jkr;
+  auto jkr_begin = [&](std::size_t k, const PairConst& pc, double overlap) -> bool {
+    double* h = history.data() + k * H;
+    double* flag = h + jkr_off;
+    if (overlap > 0.0) *flag = 1.0;
+    if (*flag != 0.0 && !(overlap < pc.jkr.critical_overlap)) return true;
+    std::fill_n(h, H, 0.0);
+    touching[k] = 0;
+    return false;
+  };
+  // 3. The patch of contact radius a and everything after it.
+  auto jkr_end = [&](std::size_t k, const PairConst& pc, double dist, double overlap, const Vec3& d,
+                     double a, PairSlot& slot) {
+    const int i = pairs[k].i, j = pairs[k].j;
+    const int I = sc.body[i], J = sc.body[j];
+    const double ci = sc.contact_radius[i], cj = sc.contact_radius[j];
+    const PairLaw& p = *pc.law;
+    double* h = history.data() + k * H;
+    const double f_el = contact::jkr_force(pc.jkr, a);
+    const double S_n = 2.0 * p.E_star * a;
+    const double load = std::max(0.0, f_el + pc.jkr.pullout2);
+    const Vec3 n = dist > 0 ? Vec3(d / dist) : Vec3::UnitZ();
+    const Vec3 c = P[i] - (ci - 0.5 * overlap) * n;
+    const Vec3 rI = c - bs.position[I], rJ = c - bs.position[J];
+    const Vec3 v_rel = (bs.velocity[I] + bs.angular_velocity[I].cross(rI)) -
+                       (bs.velocity[J] + bs.angular_velocity[J].cross(rJ));
+    const double m = pc.m_star;
+    double f_n = f_el;
+    if (p.damping == DampingKind::edem)
+      f_n += contact::damping_force(p.damping_factor, S_n, m, n.dot(v_rel));
+    Vec3 F = f_n * n;
+    if (p.tangential == TangentialKind::mindlin) {
+      const double factor = p.damping == DampingKind::edem ? p.damping_factor : 0.0;
+      const auto t = contact::mindlin_tangential(n, v_rel, step_dt, p.G_star, a, m, factor,
+                                                 p.mu_s * load, h + t_off);
+      F += t.force;
+    }
+    double roll_i = 0.0, roll_j = 0.0;
+    if (p.rolling == RollingKind::standard) {
+      roll_i = p.mu_r * load * ci;
+      roll_j = p.mu_r * load * cj;
+    } else if (p.rolling == RollingKind::rvd) {
+      roll_i = roll_j = p.mu_r * load * pc.R_star;
+    }
+    touching[k] = 1;
+    slot.force = F;
+    slot.torque_i = rI.cross(F) + Vec3::Zero();
+    slot.torque_j = Vec3::Zero() - rJ.cross(F);
+    slot.point = c;
+    slot.overlap_fraction = overlap / std::min(ci, cj);
+    slot.roll_i = roll_i;
+    slot.roll_j = roll_j;
+  };
+  // The three parts for one pair (2. is contact::jkr_contact_radius).
+  auto jkr = [&](std::size_t k, const PairConst& pc, double dist2, const Vec3& d,
+                 PairSlot& slot) -> bool {
+    const double dist = std::sqrt(dist2);
+    const double overlap = sc.contact_radius[pairs[k].i] + sc.contact_radius[pairs[k].j] - dist;
+    if (!jkr_begin(k, pc, overlap)) return false;
+    jkr_end(k, pc, dist, overlap, d, jkr_radius_of(pc.jkr, pc.R_star, overlap), slot);
+    return true;
+  };
+
   // One candidate pair: false when it does not touch (history cleared), else its result in slot.
   auto compute = [&](std::size_t k, PairSlot& slot) -> bool {
     const Vec3 d = P[pairs[k].i] - P[pairs[k].j];
@@ -245,7 +341,8 @@ void System::Impl::pair_forces() {
       return false;
     }
     const PairConst& pc = pair_const[k];
-    return pc.fast ? fast(k, pc, dist2, d, slot) : general(k, dist2, d, slot);
+    if (pc.fast) return fast(k, pc, dist2, d, slot);
+    return pc.jkr_fast ? jkr(k, pc, dist2, d, slot) : general(k, dist2, d, slot);
   };
 
   // Add one touching pair's result to its bodies; called in list order (deterministic).
@@ -286,10 +383,65 @@ void System::Impl::pair_forces() {
     });
     for (std::size_t k = 0; k < np; ++k)
       if (slot_active[k]) accumulate(k, slots[k]);
-  } else {
+  } else if (!any_jkr_fast) {
+    // One thread, no JKR pair to solve together: each pair computed and added at once.
     PairSlot slot;
     for (std::size_t k = 0; k < np; ++k)
       if (compute(k, slot)) accumulate(k, slot);
+  } else {
+    // One thread: blocks of kBlock pairs into their slots, then added in list order (the same
+    // values in the same order as above). The JKR contacts of a block that act solve their
+    // contact radii kLanes at a time (contact::jkr_contact_radius_lanes: the same bits).
+    constexpr std::size_t kBlock = 64;
+    constexpr int kLanes = 8;
+    struct Pending {
+      std::size_t k;
+      double dist, overlap;
+    };
+    Pending pending[kBlock];
+    for (std::size_t b0 = 0; b0 < np; b0 += kBlock) {
+      const std::size_t e0 = std::min(np, b0 + kBlock);
+      int waiting = 0;
+      for (std::size_t k = b0; k < e0; ++k) {
+        slot_active[k] = 0;
+        const Vec3 d = P[pairs[k].i] - P[pairs[k].j];
+        const double dist2 = d.squaredNorm();
+        if (dist2 >= pair_cut2[k]) {
+          clear(k);
+          continue;
+        }
+        const PairConst& pc = pair_const[k];
+        if (pc.fast || !pc.jkr_fast) {
+          const bool acts = pc.fast ? fast(k, pc, dist2, d, slots[k]) : general(k, dist2, d, slots[k]);
+          slot_active[k] = acts ? 1 : 0;
+          continue;
+        }
+        const double dist = std::sqrt(dist2);
+        const double overlap = sc.contact_radius[pairs[k].i] + sc.contact_radius[pairs[k].j] - dist;
+        if (jkr_begin(k, pc, overlap)) pending[waiting++] = {k, dist, overlap};
+      }
+      for (int g = 0; g < waiting; g += kLanes) {
+        const contact::JkrConstants* lane_c[kLanes];
+        double lane_R[kLanes], lane_d[kLanes], lane_a[kLanes];
+        bool live[kLanes];
+        for (int l = 0; l < kLanes; ++l) {
+          live[l] = g + l < waiting;
+          const PairConst& pc = pair_const[pending[live[l] ? g + l : g].k];
+          lane_c[l] = &pc.jkr;
+          lane_R[l] = pc.R_star;
+          lane_d[l] = pending[live[l] ? g + l : g].overlap;
+        }
+        contact::jkr_contact_radius_lanes<kLanes>(lane_c, lane_R, lane_d, live, lane_a);
+        for (int l = 0; l < kLanes && live[l]; ++l) {
+          const Pending& w = pending[g + l];
+          const Vec3 d = P[pairs[w.k].i] - P[pairs[w.k].j];
+          jkr_end(w.k, pair_const[w.k], w.dist, w.overlap, d, lane_a[l], slots[w.k]);
+          slot_active[w.k] = 1;
+        }
+      }
+      for (std::size_t k = b0; k < e0; ++k)
+        if (slot_active[k]) accumulate(k, slots[k]);
+    }
   }
 }
 

@@ -44,12 +44,25 @@ void System::Impl::update_sphere_positions() {
 
 void System::Impl::move_followers() {
   auto& b = st.bodies;
+  // A geometry's pose is the same for all its followers (a cluster board's hundreds): it is looked
+  // up, and its rotation turned into a quaternion, once per run of followers of one geometry
+  // instead of once per follower (the same values, so the same bits).
+  int pose_of = -1;
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Quat q_R = Quat::Identity();
+  Vec3 T = Vec3::Zero(), omega = Vec3::Zero();
   for (const FixedFollower& f : followers) {
-    const Eigen::Matrix3d R = walls.rotation(f.wall);
-    b.position[f.body] = R * f.own_position + walls.translation(f.wall);
-    b.orientation[f.body] = (Quat(R) * f.own_orientation).normalized();
+    if (f.wall != pose_of) {
+      pose_of = f.wall;
+      R = walls.rotation(f.wall);
+      q_R = Quat(R);
+      T = walls.translation(f.wall);
+      omega = walls.angular_velocity(f.wall);
+    }
+    b.position[f.body] = R * f.own_position + T;
+    b.orientation[f.body] = (q_R * f.own_orientation).normalized();
     b.velocity[f.body] = walls.velocity_at(f.wall, b.position[f.body]);
-    b.angular_velocity[f.body] = walls.angular_velocity(f.wall);
+    b.angular_velocity[f.body] = omega;
   }
 }
 
@@ -81,7 +94,11 @@ void System::Impl::rebuild() {
     }
   }
   pairs.swap(new_pairs);
-  for (std::size_t k = 0; k < np; ++k) pair_const[k] = pair_constants(k, &pair_cut2[k]);
+  any_jkr_fast = false;
+  for (std::size_t k = 0; k < np; ++k) {
+    pair_const[k] = pair_constants(k, &pair_cut2[k]);
+    any_jkr_fast = any_jkr_fast || pair_const[k].jkr_fast;
+  }
   history.swap(new_history);
   touching.swap(new_touching);
   slots.resize(np);
@@ -110,11 +127,40 @@ void System::Impl::refresh_near_wall() {
     wall_ref_T[w] = walls.translation(static_cast<int>(w));
   }
   if (nw == 0) return;
+  wall_is_mesh.resize(nw);
+  wall_is_plane.resize(nw);
+  for (std::size_t w = 0; w < nw; ++w) {
+    wall_is_mesh[w] = walls.kind(static_cast<int>(w)) == io::Geometry::Kind::mesh;
+    wall_is_plane[w] = walls.kind(static_cast<int>(w)) == io::Geometry::Kind::plane;
+  }
+  wall_near.assign(ns * nw, 0);
+  wall_tri_begin.assign(ns * nw, 0);
+  wall_tri_end.assign(ns * nw, 0);
+  wall_tri.clear();
   for (std::size_t s = 0; s < ns; ++s) {
     if (any_fixed && is_fixed(sc.body[s])) continue;  // fixed particles ignore walls
-    hits.clear();
-    walls.query(st.spheres.position[s], sc.contact_radius[s], sphere_wall_range[s] + skin, hits);
-    near_wall[s] = hits.empty() ? 0 : 1;
+    const Vec3& p = st.spheres.position[s];
+    const double cr = sc.contact_radius[s], reach = sphere_wall_range[s] + skin;
+    bool any = false;
+    for (std::size_t w = 0; w < nw; ++w) {
+      const std::size_t k = s * nw + w;
+      hits.clear();
+      walls.query_wall(static_cast<int>(w), p, cr, reach, hits);
+      any = any || !hits.empty();
+      if (wall_is_mesh[w]) {
+        // The triangles within the skin: every one that can come within the range while the
+        // filter holds (same bound as near_wall's). Same tests as the query, at the larger range.
+        wall_tri_begin[k] = static_cast<std::uint32_t>(wall_tri.size());
+        walls.mesh_candidates(static_cast<int>(w), p, cr + reach, wall_tri);
+        wall_tri_end[k] = static_cast<std::uint32_t>(wall_tri.size());
+        wall_near[k] = wall_tri_end[k] > wall_tri_begin[k];
+      } else {
+        // A plane is one-sided: a centre behind it at the refresh has no hit, yet could come in
+        // front of it within the skin; it is tested every step, as before the per-wall filter.
+        wall_near[k] = wall_is_plane[w] || !hits.empty();
+      }
+    }
+    near_wall[s] = any ? 1 : 0;
   }
   if (walls_static) return;
   // Lever arm of a wall rotation: the largest distance of a sphere from a wall's origin.
@@ -171,7 +217,18 @@ void System::Impl::wall_forces() {
     const double cr = sc.contact_radius[s];
     const Vec3& p = st.spheres.position[s];
     hits.clear();
-    walls.query(p, cr, sphere_wall_range[s], hits);
+    // The walls that can touch this sphere (refresh_near_wall): the same hits as a query of all
+    // walls, which a wall that is farther than the skin cannot have.
+    const std::size_t nw = walls.size();
+    for (std::size_t w = 0; w < nw; ++w) {
+      const std::size_t k = s * nw + w;
+      if (!wall_near[k]) continue;
+      if (wall_is_mesh[w])
+        walls.query_wall(static_cast<int>(w), p, cr, sphere_wall_range[s], hits,
+                         wall_tri.data() + wall_tri_begin[k], wall_tri_end[k] - wall_tri_begin[k]);
+      else
+        walls.query_wall(static_cast<int>(w), p, cr, sphere_wall_range[s], hits);
+    }
     if (hits.empty()) continue;
     std::sort(hits.begin(), hits.end(),
               [](const WallHit& a, const WallHit& b) { return a.key < b.key; });
@@ -256,6 +313,27 @@ void System::Impl::step() {
   // Values are computed into locals and stored once: reading back a Vec3 just stored (as a 16 +
   // 8 byte pair) through a differently aligned load stalls store forwarding, which made this loop
   // cost as much as the rotations.
+  // The others' free rotations run kRotationBatch at a time, side by side
+  // (integrator::free_rotation_split: the same operations per body, so the same bits).
+  constexpr int kRotationBatch = 4;
+  Quat* batch_q[kRotationBatch];
+  Vec3* batch_L[kRotationBatch];
+  const Vec3* batch_inv[kRotationBatch];
+  int batch_body[kRotationBatch];
+  int batched = 0;
+  const auto finish_rotations = [&] {
+    if (batched == kRotationBatch)
+      integrator::free_rotation_split<kRotationBatch>(batch_q, batch_L, batch_inv, dt);
+    else
+      for (int k = 0; k < batched; ++k)
+        integrator::free_rotation(*batch_q[k], *batch_L[k], *batch_inv[k], dt);
+    for (int k = 0; k < batched; ++k) {
+      const int i = batch_body[k];
+      b.angular_velocity[i] = integrator::world_angular_velocity(
+          b.orientation[i], b.angular_momentum[i], bc.inv_inertia[i]);
+    }
+    batched = 0;
+  };
   for (std::size_t i = 0; i < nb; ++i) {
     if (any_fixed && is_fixed(i)) continue;
     const Vec3 v = b.velocity[i] + (h * bc.inv_mass[i]) * b.force[i];
@@ -272,10 +350,13 @@ void System::Impl::step() {
       continue;
     }
     integrator::angular_kick(b.orientation[i], b.angular_momentum[i], b.torque[i], h);
-    integrator::free_rotation(b.orientation[i], b.angular_momentum[i], bc.inv_inertia[i], dt);
-    b.angular_velocity[i] = integrator::world_angular_velocity(
-        b.orientation[i], b.angular_momentum[i], bc.inv_inertia[i]);
+    batch_q[batched] = &b.orientation[i];
+    batch_L[batched] = &b.angular_momentum[i];
+    batch_inv[batched] = &bc.inv_inertia[i];
+    batch_body[batched] = static_cast<int>(i);
+    if (++batched == kRotationBatch) finish_rotations();
   }
+  finish_rotations();
   ++steps;
   t = static_cast<double>(steps) * dt;
   walls.set_time(t);

@@ -42,6 +42,10 @@ struct PairConst {
   bool has_jkr;
   bool fast;       // Hertz (+ EDEM damping, Mindlin, standard/RVD rolling, the diagnosis'
                    // viscoelastic damping, kinetic friction, viscous rolling): the inline kernel
+  // Hertz + JKR (+ EDEM damping, Mindlin, standard/RVD rolling, nothing else) with i's body mobile:
+  // the general path's operations inline (engine/pairs.cpp), with R* and m* from here.
+  bool jkr_fast;
+  double m_star;   // equivalent mass, kg (a fixed body counts as infinitely heavy)
   // The sphere is its body's only one, at the centre of mass (sphere centre == body position, as
   // update_sphere_positions copies it): the lever arm follows from n without reading the body's
   // position.
@@ -122,6 +126,7 @@ struct System::Impl {
   std::vector<Vec3> ref_position;   // sphere positions at the last rebuild
   std::vector<SpherePair> pairs, new_pairs;
   std::vector<PairConst> pair_const;  // per pair, set at rebuild (engine/pairs.cpp)
+  bool any_jkr_fast = false;          // some pair_const[k].jkr_fast (the blocked one-thread pass)
   // per pair, (c_i + c_j + range_ij)^2, m^2: beyond it the pair does not interact. Apart from
   // pair_const so that the test of the (many) candidates that do not touch reads 8 bytes.
   std::vector<double> pair_cut2;
@@ -138,6 +143,16 @@ struct System::Impl {
   // and the walls at the poses wall_ref_R, wall_ref_T, with a reach of one skin; it stays valid
   // while a sphere's motion plus a wall's motion, relative to each other, stays below the skin.
   std::vector<unsigned char> near_wall;
+  // Per (sphere s, wall w), at s * walls.size() + w, set by the same refresh: wall_near says wall w
+  // may touch sphere s before the filter expires (planes: always, being one-sided; boxes and
+  // cylinders: a hit within the skin at the refresh; meshes: a triangle within the skin). For a
+  // mesh wall, wall_tri[wall_tri_begin .. wall_tri_end) lists those triangles, the only ones
+  // wall_forces tests (Walls::query_wall): the mesh's grid is searched once per refresh instead
+  // of every step.
+  std::vector<unsigned char> wall_near;
+  std::vector<std::uint32_t> wall_tri_begin, wall_tri_end;
+  std::vector<int> wall_tri;
+  std::vector<unsigned char> wall_is_mesh, wall_is_plane;  // per wall
   std::vector<Vec3> wall_ref_position;          // per sphere, m
   std::vector<Eigen::Matrix3d> wall_ref_R;      // per wall
   std::vector<Vec3> wall_ref_T;                 // per wall, m

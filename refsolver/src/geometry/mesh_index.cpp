@@ -173,10 +173,16 @@ bool MeshIndex::shares_vertex(int t, int u) const {
   return contains(u, tris_[t][0]) || contains(u, tris_[t][1]) || contains(u, tris_[t][2]);
 }
 
-void MeshIndex::collect(const Eigen::Vector3d& c, double range, std::vector<Raw>& raw) const {
+bool MeshIndex::in_bounds(const Eigen::Vector3d& c, double range) const {
   const Eigen::Vector3d qlo = c.array() - range, qhi = c.array() + range;
   for (int a = 0; a < 3; ++a)
-    if (qhi[a] < lo_[a] || qlo[a] > hi_[a]) return;
+    if (qhi[a] < lo_[a] || qlo[a] > hi_[a]) return false;
+  return true;
+}
+
+bool MeshIndex::gather(const Eigen::Vector3d& c, double range, std::vector<int>& candidates) const {
+  if (!in_bounds(c, range)) return false;
+  const Eigen::Vector3d qlo = c.array() - range, qhi = c.array() + range;
   std::array<int, 3> clo{}, chi{};
   for (int a = 0; a < 3; ++a) {
     clo[a] = std::clamp(static_cast<int>(std::floor((qlo[a] - lo_[a]) / cell_[a])), 0, dims_[a] - 1);
@@ -186,13 +192,11 @@ void MeshIndex::collect(const Eigen::Vector3d& c, double range, std::vector<Raw>
   // listed in each; a per-thread stamp per triangle (the query's number) skips the repeats, which
   // costs less than sorting the list (the sort was a fifth of a funnel query). The order of the
   // candidates does not matter: query() sorts the hits by feature and triangle.
-  thread_local std::vector<int> candidates;
   thread_local std::vector<std::uint64_t> stamp;
   thread_local std::uint64_t query_number = 0;
   // Numbers only grow, so stamps left by another mesh's queries never match this query's.
   if (stamp.size() < tris_.size()) stamp.resize(tris_.size(), 0);
   ++query_number;
-  candidates.clear();
   for (int i = clo[0]; i <= chi[0]; ++i)
     for (int j = clo[1]; j <= chi[1]; ++j)
       for (int k = clo[2]; k <= chi[2]; ++k) {
@@ -204,8 +208,29 @@ void MeshIndex::collect(const Eigen::Vector3d& c, double range, std::vector<Raw>
           candidates.push_back(t);
         }
       }
+  return true;
+}
+
+void MeshIndex::candidates(const Eigen::Vector3d& c, double range, std::vector<int>& out) const {
+  if (tris_.empty()) return;
+  thread_local std::vector<int> listed;
+  listed.clear();
+  if (!gather(c, range, listed)) return;
+  // The first two tests of collect(), which every triangle it keeps passes.
   const double range2 = range * range;
-  for (const int t : candidates) {
+  for (const int t : listed) {
+    const auto& v = tris_[t];
+    if (std::abs((c - verts_[v[0]]).dot(face_normal_[t])) >= range) continue;
+    const TriangleClosest cp = closest_on_triangle(c, verts_[v[0]], verts_[v[1]], verts_[v[2]]);
+    if ((c - cp.point).squaredNorm() < range2) out.push_back(t);
+  }
+}
+
+void MeshIndex::collect(const Eigen::Vector3d& c, double range, const int* candidates, std::size_t n,
+                        std::vector<Raw>& raw) const {
+  const double range2 = range * range;
+  for (std::size_t m = 0; m < n; ++m) {
+    const int t = candidates[m];
     const auto& v = tris_[t];
     if (std::abs((c - verts_[v[0]]).dot(face_normal_[t])) >= range) continue;  // plane too far
     const TriangleClosest cp = closest_on_triangle(c, verts_[v[0]], verts_[v[1]], verts_[v[2]]);
@@ -246,8 +271,26 @@ void MeshIndex::query(const Eigen::Vector3d& c, double r, double range, std::vec
   if (tris_.empty()) return;
   // Per-thread scratch: no allocation once warmed up, and query() stays const and reentrant.
   thread_local std::vector<Raw> raw;
+  thread_local std::vector<int> listed;
   raw.clear();
-  collect(c, range, raw);
+  listed.clear();
+  if (!gather(c, range, listed)) return;
+  collect(c, range, listed.data(), listed.size(), raw);
+  finish(c, r, range, raw, out);
+}
+
+void MeshIndex::query(const Eigen::Vector3d& c, double r, double range, std::vector<MeshContact>& out,
+                      const int* triangles, std::size_t count) const {
+  // The same bounds test as the grid path, so both paths see the same triangles.
+  if (tris_.empty() || count == 0 || !in_bounds(c, range)) return;
+  thread_local std::vector<Raw> raw;
+  raw.clear();
+  collect(c, range, triangles, count, raw);
+  finish(c, r, range, raw, out);
+}
+
+void MeshIndex::finish(const Eigen::Vector3d& c, double r, double range, std::vector<Raw>& raw,
+                       std::vector<MeshContact>& out) const {
   if (raw.empty()) return;
   const std::size_t n = raw.size();
 

@@ -47,6 +47,16 @@ class MeshIndex {
   /// sorted by (patch, ordinal).
   void query(const Eigen::Vector3d& c, double r, double range, std::vector<MeshContact>& out) const;
 
+  /// query() over the given triangles (n indices) instead of the grid's: the same contacts, bit for
+  /// bit, whenever the list holds every triangle closer than `range` to c (its order does not
+  /// matter; each triangle at most once).
+  void query(const Eigen::Vector3d& c, double r, double range, std::vector<MeshContact>& out,
+             const int* triangles, std::size_t n) const;
+
+  /// Append to `out` every triangle closer than `range` to c (own frame), by the distance tests
+  /// query() applies, each once, in no particular order.
+  void candidates(const Eigen::Vector3d& c, double range, std::vector<int>& out) const;
+
   std::size_t triangle_count() const { return tris_.size(); }
   std::size_t vertex_count() const { return verts_.size(); }
   std::uint32_t patch_of(int triangle) const { return patch_[triangle]; }
@@ -63,7 +73,17 @@ class MeshIndex {
     bool alive;
     int cluster;
   };
-  void collect(const Eigen::Vector3d& c, double range, std::vector<Raw>& raw) const;
+  /// The box c +- range meets the mesh's (padded) bounds.
+  bool in_bounds(const Eigen::Vector3d& c, double range) const;
+  /// Triangles listed in the grid cells of the box c +- range, each once (per-thread scratch).
+  /// False when the box misses the mesh's bounds.
+  bool gather(const Eigen::Vector3d& c, double range, std::vector<int>& candidates) const;
+  /// The closest point of each listed triangle within range, into raw.
+  void collect(const Eigen::Vector3d& c, double range, const int* triangles, std::size_t n,
+               std::vector<Raw>& raw) const;
+  /// Steps 1-3 of query() on raw (walls.hpp), appended to out.
+  void finish(const Eigen::Vector3d& c, double r, double range, std::vector<Raw>& raw,
+              std::vector<MeshContact>& out) const;
   bool shares_vertex(int t, int u) const;
   bool contains(int t, int v) const;
 

@@ -126,73 +126,86 @@ void Walls::set_time(double t) {
 double Walls::time() const { return impl_->time; }
 
 void Walls::query(const Eigen::Vector3d& c, double r, double reach, std::vector<WallHit>& out) const {
+  for (std::size_t wi = 0; wi < impl_->walls.size(); ++wi) query_wall(static_cast<int>(wi), c, r, reach, out);
+}
+
+void Walls::query_wall(int id, const Eigen::Vector3d& c, double r, double reach, std::vector<WallHit>& out,
+                       const int* triangles, std::size_t count) const {
   const double range = r + reach;
-  thread_local std::vector<MeshContact> mesh_hits;
-  for (std::size_t wi = 0; wi < impl_->walls.size(); ++wi) {
-    const WallData& w = impl_->walls[wi];
-    const int id = static_cast<int>(wi);
-    if (w.kind == io::Geometry::Kind::plane) {
-      const double d = (c - w.world_point).dot(w.world_normal);
-      if (d >= 0.0 && d < range) out.push_back({id, c - d * w.world_normal, w.world_normal, d, make_key(id, 0, 0)});
-      continue;
+  const WallData& w = impl_->walls[static_cast<std::size_t>(id)];
+  if (w.kind == io::Geometry::Kind::plane) {
+    const double d = (c - w.world_point).dot(w.world_normal);
+    if (d >= 0.0 && d < range) out.push_back({id, c - d * w.world_normal, w.world_normal, d, make_key(id, 0, 0)});
+    return;
+  }
+  const Eigen::Matrix3d& R = w.motion.rotation();
+  const Eigen::Vector3d& T = w.motion.translation();
+  const Eigen::Vector3d cb = R.transpose() * (c - T);  // centre in the wall's own frame
+  const auto emit = [&](const Eigen::Vector3d& q, const Eigen::Vector3d& n, double d, std::uint64_t key) {
+    out.push_back({id, R * q + T, R * n, d, key});
+  };
+  switch (w.kind) {
+    case io::Geometry::Kind::box: {
+      const Eigen::Vector3d q = cb.cwiseMax(w.bmin).cwiseMin(w.bmax);
+      const Eigen::Vector3d diff = cb - q;
+      const double d2 = diff.squaredNorm();
+      if (d2 > 0.0) {
+        if (d2 < range * range) {
+          const double d = std::sqrt(d2);
+          emit(q, diff / d, d, make_key(id, 0, 0));
+        }
+        break;
+      }
+      // Inside (or on) the block: out through the nearest face, lowest axis and min side first.
+      int axis = 0;
+      double depth = HUGE_VAL, side = -1.0;
+      for (int a = 0; a < 3; ++a) {
+        if (cb[a] - w.bmin[a] < depth) { depth = cb[a] - w.bmin[a]; axis = a; side = -1.0; }
+        if (w.bmax[a] - cb[a] < depth) { depth = w.bmax[a] - cb[a]; axis = a; side = 1.0; }
+      }
+      Eigen::Vector3d p = cb, n = Eigen::Vector3d::Zero();
+      p[axis] = side > 0 ? w.bmax[axis] : w.bmin[axis];
+      n[axis] = side;
+      emit(p, n, -depth, make_key(id, 0, 0));
+      break;
     }
-    const Eigen::Matrix3d& R = w.motion.rotation();
-    const Eigen::Vector3d& T = w.motion.translation();
-    const Eigen::Vector3d cb = R.transpose() * (c - T);  // centre in the wall's own frame
-    const auto emit = [&](const Eigen::Vector3d& q, const Eigen::Vector3d& n, double d, std::uint64_t key) {
-      out.push_back({id, R * q + T, R * n, d, key});
-    };
-    switch (w.kind) {
-      case io::Geometry::Kind::box: {
-        const Eigen::Vector3d q = cb.cwiseMax(w.bmin).cwiseMin(w.bmax);
-        const Eigen::Vector3d diff = cb - q;
-        const double d2 = diff.squaredNorm();
-        if (d2 > 0.0) {
-          if (d2 < range * range) {
-            const double d = std::sqrt(d2);
-            emit(q, diff / d, d, make_key(id, 0, 0));
-          }
-          break;
-        }
-        // Inside (or on) the block: out through the nearest face, lowest axis and min side first.
-        int axis = 0;
-        double depth = HUGE_VAL, side = -1.0;
-        for (int a = 0; a < 3; ++a) {
-          if (cb[a] - w.bmin[a] < depth) { depth = cb[a] - w.bmin[a]; axis = a; side = -1.0; }
-          if (w.bmax[a] - cb[a] < depth) { depth = w.bmax[a] - cb[a]; axis = a; side = 1.0; }
-        }
-        Eigen::Vector3d p = cb, n = Eigen::Vector3d::Zero();
-        p[axis] = side > 0 ? w.bmax[axis] : w.bmin[axis];
-        n[axis] = side;
-        emit(p, n, -depth, make_key(id, 0, 0));
-        break;
-      }
-      case io::Geometry::Kind::cylinder: {
-        const Eigen::Vector3d rel = cb - w.base;
-        const double h = rel.dot(w.axis);
-        const Eigen::Vector3d radial = rel - h * w.axis;
-        const double rho = radial.norm();
-        // Cheap reject before the closest point: too far radially from the wall or beyond a rim.
-        if (std::abs(rho - w.radius) >= range || h <= -range || h >= w.height + range) break;
-        const Eigen::Vector3d e = rho > 0.0 ? Eigen::Vector3d(radial / rho) : w.radial0;
-        const Eigen::Vector3d q = w.base + std::clamp(h, 0.0, w.height) * w.axis + w.radius * e;
-        const Eigen::Vector3d diff = cb - q;
-        const double d = diff.norm();
-        if (!(d < range)) break;
-        // On the wall itself there is no direction to the centre: take the outward radial.
-        emit(q, d > 0.0 ? Eigen::Vector3d(diff / d) : e, d, make_key(id, 0, 0));
-        break;
-      }
-      case io::Geometry::Kind::mesh: {
-        mesh_hits.clear();
+    case io::Geometry::Kind::cylinder: {
+      const Eigen::Vector3d rel = cb - w.base;
+      const double h = rel.dot(w.axis);
+      const Eigen::Vector3d radial = rel - h * w.axis;
+      const double rho = radial.norm();
+      // Cheap reject before the closest point: too far radially from the wall or beyond a rim.
+      if (std::abs(rho - w.radius) >= range || h <= -range || h >= w.height + range) break;
+      const Eigen::Vector3d e = rho > 0.0 ? Eigen::Vector3d(radial / rho) : w.radial0;
+      const Eigen::Vector3d q = w.base + std::clamp(h, 0.0, w.height) * w.axis + w.radius * e;
+      const Eigen::Vector3d diff = cb - q;
+      const double d = diff.norm();
+      if (!(d < range)) break;
+      // On the wall itself there is no direction to the centre: take the outward radial.
+      emit(q, d > 0.0 ? Eigen::Vector3d(diff / d) : e, d, make_key(id, 0, 0));
+      break;
+    }
+    case io::Geometry::Kind::mesh: {
+      thread_local std::vector<MeshContact> mesh_hits;
+      mesh_hits.clear();
+      if (triangles)
+        w.mesh->query(cb, r, range, mesh_hits, triangles, count);
+      else
         w.mesh->query(cb, r, range, mesh_hits);
-        for (const MeshContact& m : mesh_hits) emit(m.point, m.normal, m.distance, make_key(id, m.ordinal, m.patch));
-        break;
-      }
-      case io::Geometry::Kind::plane: break;
+      for (const MeshContact& m : mesh_hits) emit(m.point, m.normal, m.distance, make_key(id, m.ordinal, m.patch));
+      break;
     }
+    case io::Geometry::Kind::plane: break;
   }
 }
+
+void Walls::mesh_candidates(int wall, const Eigen::Vector3d& c, double range, std::vector<int>& out) const {
+  const WallData& w = impl_->walls.at(wall);
+  if (w.kind != io::Geometry::Kind::mesh) return;
+  w.mesh->candidates(w.motion.rotation().transpose() * (c - w.motion.translation()), range, out);
+}
+
+io::Geometry::Kind Walls::kind(int wall) const { return impl_->walls.at(wall).kind; }
 
 Eigen::Vector3d Walls::velocity_at(int wall, const Eigen::Vector3d& point) const {
   return impl_->walls.at(wall).motion.velocity_at(point);

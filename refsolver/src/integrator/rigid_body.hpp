@@ -78,6 +78,34 @@ inline void free_rotation(Quat& q, Vec3& L, const Vec3& inv_inertia, double h) {
   q.normalize();
 }
 
+/// free_rotation of N bodies with unequal principal moments (the splitting branch) side by side:
+/// the same operations on each body as free_rotation, so the same bits, but issued sub-rotation
+/// by sub-rotation across the N bodies. One body's five sub-rotations and the renormalisation are
+/// a single dependency chain (each needs the momentum the previous one turned) that leaves the
+/// processor idle between its long-latency steps; N independent chains fill those gaps (the
+/// rotation was a quarter of a peanut pile's step).
+template <int N>
+inline void free_rotation_split(Quat* const q[N], Vec3* const L[N], const Vec3* const inv[N],
+                                double h) {
+  Quat qq[N];
+  Vec3 LL[N], ii[N];
+  for (int b = 0; b < N; ++b) {
+    qq[b] = *q[b];
+    LL[b] = *L[b];
+    ii[b] = *inv[b];
+  }
+  for (int b = 0; b < N; ++b) rotate_about_axis(qq[b], LL[b], ii[b], 2, 0.5 * h);
+  for (int b = 0; b < N; ++b) rotate_about_axis(qq[b], LL[b], ii[b], 1, 0.5 * h);
+  for (int b = 0; b < N; ++b) rotate_about_axis(qq[b], LL[b], ii[b], 0, h);
+  for (int b = 0; b < N; ++b) rotate_about_axis(qq[b], LL[b], ii[b], 1, 0.5 * h);
+  for (int b = 0; b < N; ++b) rotate_about_axis(qq[b], LL[b], ii[b], 2, 0.5 * h);
+  for (int b = 0; b < N; ++b) {
+    qq[b].normalize();
+    *q[b] = qq[b];
+    *L[b] = LL[b];
+  }
+}
+
 /// Drift of a body with equal principal moments (a single sphere) from its world angular velocity
 /// w: q <- exp(w h / 2) q, the exact rotation by |w| h about w (the world-frame form of
 /// free_rotation's isotropic branch; w and the world angular momentum stay constant). The engine

@@ -115,6 +115,28 @@ class Walls {
   ///   changes patch and starts a new spring.
   void query(const Eigen::Vector3d& c, double r, double reach, std::vector<WallHit>& out) const;
 
+  /// The hits of one wall alone: exactly what query() appends for `wall` (query() is this for
+  /// every wall in order), with the same arguments and units.
+  ///
+  /// For a mesh wall, `triangles` (`count` indices into the mesh as built), when not null, stands in
+  /// for the mesh's grid: only those triangles are tested, by the same tests in the same way, so
+  /// whenever the list holds every triangle closer than r + reach to c the hits are the same, bit
+  /// for bit (the hits are sorted by feature and triangle before the dedup, so the list's order
+  /// does not matter). A list from mesh_candidates() taken at r + reach + s while the centre, seen
+  /// in the wall's own frame, has since moved less than s is such a list (the distance to a
+  /// triangle changes at most by as much as the point moves). Ignored for other kinds.
+  void query_wall(int wall, const Eigen::Vector3d& c, double r, double reach,
+                  std::vector<WallHit>& out, const int* triangles = nullptr,
+                  std::size_t count = 0) const;
+
+  /// Mesh wall: append to `out` every triangle of the mesh (index as built) whose closest point is
+  /// closer than `range` (m) to the world point c, each once, in no particular order; the same
+  /// distance tests query() applies. Nothing for other kinds.
+  void mesh_candidates(int wall, const Eigen::Vector3d& c, double range, std::vector<int>& out) const;
+
+  /// Kind of wall w (plane, box, cylinder, mesh), as in the deck.
+  io::Geometry::Kind kind(int wall) const;
+
   /// Velocity (m/s, world) of wall w's surface material at world point p at the current time:
   /// sum of active translations + sum of active w_k n_k x (p - a_k(t)).
   Eigen::Vector3d velocity_at(int wall, const Eigen::Vector3d& point) const;
