@@ -19,6 +19,7 @@
 #include "deck_builders.hpp"
 #include "demcal/calib/campaign.hpp"
 #include "demcal/calib/liggghts_engine.hpp"
+#include "liggghts_test_support.hpp"
 #include "demcal/calib/repeat_cache.hpp"
 #include "demcal/io/atomic_file.hpp"
 
@@ -27,15 +28,7 @@ namespace {
 using namespace demcal;
 namespace fs = std::filesystem;
 
-bool have_liggghts() {
-  try {
-    calib::find_liggghts();
-    return true;
-  } catch (const std::exception& e) {
-    WARN("LIGGGHTS test skipped: " << e.what());
-    return false;
-  }
-}
+using test::have_liggghts;
 
 /// A 5 mm sphere "Ball" of a soft "Body" (G = 10 MPa) over a stiff "Plate", e = 0.5, RVD rolling
 /// friction (LIGGGHTS' cdt is its twin; a drop does not roll), a fixed 2 us step: the drop of

@@ -13,6 +13,7 @@
 
 #include "deck_builders.hpp"
 #include "demcal/calib/liggghts_engine.hpp"
+#include "liggghts_test_support.hpp"
 #include "demcal/calib/virtual_test.hpp"
 
 namespace {
@@ -20,15 +21,7 @@ namespace {
 using namespace demcal;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-bool have_liggghts() {
-  try {
-    calib::find_liggghts();
-    return true;
-  } catch (const std::exception& e) {
-    WARN("LIGGGHTS test skipped: " << e.what());
-    return false;
-  }
-}
+using test::have_liggghts;
 
 /// Soft beads (G = 1 MPa, rho 1000: a 20 % Rayleigh step of 86 us at r = 4 mm) of material
 /// "Bead", a "PMMA" plate and a "Steel" funnel; every pair e = 0.3, mu = 0.5, mu_r = 0.3 with RVD
@@ -51,7 +44,10 @@ io::Deck bead_deck() {
   bead.material = "Bead";
   bead.spheres.push_back(test::sphere({0, 0, 0}, 4e-3));
   // A narrow size spread (scale N(1, 0.05) capped at 0.9 and 1.1): each seed a different pile.
-  bead.size = {io::SizeDistributionKind::normal, 1.0, 0.05, 0.9, 1.1};
+  bead.size.kind = io::SizeDistributionKind::normal;
+  bead.size.std = 0.05;
+  bead.size.min = 0.9;
+  bead.size.max = 1.1;
   d.particle_types.push_back(bead);
   io::ParticleType table;
   table.name = "Table";

@@ -21,6 +21,7 @@
 
 #include "contact/jkr_cohesion.hpp"
 #include "demcal/calib/liggghts_engine.hpp"
+#include "liggghts_test_support.hpp"
 #include "demcal/calib/param_path.hpp"
 #include "demcal/calib/virtual_test.hpp"
 #include "demcal/io/deck_xml.hpp"
@@ -139,15 +140,7 @@ TEST_CASE("liggghts on Kung Pao: JKR against the exported SJKR, pair by pair", "
 
 namespace {
 
-bool have_liggghts() {
-  try {
-    calib::find_liggghts();
-    return true;
-  } catch (const std::exception& e) {
-    WARN("LIGGGHTS test skipped: " << e.what());
-    return false;
-  }
-}
+using test::have_liggghts;
 
 /// The rolling test of `food` on PMMA, seed 1, on both engines (docs/liggghts.md's table). On PMMA
 /// standard rolling friction and cdt (torsionTorque on) are the same torque: the differences are

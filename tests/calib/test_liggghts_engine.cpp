@@ -10,6 +10,7 @@
 
 #include "deck_builders.hpp"
 #include "demcal/calib/liggghts_engine.hpp"
+#include "liggghts_test_support.hpp"
 #include "demcal/calib/virtual_test.hpp"
 
 namespace {
@@ -17,15 +18,7 @@ namespace {
 using namespace demcal;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-bool have_liggghts() {
-  try {
-    calib::find_liggghts();
-    return true;
-  } catch (const std::exception& e) {
-    WARN("LIGGGHTS test skipped: " << e.what());
-    return false;
-  }
-}
+using test::have_liggghts;
 
 /// A soft "Body" (G = 1 MPa or as given), a stiff "Plate", one interaction, RVD rolling friction
 /// (LIGGGHTS' cdt is its twin) in both chains; "Ball" = a 5 mm sphere, "Table" = four 2 mm spheres
