@@ -12,6 +12,12 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # Determinism: no fused multiply-add contraction, so results do not depend on the compiler's choice.
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off> -Wall -Wextra)
+# GCC 12 at -O2 flags std::string's own assign and insert with -Wrestrict (GCC bug 105329, a false
+# positive inside libstdc++): silenced for that compiler only, so real warnings stay visible.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-restrict>)
+endif()
 
 option(DEMCAL_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(DEMCAL_FUZZ "Build the libFuzzer targets (needs clang)" OFF)

@@ -130,7 +130,7 @@ DeckSummary summarize_deck(const Deck& deck, const std::string& file) {
   for (std::size_t mi = 0; mi < deck.materials.size(); ++mi) {
     const auto& m = deck.materials[mi];
     MaterialSummary ms{m.name, m.type == io::MaterialType::bulk ? "bulk" : "equipment",
-                       m.poisson, m.shear_modulus, m.youngs_modulus(), m.density};
+                       m.poisson, m.shear_modulus, m.youngs_modulus(), m.density, std::nullopt, 0.0};
     if (std::isfinite(smallest[mi])) {
       ms.smallest_radius = smallest[mi];
       ms.rayleigh_time = refsolver::rayleigh_time(smallest[mi], m);

@@ -1,6 +1,8 @@
 // Parameters by path: get/set on a deck built in code, errors that list what exists.
 #include <catch2/catch.hpp>
 
+#include "deck_builders.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -13,19 +15,25 @@ using namespace demcal;
 static io::Deck small_deck() {
   io::Deck d;
   d.name = "t";
-  io::Material chicken{"Chicken", io::MaterialType::bulk, 0.45, 1.19e6, 1085};
-  io::Material peanut{"Peanut", io::MaterialType::bulk, 0.362, 13.37e6, 748};
-  io::Material pmma{"PMMA", io::MaterialType::equipment, 0.35, 1.1e9, 1190};
-  d.materials = {chicken, peanut, pmma};
-  d.interactions = {{"Chicken", "Chicken", 0.24, 0.758, 0.196},
-                    {"Chicken", "Peanut", 0.27, 0.667, 0.247},
-                    {"Peanut", "Peanut", 0.345, 0.673, 0.146},
-                    {"Chicken", "PMMA", 0.417, 0.308, 0.042},
-                    {"Peanut", "PMMA", 0.252, 0.448, 0.224}};
-  io::Model hm{"hertz-mindlin"};
-  io::Model jkr{"jkr"};
-  jkr.pairs.push_back({"Chicken", "Chicken", {{"surface_energy", 0.88}}});
-  io::Model rf{"rolling-friction", "type-c"};
+  d.materials = {test::material("Chicken", io::MaterialType::bulk, 0.45, 1.19e6, 1085),
+                 test::material("Peanut", io::MaterialType::bulk, 0.362, 13.37e6, 748),
+                 test::material("PMMA", io::MaterialType::equipment, 0.35, 1.1e9, 1190)};
+  d.interactions = {test::interaction("Chicken", "Chicken", 0.24, 0.758, 0.196),
+                    test::interaction("Chicken", "Peanut", 0.27, 0.667, 0.247),
+                    test::interaction("Peanut", "Peanut", 0.345, 0.673, 0.146),
+                    test::interaction("Chicken", "PMMA", 0.417, 0.308, 0.042),
+                    test::interaction("Peanut", "PMMA", 0.252, 0.448, 0.224)};
+  io::Model hm;
+  hm.name = "hertz-mindlin";
+  io::Model jkr;
+  jkr.name = "jkr";
+  io::ModelPair cc;
+  cc.a = cc.b = "Chicken";
+  cc.values = {{"surface_energy", 0.88}};
+  jkr.pairs.push_back(cc);
+  io::Model rf;
+  rf.name = "rolling-friction";
+  rf.type = "type-c";
   d.physics.particle_particle.models = {hm, jkr, rf};
   d.physics.particle_geometry.models = {hm, rf};
   io::ParticleType t;
@@ -93,7 +101,7 @@ TEST_CASE("unknown paths list what exists", "[params]") {
   CHECK(calib::get_parameter(d, "jkr:Chicken:PMMA:surface_energy") == 0.0);
   // The base models are not added by path: their presence alone would change the physics.
   CHECK_THROWS_AS(calib::get_parameter(d, "physics:particle-geometry:hertz-mindlin:x"), calib::ParameterPathError);
-  d.physics.particle_geometry.models = {io::Model{"hertz-mindlin"}};
+  d.physics.particle_geometry.models.resize(1);  // hertz-mindlin only
   CHECK_THROWS_WITH(calib::get_parameter(d, "physics:particle-geometry:rolling-friction:damping"),
                     Catch::Contains("the particle-geometry chain has no model 'rolling-friction'"));
   CHECK_THROWS_WITH(calib::get_parameter(d, "physics:wall:air-drag:viscosity"),

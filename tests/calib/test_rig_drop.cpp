@@ -225,7 +225,7 @@ TEST_CASE("drop: a sphere on a plate rebounds to e^2 H", "[rigs][drop][slow]") {
 
 TEST_CASE("drop: a non-default drop height", "[rigs][drop][slow]") {
   const io::Deck d = ball_deck(0.5);
-  calib::TestSpec spec{"drop", "Ball", {}, "Steel", {{"drop_height", 0.1}}};
+  calib::TestSpec spec{"drop", "Ball", {}, "Steel", {{"drop_height", 0.1}}, ""};
   const calib::Measurement m = calib::run_virtual_test(d, spec);
   CHECK(m.value == Approx(0.25 * 0.1).epsilon(0.02));
 }
@@ -233,7 +233,7 @@ TEST_CASE("drop: a non-default drop height", "[rigs][drop][slow]") {
 TEST_CASE("drop: repeats give a spread and seeds reproduce", "[rigs][drop][slow]") {
   io::Deck d = ball_deck(0.5);
   d.particle_types.push_back(dumbbell());
-  calib::TestSpec spec{"drop", "Dumbbell", {}, "Steel", {}};
+  calib::TestSpec spec{"drop", "Dumbbell", {}, "Steel", {}, ""};
   calib::TestOptions o;
   o.repeats = 4;
   o.seed = 5;
@@ -257,7 +257,7 @@ TEST_CASE("drop: repeats give a spread and seeds reproduce", "[rigs][drop][slow]
 TEST_CASE("drop: an unstable run is a failed repeat, not an exception", "[rigs][drop]") {
   io::Deck d = ball_deck(0.5);
   d.simulation.time_step = {false, 2e-3};  // a fixed step far above the Rayleigh time
-  calib::TestSpec spec{"drop", "Ball", {}, "Steel", {}};
+  calib::TestSpec spec{"drop", "Ball", {}, "Steel", {}, ""};
   calib::Measurement m;
   REQUIRE_NOTHROW(m = calib::run_virtual_test(d, spec));
   CHECK(m.repeats_ok == 0);
@@ -268,7 +268,7 @@ TEST_CASE("drop: an unstable run is a failed repeat, not an exception", "[rigs][
 
 TEST_CASE("drop: Kung Pao chicken on PMMA", "[rigs][drop][slow][kungpao]") {
   const io::Deck d = io::read_deck_or_throw(std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/deck.xml");
-  calib::TestSpec spec{"drop", "Chicken", {}, "PMMA", {}};
+  calib::TestSpec spec{"drop", "Chicken", {}, "PMMA", {}, ""};
   calib::TestOptions o;
   o.jobs = 1;
   o.repeats = 10;

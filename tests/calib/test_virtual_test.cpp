@@ -91,7 +91,7 @@ TEST_CASE("Measurement prints the same numbers as text and JSON", "[virtual_test
 TEST_CASE("run_virtual_test rejects a bad spec before running", "[virtual_test]") {
   io::Deck d = test::engine_deck();
   test::add_sphere_type(d, "Ball", 0.005);
-  calib::TestSpec spec{"drop", "Ball", {}, "Steel", {}};
+  calib::TestSpec spec{"drop", "Ball", {}, "Steel", {}, ""};
   spec.kind = "bounce";
   CHECK_THROWS_WITH(calib::run_virtual_test(d, spec), Catch::Contains("drop"));
   spec.kind = "drop";
