@@ -10,9 +10,9 @@
   paper's EDEM results; our solver need not land on them, it must land on the lab values.
 
   Cost (simulations = points x repeats): static friction 12 sweeps x 9 x 10 = 1080 sliding runs;
-  rolling friction 12 x 10 x 10 = 1200 rolling runs
-  and 3 x 2 x 10 = 60 cross-checks; restitution 9 x 10 x 10 = 900 drops; their second pass on
-  PMMA 6 x 10 x 10 = 600;
+  rolling friction 3 x 10 x 400 = 12000 cheap runs on PMMA, 9 x 10 x 10 = 900 on cluster boards
+  and 3 x 2 x 10 = 60 cross-checks; restitution 3 x 9 x 200 = 5400 drops on PMMA, 6 x 9 x 10 =
+  540 on boards; their second pass on PMMA, root searches of 4-9 x 400 and 4-9 x 200 runs;
   surface energy 3 x 10 x 3 = 90 single-material piles, then up to 5 x 3 + 17 + 5 x 10 = 82
   mixture piles, and 4 x 10 validation piles. The piles dominate. The preset "quick" runs 2 repeats, 5 points
   per sweep, 2 centre points and 2 candidate optima instead: about a tenth of the simulations.
@@ -26,8 +26,9 @@
   <!-- A first look: every stage runs, with far fewer simulations. -->
   <preset name="quick" repeats="2" points="5" centre-points="2" solutions="2"/>
   <!-- A first look in minutes: friction, rolling friction and restitution on the PMMA board only
-       (the cheap tests), checked by the PMMA validation. The README's first command runs this. -->
-  <preset name="first-look" repeats="10" points="5"
+       (the cheap tests), 5 points per sweep, checked by the PMMA validation. The README's first
+       command runs this. -->
+  <preset name="first-look" points="5"
           stages="sf-chicken-pmma sf-peanut-pmma sf-scallion-pmma rf-chicken-pmma rf-peanut-pmma rf-scallion-pmma
                   e-chicken-pmma e-peanut-pmma e-scallion-pmma
                   rf-chicken-pmma-2 rf-peanut-pmma-2 rf-scallion-pmma-2 e-chicken-pmma-2 e-peanut-pmma-2 e-scallion-pmma-2
@@ -117,40 +118,46 @@
 
   <!-- ==== 3.3 Rolling friction: 60 deg ramp, released 200 mm up, distance L on the board ==========
        The paper swept mu_r "from 0.02 to 0.40 with an interval of 0.02, and 10 points were taken":
-       we take 10 points, 0.02 .. 0.38 in steps of 0.04, and its exponential fit mu_r = a + b c^L
-       read at the lab distance (Figure 8). -->
-  <stage name="rf-chicken-pmma" method="sweep" note="3.3.1, Figure 8a">
+       we take 10 points, 0.02 .. 0.38 in steps of 0.04, and its exponential curve (Figure 8).
+       A tumbling piece's roll-out is chaotic: one run scatters by a third of the mean (chicken on
+       PMMA at mu_r 0.1: 104 +- 35 mm), and the mean of 100 runs still jumps by +-4 mm between
+       restitutions 0.0001 apart. Fitting mu_r as a function of that noisy distance (the paper's
+       way) flattens the curve, as for restitution below, so the distance is fitted as a function of
+       mu_r and inverted (x="parameter"). On PMMA a run costs 5-30 ms, so those stages run 400
+       repeats (standard error of the mean about 1.7 %, against the validation's 5 %); with 10
+       repeats, as the paper ran, the PMMA validation rolled 8-13 % too far. -->
+  <stage name="rf-chicken-pmma" method="sweep" repeats="400" note="3.3.1, Figure 8a">
     <parameter path="interaction:Chicken:PMMA:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Chicken" surface="PMMA"/>
-    <fit model="exponential" x="measurement"/>
+    <fit model="exponential" x="parameter"/>
   </stage>
-  <stage name="rf-peanut-pmma" method="sweep" note="3.3.1, Figure 8a">
+  <stage name="rf-peanut-pmma" method="sweep" repeats="400" note="3.3.1, Figure 8a">
     <parameter path="interaction:Peanut:PMMA:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Peanut" surface="PMMA"/>
-    <fit model="exponential" x="measurement"/>
+    <fit model="exponential" x="parameter"/>
   </stage>
-  <stage name="rf-scallion-pmma" method="sweep" note="3.3.1, Figure 8a">
+  <stage name="rf-scallion-pmma" method="sweep" repeats="400" note="3.3.1, Figure 8a">
     <parameter path="interaction:Scallion:PMMA:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Scallion" surface="PMMA"/>
-    <fit model="exponential" x="measurement"/>
+    <fit model="exponential" x="parameter"/>
   </stage>
   <stage name="rf-chicken-chicken" method="sweep" note="3.3.2, Figure 8b">
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Chicken:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Chicken" surface="Chicken"/>
-    <fit model="exponential" x="measurement"/>
+    <fit model="exponential" x="parameter"/>
   </stage>
   <stage name="rf-peanut-peanut" method="sweep" note="3.3.3, Figure 8c">
     <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Peanut:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Peanut" surface="Peanut"/>
-    <fit model="exponential" x="measurement"/>
+    <fit model="exponential" x="parameter"/>
   </stage>
   <stage name="rf-scallion-scallion" method="sweep" note="3.3.4, Figure 8d">
     <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Scallion:Scallion:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Scallion" surface="Scallion"/>
-    <fit model="exponential" x="measurement"/>
+    <fit model="exponential" x="parameter"/>
   </stage>
   <!-- Cross pairs (3.3.5, Table 3). The paper compared against the mu_r its 3.3 formula gives from
        the lab distance; that formula is wrong (docs/virtual-tests.md, "What the paper's 3.3 formula
@@ -161,21 +168,21 @@
     <parameter path="interaction:Chicken:Peanut:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Chicken" surface="Peanut"/>
     <measurement kind="rolling" particle="Peanut" surface="Chicken"/>
-    <fit model="exponential" x="measurement"/>
+    <fit model="exponential" x="parameter"/>
   </stage>
   <stage name="rf-chicken-scallion" method="pick-closer" rule="cross-check" note="Table 3; paper kept scallion on chicken board">
     <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Scallion:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Chicken" surface="Scallion"/>
     <measurement kind="rolling" particle="Scallion" surface="Chicken"/>
-    <fit model="exponential" x="measurement"/>
+    <fit model="exponential" x="parameter"/>
   </stage>
   <stage name="rf-peanut-scallion" method="pick-closer" rule="cross-check" note="Table 3; paper kept scallion on peanut board">
     <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Scallion:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Peanut" surface="Scallion"/>
     <measurement kind="rolling" particle="Scallion" surface="Peanut"/>
-    <fit model="exponential" x="measurement"/>
+    <fit model="exponential" x="parameter"/>
   </stage>
 
   <!-- ==== 3.4 Restitution: dropped from 300 mm, rebound height h =================================
@@ -186,20 +193,21 @@
        a piece scatters by half its mean from drop to drop; fitting e as a function of that noisy
        height (the paper's way) flattens the curve (regression dilution: the first look read e = 0.38
        for peanut on PMMA and the validation rebounded 13.2 mm for the lab's 21.2), so these stages
-       fit the height as a function of e and invert it (x="parameter": 22.6 mm). Quadratic fit e = a + b h + c h^2 read at the lab h
-       (Figure 10; the conclusions' "exponential fitting" contradicts the printed equations). Nine
+       fit the height as a function of e and invert it (x="parameter": 22.6 mm), with the paper's
+       quadratic (Figure 10; the conclusions' "exponential fitting" contradicts the printed
+       equations). On PMMA, 200 repeats (a drop costs 1-5 ms). Nine
        pairs, one way each, as the lab measured them (lab.xml: "A-B" = A dropped on a B board). -->
-  <stage name="e-chicken-pmma" method="sweep" note="Table 4">
+  <stage name="e-chicken-pmma" method="sweep" repeats="200" note="Table 4">
     <parameter path="interaction:Chicken:PMMA:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Chicken" surface="PMMA"/>
     <fit model="quadratic" x="parameter"/>
   </stage>
-  <stage name="e-peanut-pmma" method="sweep" note="Table 4">
+  <stage name="e-peanut-pmma" method="sweep" repeats="200" note="Table 4">
     <parameter path="interaction:Peanut:PMMA:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Peanut" surface="PMMA"/>
     <fit model="quadratic" x="parameter"/>
   </stage>
-  <stage name="e-scallion-pmma" method="sweep" note="Table 4">
+  <stage name="e-scallion-pmma" method="sweep" repeats="200" note="Table 4">
     <parameter path="interaction:Scallion:PMMA:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Scallion" surface="PMMA"/>
     <fit model="quadratic" x="parameter"/>
@@ -246,36 +254,33 @@
        and its roll-out depends on its restitution (it lands at the foot of the ramp). Calibrated once
        in the paper's order, the rolling distances drift by 19-40 % once restitution changes; the
        other order makes the drops drift instead. One more pass of each, on the values the first
-       pass found (Gauss-Seidel), before anything builds on them. -->
-  <stage name="rf-chicken-pmma-2" method="sweep" note="second pass">
-    <parameter path="interaction:Chicken:PMMA:rolling_friction" values="0.02:0.38:0.04"/>
+       pass found (Gauss-Seidel), before anything builds on them. The second pass solves on the
+       simulation itself (a bracketing root search on the mean of the repeats, to 1 % of the lab
+       value) rather than reading a curve again: with the first-look's 5 sweep points the exponential
+       curve misreads a rolling distance by up to 5 %, and the quadratic a 5.1 mm rebound by 9 %. -->
+  <stage name="rf-chicken-pmma-2" method="solve" repeats="400" tolerance="1 %" note="second pass">
+    <parameter path="interaction:Chicken:PMMA:rolling_friction" min="0.02" max="0.38"/>
     <measurement kind="rolling" particle="Chicken" surface="PMMA"/>
-    <fit model="exponential" x="measurement"/>
   </stage>
-  <stage name="rf-peanut-pmma-2" method="sweep" note="second pass">
-    <parameter path="interaction:Peanut:PMMA:rolling_friction" values="0.02:0.38:0.04"/>
+  <stage name="rf-peanut-pmma-2" method="solve" repeats="400" tolerance="1 %" note="second pass">
+    <parameter path="interaction:Peanut:PMMA:rolling_friction" min="0.02" max="0.38"/>
     <measurement kind="rolling" particle="Peanut" surface="PMMA"/>
-    <fit model="exponential" x="measurement"/>
   </stage>
-  <stage name="rf-scallion-pmma-2" method="sweep" note="second pass">
-    <parameter path="interaction:Scallion:PMMA:rolling_friction" values="0.02:0.38:0.04"/>
+  <stage name="rf-scallion-pmma-2" method="solve" repeats="400" tolerance="1 %" note="second pass">
+    <parameter path="interaction:Scallion:PMMA:rolling_friction" min="0.02" max="0.38"/>
     <measurement kind="rolling" particle="Scallion" surface="PMMA"/>
-    <fit model="exponential" x="measurement"/>
   </stage>
-  <stage name="e-chicken-pmma-2" method="sweep" note="second pass">
-    <parameter path="interaction:Chicken:PMMA:restitution" values="0.1:0.9:0.1"/>
+  <stage name="e-chicken-pmma-2" method="solve" repeats="200" tolerance="1 %" note="second pass">
+    <parameter path="interaction:Chicken:PMMA:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Chicken" surface="PMMA"/>
-    <fit model="quadratic" x="parameter"/>
   </stage>
-  <stage name="e-peanut-pmma-2" method="sweep" note="second pass">
-    <parameter path="interaction:Peanut:PMMA:restitution" values="0.1:0.9:0.1"/>
+  <stage name="e-peanut-pmma-2" method="solve" repeats="200" tolerance="1 %" note="second pass">
+    <parameter path="interaction:Peanut:PMMA:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Peanut" surface="PMMA"/>
-    <fit model="quadratic" x="parameter"/>
   </stage>
-  <stage name="e-scallion-pmma-2" method="sweep" note="second pass">
-    <parameter path="interaction:Scallion:PMMA:restitution" values="0.1:0.9:0.1"/>
+  <stage name="e-scallion-pmma-2" method="solve" repeats="200" tolerance="1 %" note="second pass">
+    <parameter path="interaction:Scallion:PMMA:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Scallion" surface="PMMA"/>
-    <fit model="quadratic" x="parameter"/>
   </stage>
   <!-- ==== 4.1 Same-material surface energy: single-material piles on PMMA ========================
        "Contact energies ... approximately within 2 J/m2, tested at intervals of 0.2 J/m2": 0.2 .. 2.0,
@@ -343,7 +348,7 @@
     <measurement kind="sliding" particle="Peanut" surface="PMMA"/>
     <measurement kind="sliding" particle="Scallion" surface="PMMA"/>
   </stage>
-  <stage name="validation-pmma" method="validate" repeats="10" tolerance="5 %">
+  <stage name="validation-pmma" method="validate" repeats="400" tolerance="5 %">
     <measurement kind="rolling" particle="Chicken" surface="PMMA"/>
     <measurement kind="rolling" particle="Peanut" surface="PMMA"/>
     <measurement kind="rolling" particle="Scallion" surface="PMMA"/>

@@ -425,6 +425,13 @@ TEST_CASE("a preset may run a subset of the stages, never one without what it bu
   CHECK(first.stages.back().name == "validation-pmma");
   CHECK(first.stages[0].repeats == 10);
   CHECK(first.stages[0].parameter->values.size() == 5);
+  // No repeats cap: the cheap PMMA rolling and drop stages keep their own hundreds of repeats,
+  // and their second pass is a root search on the simulation.
+  CHECK(stage(first, "rf-chicken-pmma").repeats == 400);
+  CHECK(stage(first, "rf-chicken-pmma").fit.x == calib::FitSpec::Abscissa::parameter);
+  CHECK(stage(first, "rf-chicken-pmma-2").method == StageMethod::solve);
+  CHECK(stage(first, "e-scallion-pmma-2").repeats == 200);
+  CHECK(stage(first, "validation-pmma").repeats == 400);
   // The sliding stages measure a body that cannot roll (their own <set>, not the deck's value).
   REQUIRE(first.stages[0].settings.size() == 1);
   CHECK(first.stages[0].settings[0].path == "interaction:Chicken:PMMA:rolling_friction");
