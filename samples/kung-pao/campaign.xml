@@ -65,27 +65,30 @@
     <measurement kind="sliding" particle="Scallion" surface="PMMA"/>
     <fit model="quadratic" x="measurement"/>
   </stage>
-  <!-- Same material: the piece on a cluster board of its own kind (3.2.2 - 3.2.4). -->
+  <!-- Same material: the piece on a cluster board of its own kind (3.2.2 - 3.2.4). On a board of
+       pieces one run's angle scatters by 5-13 deg (chicken on chicken at mu 0.3: 29.8 +- 13 deg,
+       seeds 1-10), so, as for restitution, the angle is fitted as a function of mu and inverted
+       (x="parameter"): mu as a function of that noisy angle would flatten the curve. -->
   <stage name="sf-chicken-chicken" method="sweep" note="3.2.2, Figure 6b">
     <set path="interaction:Chicken:Chicken:rolling_friction" value="2"/>
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Chicken:static_friction" values="0.3:1.1:0.1"/>
     <measurement kind="sliding" particle="Chicken" surface="Chicken"/>
-    <fit model="quadratic" x="measurement"/>
+    <fit model="quadratic" x="parameter"/>
   </stage>
   <stage name="sf-peanut-peanut" method="sweep" note="3.2.3, Figure 6c">
     <set path="interaction:Peanut:Peanut:rolling_friction" value="2"/>
     <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Peanut:static_friction" values="0.3:1.1:0.1"/>
     <measurement kind="sliding" particle="Peanut" surface="Peanut"/>
-    <fit model="quadratic" x="measurement"/>
+    <fit model="quadratic" x="parameter"/>
   </stage>
   <stage name="sf-scallion-scallion" method="sweep" note="3.2.4, Figure 6d">
     <set path="interaction:Scallion:Scallion:rolling_friction" value="2"/>
     <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Scallion:Scallion:static_friction" values="0.3:1.1:0.1"/>
     <measurement kind="sliding" particle="Scallion" surface="Scallion"/>
-    <fit model="quadratic" x="measurement"/>
+    <fit model="quadratic" x="parameter"/>
   </stage>
   <!-- Cross pairs (3.2.5, Table 2): each measured both ways, A on a B board and B on an A board. Each
        way is calibrated by its own sweep; the paper keeps the one whose calibrated mu has the smaller
@@ -97,7 +100,7 @@
     <parameter path="interaction:Chicken:Peanut:static_friction" values="0.3:1.1:0.1"/>
     <measurement kind="sliding" particle="Chicken" surface="Peanut"/>
     <measurement kind="sliding" particle="Peanut" surface="Chicken"/>
-    <fit model="quadratic" x="measurement"/>
+    <fit model="quadratic" x="parameter"/>
   </stage>
   <stage name="sf-chicken-scallion" method="pick-closer" rule="closed-form" note="Table 2, kept: chicken on scallion board">
     <set path="interaction:Chicken:Scallion:rolling_friction" value="2"/>
@@ -105,7 +108,7 @@
     <parameter path="interaction:Chicken:Scallion:static_friction" values="0.3:1.1:0.1"/>
     <measurement kind="sliding" particle="Chicken" surface="Scallion"/>
     <measurement kind="sliding" particle="Scallion" surface="Chicken"/>
-    <fit model="quadratic" x="measurement"/>
+    <fit model="quadratic" x="parameter"/>
   </stage>
   <stage name="sf-peanut-scallion" method="pick-closer" rule="closed-form" note="Table 2, kept: peanut on scallion board">
     <set path="interaction:Peanut:Scallion:rolling_friction" value="2"/>
@@ -113,7 +116,7 @@
     <parameter path="interaction:Peanut:Scallion:static_friction" values="0.3:1.1:0.1"/>
     <measurement kind="sliding" particle="Peanut" surface="Scallion"/>
     <measurement kind="sliding" particle="Scallion" surface="Peanut"/>
-    <fit model="quadratic" x="measurement"/>
+    <fit model="quadratic" x="parameter"/>
   </stage>
 
   <!-- ==== 3.3 Rolling friction: 60 deg ramp, released 200 mm up, distance L on the board ==========
@@ -339,7 +342,7 @@
        cross-pair energies did not undo the same-material ones. -->
   <!-- The board tests on PMMA with the calibrated deck: does each stage's value still hold once the
        others have changed (rolling friction after static friction, restitution after both)? -->
-  <stage name="validation-sliding" method="validate" repeats="10" tolerance="5 %"
+  <stage name="validation-sliding" method="validate" repeats="10" tolerance="1 deg"
          note="as the sliding stages measured: a body that does not roll">
     <set path="interaction:Chicken:PMMA:rolling_friction" value="2"/>
     <set path="interaction:Peanut:PMMA:rolling_friction" value="2"/>
@@ -356,7 +359,58 @@
     <measurement kind="drop" particle="Peanut" surface="PMMA"/>
     <measurement kind="drop" particle="Scallion" surface="PMMA"/>
   </stage>
-  <stage name="validation" method="validate" repeats="10" tolerance="3 %" note="4.3.2, Figure 14">
+  <!-- The cluster-board tests, measured as their stages did (no cohesion; sliding without rolling).
+       For a cross pair one coefficient serves both ways, so the way pick-closer did not keep need
+       not reproduce its lab value: the paper's Tables 2-3 show the same. -->
+  <stage name="validation-boards-sliding" method="validate" repeats="10" tolerance="1 deg"
+         note="as the sliding stages measured">
+    <set path="interaction:Chicken:Chicken:rolling_friction" value="2"/>
+    <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
+    <set path="interaction:Peanut:Peanut:rolling_friction" value="2"/>
+    <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
+    <set path="interaction:Scallion:Scallion:rolling_friction" value="2"/>
+    <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
+    <set path="interaction:Chicken:Peanut:rolling_friction" value="2"/>
+    <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
+    <set path="interaction:Chicken:Scallion:rolling_friction" value="2"/>
+    <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
+    <set path="interaction:Peanut:Scallion:rolling_friction" value="2"/>
+    <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
+    <measurement kind="sliding" particle="Chicken" surface="Chicken"/>
+    <measurement kind="sliding" particle="Chicken" surface="Peanut"/>
+    <measurement kind="sliding" particle="Chicken" surface="Scallion"/>
+    <measurement kind="sliding" particle="Peanut" surface="Chicken"/>
+    <measurement kind="sliding" particle="Peanut" surface="Peanut"/>
+    <measurement kind="sliding" particle="Peanut" surface="Scallion"/>
+    <measurement kind="sliding" particle="Scallion" surface="Chicken"/>
+    <measurement kind="sliding" particle="Scallion" surface="Peanut"/>
+    <measurement kind="sliding" particle="Scallion" surface="Scallion"/>
+  </stage>
+  <stage name="validation-boards" method="validate" repeats="10" tolerance="5 %"
+         note="as the rolling and restitution stages measured">
+    <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
+    <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
+    <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
+    <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
+    <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
+    <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
+    <measurement kind="rolling" particle="Chicken" surface="Chicken"/>
+    <measurement kind="rolling" particle="Chicken" surface="Peanut"/>
+    <measurement kind="rolling" particle="Chicken" surface="Scallion"/>
+    <measurement kind="rolling" particle="Peanut" surface="Chicken"/>
+    <measurement kind="rolling" particle="Peanut" surface="Peanut"/>
+    <measurement kind="rolling" particle="Peanut" surface="Scallion"/>
+    <measurement kind="rolling" particle="Scallion" surface="Chicken"/>
+    <measurement kind="rolling" particle="Scallion" surface="Peanut"/>
+    <measurement kind="rolling" particle="Scallion" surface="Scallion"/>
+    <measurement kind="drop" particle="Chicken" surface="Chicken"/>
+    <measurement kind="drop" particle="Peanut" surface="Peanut"/>
+    <measurement kind="drop" particle="Scallion" surface="Scallion"/>
+    <measurement kind="drop" particle="Chicken" surface="Peanut"/>
+    <measurement kind="drop" particle="Chicken" surface="Scallion"/>
+    <measurement kind="drop" particle="Peanut" surface="Scallion"/>
+  </stage>
+  <stage name="validation" method="validate" repeats="10" tolerance="1 deg" note="4.3.2, Figure 14">
     <measurement kind="repose" blend="Chicken Peanut Scallion" surface="PMMA"/>
     <measurement kind="repose" particle="Chicken" surface="PMMA"/>
     <measurement kind="repose" particle="Peanut" surface="PMMA"/>

@@ -37,42 +37,46 @@
   <measurements>
     <!-- Static friction, inclined plane (3.2): the board is tilted slowly from level until the piece
          starts to slide; the angle is the mean of 20 trials. The tilt rate is not stated ("slowly"),
-         so it is left to the rig's default. lab mu = tan(angle) is derived, not stored. -->
+         so on PMMA it is left to the rig's default (1 deg/s, quasi-static). On a cluster board a
+         piece takes 40-85 s of simulated tilting at that rate (10-50 s of wall time a run), and
+         5 deg/s reads the same: peanut on a peanut board at mu 0.3, seeds 1-10, 37.56 +- 6.2 deg at
+         1 deg/s and 37.07 +- 5.7 deg at 5 deg/s (per seed -5.8 .. +3.6 deg, mean -0.5), in a
+         quarter of the time. lab mu = tan(angle) is derived, not stored. -->
     <measurement kind="sliding" particle="Chicken" surface="PMMA" value="18.6 deg" trials="20" note="3.2.1, chicken on PMMA board">
       <setup start_angle="0 deg"/>
     </measurement>
     <measurement kind="sliding" particle="Chicken" surface="Chicken" value="51.0 deg" trials="20" note="3.2.2, chicken on chicken cluster board">
-      <setup start_angle="0 deg"/>
+      <setup start_angle="0 deg" tilt_rate="5 deg/s"/>
     </measurement>
     <measurement kind="sliding" particle="Chicken" surface="Peanut" value="41.6 deg" trials="20" note="3.2.3, chicken on peanut cluster board">
-      <setup start_angle="0 deg"/>
+      <setup start_angle="0 deg" tilt_rate="5 deg/s"/>
     </measurement>
     <measurement kind="sliding" particle="Chicken" surface="Scallion" value="30.6 deg" trials="20" note="3.2.4, chicken on scallion cluster board">
-      <setup start_angle="0 deg"/>
+      <setup start_angle="0 deg" tilt_rate="5 deg/s"/>
     </measurement>
     <measurement kind="sliding" particle="Peanut" surface="PMMA" value="25.8 deg" trials="20" note="3.2.1, peanut on PMMA board">
       <setup start_angle="0 deg"/>
     </measurement>
     <measurement kind="sliding" particle="Peanut" surface="Chicken" value="34.0 deg" trials="20" note="3.2.2, peanut on chicken cluster board">
-      <setup start_angle="0 deg"/>
+      <setup start_angle="0 deg" tilt_rate="5 deg/s"/>
     </measurement>
     <measurement kind="sliding" particle="Peanut" surface="Peanut" value="43.0 deg" trials="20" note="3.2.3, peanut on peanut cluster board">
-      <setup start_angle="0 deg"/>
+      <setup start_angle="0 deg" tilt_rate="5 deg/s"/>
     </measurement>
     <measurement kind="sliding" particle="Peanut" surface="Scallion" value="36.6 deg" trials="20" note="3.2.4, peanut on scallion cluster board">
-      <setup start_angle="0 deg"/>
+      <setup start_angle="0 deg" tilt_rate="5 deg/s"/>
     </measurement>
     <measurement kind="sliding" particle="Scallion" surface="PMMA" value="46.1 deg" trials="20" note="3.2.1, scallion on PMMA board">
       <setup start_angle="0 deg"/>
     </measurement>
     <measurement kind="sliding" particle="Scallion" surface="Chicken" value="38.8 deg" trials="20" note="3.2.2, scallion on chicken cluster board">
-      <setup start_angle="0 deg"/>
+      <setup start_angle="0 deg" tilt_rate="5 deg/s"/>
     </measurement>
     <measurement kind="sliding" particle="Scallion" surface="Peanut" value="41.8 deg" trials="20" note="3.2.3, scallion on peanut cluster board">
-      <setup start_angle="0 deg"/>
+      <setup start_angle="0 deg" tilt_rate="5 deg/s"/>
     </measurement>
     <measurement kind="sliding" particle="Scallion" surface="Scallion" value="44.2 deg" trials="20" note="3.2.4, scallion on scallion cluster board">
-      <setup start_angle="0 deg"/>
+      <setup start_angle="0 deg" tilt_rate="5 deg/s"/>
     </measurement>
     <!-- Rolling friction, ramp and flat board (3.3): released 200 mm up a 60 deg ramp, the distance
          rolled on the flat board is the mean of 20 trials. -->

@@ -47,9 +47,12 @@ TEST_CASE("the Kung Pao campaign loads and validates against its deck and lab", 
   CHECK(r.diagnostics.items.empty());  // not even a warning
   const CampaignFile& c = *r.campaign;
   // 9 static friction + 9 rolling friction + 9 restitution + 3 surface energies + ascent, design,
-  // optimum, a second pass of rolling friction and restitution on PMMA, the PMMA board validations
-  // (sliding, rolling and drop) and the pile validation.
-  CHECK(c.stages.size() == 42);
+  // optimum, a second pass of rolling friction and restitution on PMMA, the board validations
+  // (PMMA sliding, PMMA rolling and drop, cluster-board sliding, cluster-board rolling and drop)
+  // and the pile validation.
+  CHECK(c.stages.size() == 44);
+  CHECK(stage(c, "validation-boards-sliding").measurements.size() == 9);
+  CHECK(stage(c, "validation-boards").measurements.size() == 15);
   CHECK(c.defaults.repeats == 10);
   CHECK(c.deck_path == std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/deck.xml");
 
@@ -136,8 +139,8 @@ TEST_CASE("the sample's stages are the paper's procedure", "[campaign]") {
   const auto& v = stage(c, "validation");
   CHECK(v.measurements.size() == 4);
   REQUIRE(v.tolerance);
-  CHECK(v.tolerance->relative);
-  CHECK(v.tolerance->value == Approx(0.03));
+  CHECK_FALSE(v.tolerance->relative);  // the 1 deg on every angle of repose
+  CHECK(v.tolerance->value == Approx(1.0 * std::numbers::pi / 180.0));
 }
 
 TEST_CASE("the quick preset caps repeats and thins sweeps, keeping both ends", "[campaign]") {
@@ -237,7 +240,7 @@ TEST_CASE("each broken campaign gives one error, on its line", "[campaign]") {
   };
   const Case cases[] = {
       {"ambiguous-measurement",
-       "8: measurement: found 4 measurements sliding Chicken in ../../../../samples/kung-pao/lab.xml (lines 41, 44, 47, 50), expected exactly one: add surface or funnel"},
+       "8: measurement: found 4 measurements sliding Chicken in ../../../../samples/kung-pao/lab.xml (lines 45, 48, 51, 54), expected exactly one: add surface or funnel"},
       {"bad-grid",
        "7: parameter@values: found '0.1:0.5:0.03', expected FROM:TO:STEP with FROM < TO and STEP > 0 dividing TO - FROM, e.g. '0.1:0.5:0.05'"},
       {"closed-form-rolling",

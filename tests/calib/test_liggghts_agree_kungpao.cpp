@@ -199,11 +199,12 @@ TEST_CASE("Kung Pao: standard rolling friction against RVD (cdt's twin) between 
   // it between two equal spheres. The export maps standard to cdt (docs/liggghts.md), so on
   // LIGGGHTS a piece rolling on a board of its own kind meets about half the rolling torque.
   // Measured (chicken on a chicken board, jkr off as in the rolling stages, seeds 1-30):
-  // standard 21.8 +- 2.6 mm, RVD 33.2 +- 4.7 mm (mean +- standard error), ratio 1.52; peanut 33.9
-  // -> 46.3 mm (1.37), scallion 112 -> 126 mm (1.12, within its spread); a chicken pile on PMMA
+  // standard 44.6 +- 4.4 mm, RVD 64.6 +- 6.4 mm (mean +- standard error), ratio 1.45; peanut 24.3
+  // -> 35.6 mm (1.47), scallion 132 -> 151 mm (1.14, within its spread), on the boards of
+  // rig_util::lab_board_options; a chicken pile on PMMA
   // 31.2 +- 1.8 -> 24.1 +- 1.2 deg without cohesion, 38.1 +- 2.7 -> 28.0 +- 1.8 deg with the
   // deck's 0.88 J/m2 (16 seeds each; docs/liggghts.md). The bound: RVD rolls farther by a ratio in
-  // [1.2, 2.0] (the torque ratio is 2 at most; the measured 1.52 with a standard error of ~0.25).
+  // [1.2, 2.0] (the torque ratio is 2 at most; the measured 1.45 with a standard error of ~0.2).
   io::Deck deck = io::read_deck_or_throw(kDeck);
   calib::set_parameter(deck, "jkr:Chicken:Chicken:surface_energy", 0.0);
   calib::TestSpec spec;

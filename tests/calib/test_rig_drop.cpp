@@ -162,6 +162,42 @@ TEST_CASE("rig_util: cluster boards", "[rigs][scene]") {
   CHECK_THROWS_WITH(ru::make_cluster_board(d, "Bulk", o, rng), Catch::Contains("no particle type"));
 }
 
+TEST_CASE("rig_util: the lab board's pieces lie flat at the equivalent-diameter pitch", "[rigs][scene]") {
+  io::Deck d = ball_deck(0.5);
+  d.particle_types.insert(d.particle_types.begin(), dumbbell());  // the board's type: the first of Bulk
+  // A dumbbell of two 4 mm spheres 6 mm apart: 14 mm long, 8 mm across either other way.
+  const ru::ClusterBoardOptions o = ru::lab_board_options(d, "Bulk");
+  CHECK(o.pose == ru::ClusterBoardOptions::Pose::flat);
+  CHECK(o.packing == ru::ClusterBoardOptions::Packing::hexagonal);
+  CHECK(o.spacing == ru::equivalent_diameter(d, d.particle_types[0]));
+  CHECK(o.spacing > 0.008);  // more than the spheres, less than the bounding 14 mm
+  CHECK(o.spacing < 0.014);
+  std::mt19937_64 rng(5);
+  ru::ClusterBoardOptions tilted = o;
+  tilted.normal = {0, -std::sin(0.3), std::cos(0.3)};
+  tilted.row_direction = {1, 0, 0};
+  const ru::ClusterBoard b = ru::make_cluster_board(d, "Bulk", tilted, rng);
+  REQUIRE(b.particles.size() > 10);
+  // Every piece on its 8 mm side: the same height, its long axis in the board's plane, its
+  // centre 4 mm above it; turned about the normal at random (the long axes differ).
+  CHECK(b.top_height == Approx(0.008).epsilon(1e-9));
+  CHECK(b.mean_top_height == Approx(0.008).epsilon(1e-9));
+  double min_dot = 1.0;
+  const io::Vec3 first_axis = ru::rotate(b.particles[0].orientation, {1, 0, 0});
+  for (const auto& p : b.particles) {
+    const io::Vec3 axis = ru::rotate(p.orientation, {1, 0, 0});
+    CHECK(std::abs(ru::dot(axis, tilted.normal)) < 1e-9);
+    CHECK(ru::dot(p.position, tilted.normal) == Approx(0.004).epsilon(1e-9));
+    min_dot = std::min(min_dot, std::abs(ru::dot(axis, first_axis)));
+  }
+  CHECK(min_dot < 0.5);
+  // The random pose stands pieces on end or askew: their heights differ.
+  ru::ClusterBoardOptions random = tilted;
+  random.pose = ru::ClusterBoardOptions::Pose::random;
+  const ru::ClusterBoard r = ru::make_cluster_board(d, "Bulk", random, rng);
+  CHECK(r.top_height > r.mean_top_height + 1e-4);
+}
+
 TEST_CASE("drop: measure takes the apex of a ballistic rebound between frames", "[rigs][drop]") {
   // A ball (radius 5 mm) falls from lowest point 0.3 m, bounces at t_i with speed e v and rises;
   // frames every 2 ms, the apex between two frames. measure() must find the apex to < 1 um.

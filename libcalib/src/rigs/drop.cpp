@@ -144,11 +144,10 @@ RigScene build(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
     for (const auto& s : rig_util::template_shape(deck, pt, 1.0))
       bounding = std::max(bounding, rig_util::norm(s.offset) + s.contact_radius);
     const double big = std::isfinite(pt.size.largest_scale()) ? pt.size.largest_scale() : 1.0;
-    rig_util::ClusterBoardOptions bo;
+    // The pitch is the board pieces' volume-equivalent diameter (lab_board_options): the
+    // bounding-sphere pitch would leave gaps a piece of the same kind falls into.
+    rig_util::ClusterBoardOptions bo = rig_util::lab_board_options(deck, spec.surface);
     bo.half_size = 1.5 * 2.0 * bounding * std::max(big, 1.0);
-    // Pitch: the board pieces' volume-equivalent diameter. The bounding-sphere pitch would leave
-    // gaps a piece of the same kind falls into; board pieces may overlap (they do not interact).
-    bo.spacing = rig_util::equivalent_diameter(deck, rig_util::cluster_particle_type(deck, spec.surface));
     std::mt19937_64 board_rng(kBoardSeed);
     rig_util::ClusterBoard cb = rig_util::make_cluster_board(deck, spec.surface, bo, board_rng);
     // The board surface is the mean height of the pieces' tops (a lab measures from the board's

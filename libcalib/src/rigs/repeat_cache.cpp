@@ -38,6 +38,11 @@ std::string key_text(const io::Deck& deck, const TestSpec& spec, unsigned long s
                       spec.funnel, seed);
   for (const auto& b : spec.blend) text += fmt::format("blend={}:{:.17g}\n", b.type, b.mass_fraction);
   for (const auto& [name, v] : spec.setup) text += fmt::format("setup={}={:.17g}\n", name, v);
+  // A bulk surface is a cluster board, laid since this line by rig_util::lab_board_options (pieces
+  // lying flat at the volume-equivalent pitch): results on the earlier boards must miss, while
+  // everything on plates keeps its key (and a finished campaign its PMMA runs).
+  for (const auto& m : deck.materials)
+    if (m.name == spec.surface && m.type != io::MaterialType::equipment) text += "board=lab-flat-equivalent-pitch\n";
   return text;
 }
 

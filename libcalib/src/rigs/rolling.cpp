@@ -130,7 +130,7 @@ RigScene build_rolling(const io::Deck& deck, const TestSpec& spec, unsigned long
     // Lay the board with the plate at z = 0, then lower everything by the mean top height. Its
     // orientations come from their own generator, so the particle's pose for a seed is the same
     // on every surface.
-    rig_util::ClusterBoardOptions opt;
+    rig_util::ClusterBoardOptions opt = rig_util::lab_board_options(scene.deck, spec.surface);
     opt.centre = {0.5 * kBoardLength, 0, 0};
     opt.half_size = 0.5 * kBoardLength;
     std::mt19937_64 board_rng(seed ^ 0x9E3779B97F4A7C15ull);

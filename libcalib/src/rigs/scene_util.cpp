@@ -58,6 +58,18 @@ io::Quat random_orientation(std::mt19937_64& rng) {
           b * std::sin(two_pi * u3)};
 }
 
+io::Quat rotation_between(const io::Vec3& a, const io::Vec3& b) {
+  const double c = dot(a, b);
+  if (c < -1.0 + 1e-12) {
+    const io::Vec3 helper = std::abs(a[0]) < 0.9 ? io::Vec3{1, 0, 0} : io::Vec3{0, 1, 0};
+    return axis_angle(cross(a, helper), std::numbers::pi);
+  }
+  const io::Vec3 v = cross(a, b);
+  const double w = 1.0 + c;
+  const double len = std::sqrt(w * w + dot(v, v));
+  return {w / len, v[0] / len, v[1] / len, v[2] / len};
+}
+
 io::Deck scene_deck(const io::Deck& user, const std::string& name) {
   io::Deck d = user;
   d.name = name;
@@ -174,6 +186,32 @@ io::ExplicitParticle place_on_surface(const io::Deck& deck, const std::string& t
   return p;
 }
 
+io::Quat flat_orientation(const io::Deck& deck, const io::ParticleType& type, std::mt19937_64& rng,
+                          const io::Vec3& normal) {
+  const io::Vec3 n = normalized(normal);
+  const io::MassProperties mp = io::effective_mass_properties(type, require_material(deck, type.material).density);
+  const auto shape = template_shape(deck, type, 1.0);
+  io::Vec3 thinnest{0, 0, 1};
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    io::Vec3 e{0, 0, 0};
+    e[k] = 1.0;
+    const io::Vec3 a = rotate(mp.principal_axes, e);
+    double hi = -std::numeric_limits<double>::infinity(), lo = -hi;
+    for (const auto& s : shape) {
+      hi = std::max(hi, dot(s.offset, a) + s.contact_radius);
+      lo = std::min(lo, dot(s.offset, a) - s.contact_radius);
+    }
+    if (hi - lo < best - 1e-12 * std::abs(best)) {
+      best = hi - lo;
+      thinnest = a;
+    }
+  }
+  const bool flip = io::uniform01(rng) < 0.5;
+  const double turn = 2.0 * std::numbers::pi * io::uniform01(rng);
+  return quat_multiply(axis_angle(n, turn), rotation_between(thinnest, flip ? mul(n, -1.0) : n));
+}
+
 const refsolver::BodySample* find_body(const refsolver::Frame& frame, long id) {
   if (id >= 0 && static_cast<std::size_t>(id) < frame.bodies.size() && frame.bodies[id].id == id)
     return &frame.bodies[id];
@@ -245,7 +283,8 @@ ClusterBoard make_cluster_board(const io::Deck& deck, const std::string& surface
       p.fixed = true;
       p.follow = options.follow;
       p.scale = 1.0;
-      p.orientation = random_orientation(rng);
+      p.orientation = options.pose == ClusterBoardOptions::Pose::flat ? flat_orientation(deck, pt, rng, n)
+                                                                      : random_orientation(rng);
       const double low = lowest_point(shape, {0, 0, 0}, p.orientation, n);
       const double high = -lowest_point(shape, {0, 0, 0}, p.orientation, mul(n, -1.0));
       p.position = add(add(options.centre, add(mul(u, a), mul(v, b))), mul(n, -low));
@@ -260,6 +299,14 @@ ClusterBoard make_cluster_board(const io::Deck& deck, const std::string& surface
         h, board.spacing));
   board.mean_top_height = top_sum / static_cast<double>(board.particles.size());
   return board;
+}
+
+ClusterBoardOptions lab_board_options(const io::Deck& deck, const std::string& surface_material) {
+  ClusterBoardOptions o;
+  o.packing = ClusterBoardOptions::Packing::hexagonal;
+  o.pose = ClusterBoardOptions::Pose::flat;
+  o.spacing = equivalent_diameter(deck, cluster_particle_type(deck, surface_material));
+  return o;
 }
 
 }  // namespace demcal::calib::rig_util

@@ -55,6 +55,10 @@ io::Quat axis_angle(const io::Vec3& axis, double angle);
 /// (w x y z), a unit quaternion whose distribution is the Haar measure.
 io::Quat random_orientation(std::mt19937_64& rng);
 
+/// The rotation taking unit vector a onto unit vector b (half-way quaternion; a turn of pi about
+/// any axis perpendicular to a when they are opposite).
+io::Quat rotation_between(const io::Vec3& a, const io::Vec3& b);
+
 // ---- decks ----
 
 /// The user's deck with its geometries, explicit particles and factories removed (a rig places its
@@ -104,6 +108,14 @@ io::ExplicitParticle place_on_surface(const io::Deck& deck, const std::string& t
                                       std::mt19937_64& rng, const io::Vec3& surface_point,
                                       const io::Vec3& normal, double height);
 
+/// The orientation of a piece of `type` lying on a flat face on a plane of unit normal `normal`, as
+/// a diced piece lies in the lab: its principal axis of smallest extent (over its spheres' contact
+/// radii) along +-normal, chosen by one generator output (< 0.5: +normal), turned about the normal
+/// by 2 pi times a second output. Principal axes from io::effective_mass_properties; ties between
+/// equal extents take the first axis.
+io::Quat flat_orientation(const io::Deck& deck, const io::ParticleType& type, std::mt19937_64& rng,
+                          const io::Vec3& normal);
+
 /// The lowest point along unit `up` (m) of body `id` in a saved frame, from the trajectory's shapes
 /// (offsets already scaled). Throws std::runtime_error when the id is in neither the shapes nor
 /// the frame.
@@ -139,6 +151,11 @@ struct ClusterBoardOptions {
   /// Lattice pitch in m; when > 0 it replaces spacing_factor (e.g. equivalent_diameter(): a denser
   /// board whose gaps are smaller than the pieces, at the price of overlapping board pieces).
   double spacing = 0.0;
+  enum class Pose { random, flat };
+  /// random: each piece at a uniform random orientation (random_orientation); flat: each lying on a
+  /// flat face, turned at random about the normal (flat_orientation), as diced pieces glued to a
+  /// lab board lie.
+  Pose pose = Pose::random;
   /// Name of a geometry whose kinematics the particles follow (ExplicitParticle::follow), e.g. a
   /// tilting board; empty = static. Particles are laid on the plate as it is at t = 0.
   std::string follow;
@@ -163,12 +180,18 @@ const io::ParticleType& cluster_particle_type(const io::Deck& deck,
                                               const std::string& surface_material);
 
 /// A single layer of fixed particles of cluster_particle_type(deck, surface_material) on the plate
-/// described by options: each at a random uniform orientation (random_orientation, one per site in
-/// lattice order: rows, then along the row), at scale 1 (the type's template as written, so that
+/// described by options: each in the options' pose (one draw per site in lattice order: rows, then
+/// along the row), at scale 1 (the type's template as written, so that
 /// the lattice pitch bounds every piece; the test particle carries the size variation), resting
 /// with its lowest point on the plate. Throws std::invalid_argument for bad options.
 ClusterBoard make_cluster_board(const io::Deck& deck, const std::string& surface_material,
                                 const ClusterBoardOptions& options, std::mt19937_64& rng);
+
+/// The board every bulk-surface rig lays (sliding, rolling, drop), so that one material's board is
+/// the same surface in each test: pieces lying flat (Pose::flat) on a hexagonal lattice whose
+/// pitch is their volume-equivalent diameter (gaps smaller than a piece; board pieces may overlap,
+/// they do not act on each other). The rig sets centre, normal, row direction, size and follow.
+ClusterBoardOptions lab_board_options(const io::Deck& deck, const std::string& surface_material);
 
 /// Diameter of the sphere of the same volume as the type at scale 1 (m): the volume of the deck's
 /// mass properties (or mass / density when only the mass is given), else of the sphere union.

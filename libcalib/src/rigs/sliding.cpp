@@ -81,56 +81,18 @@ io::Vec3 to_board(const io::Vec3& p, double theta) {
 /// In-plane displacement (m) between two board-coordinate positions.
 double in_plane(const io::Vec3& a, const io::Vec3& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
 
-/// The rotation taking unit vector a onto unit vector b (half-way quaternion; a turn of pi about
-/// any axis perpendicular to a when they are opposite).
-io::Quat rotation_between(const io::Vec3& a, const io::Vec3& b) {
-  const double c = rig_util::dot(a, b);
-  if (c < -1.0 + 1e-12) {
-    const io::Vec3 helper = std::abs(a[0]) < 0.9 ? io::Vec3{1, 0, 0} : io::Vec3{0, 1, 0};
-    return rig_util::axis_angle(rig_util::cross(a, helper), std::numbers::pi);
-  }
-  const io::Vec3 v = rig_util::cross(a, b);
-  const double w = 1.0 + c;
-  const double len = std::sqrt(w * w + rig_util::dot(v, v));
-  return {w / len, v[0] / len, v[1] / len, v[2] / len};
-}
-
 /// A particle of `type` lying on a flat face on the plane (surface_point, unit normal): its
-/// principal axis of smallest extent (over its spheres' contact radii) along +-normal, chosen by
-/// one generator output (< 0.5: +normal), turned about the normal by 2 pi times a second output,
-/// then its scale drawn (io::sample_scale); centre of mass over surface_point, lowest point
-/// `height` (m) above the plane. Principal axes from io::effective_mass_properties; ties between
-/// equal extents take the first axis.
+/// orientation from rig_util::flat_orientation (two generator outputs), then its scale drawn
+/// (io::sample_scale); centre of mass over surface_point, lowest point `height` (m) above the plane.
 io::ExplicitParticle place_flat(const io::Deck& deck, const std::string& type, std::mt19937_64& rng,
                                 const io::Vec3& surface_point, const io::Vec3& normal,
                                 double height) {
   using namespace rig_util;
   const io::ParticleType& pt = require_particle_type(deck, type);
   const io::Vec3 n = normalized(normal);
-  const io::MassProperties mp =
-      io::effective_mass_properties(pt, require_material(deck, pt.material).density);
-  const auto shape1 = template_shape(deck, pt, 1.0);
-  io::Vec3 thinnest{0, 0, 1};
-  double best = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < 3; ++k) {
-    io::Vec3 e{0, 0, 0};
-    e[k] = 1.0;
-    const io::Vec3 a = rotate(mp.principal_axes, e);
-    double hi = -std::numeric_limits<double>::infinity(), lo = -hi;
-    for (const auto& s : shape1) {
-      hi = std::max(hi, dot(s.offset, a) + s.contact_radius);
-      lo = std::min(lo, dot(s.offset, a) - s.contact_radius);
-    }
-    if (hi - lo < best - 1e-12 * std::abs(best)) {
-      best = hi - lo;
-      thinnest = a;
-    }
-  }
-  const bool flip = io::uniform01(rng) < 0.5;
-  const double turn = 2.0 * std::numbers::pi * io::uniform01(rng);
   io::ExplicitParticle p;
   p.type = type;
-  p.orientation = quat_multiply(axis_angle(n, turn), rotation_between(thinnest, flip ? mul(n, -1.0) : n));
+  p.orientation = flat_orientation(deck, pt, rng, n);
   p.scale = io::sample_scale(pt.size, rng);
   const auto shape = template_shape(deck, pt, p.scale);
   p.position = add(surface_point, mul(n, height - lowest_point(shape, {0, 0, 0}, p.orientation, n)));
@@ -212,7 +174,7 @@ RigScene build_sliding(const io::Deck& deck, const TestSpec& spec, unsigned long
       for (const auto& s : rig_util::template_shape(deck, *t, largest))
         reach = std::max(reach, rig_util::norm(s.offset) + s.contact_radius);
     }
-    rig_util::ClusterBoardOptions opt;
+    rig_util::ClusterBoardOptions opt = rig_util::lab_board_options(deck, spec.surface);
     opt.centre = site;
     opt.normal = n;
     opt.row_direction = uphill(start);
