@@ -34,6 +34,18 @@
                   rf-chicken-pmma-2 rf-peanut-pmma-2 rf-scallion-pmma-2 e-chicken-pmma-2 e-peanut-pmma-2 e-scallion-pmma-2
                   validation-sliding validation-pmma"/>
 
+  <!-- The board tests of every pair (static friction, rolling friction, restitution; PMMA and
+       cluster boards) with their validations, without the piles. -->
+  <preset name="boards"
+          stages="sf-chicken-pmma sf-peanut-pmma sf-scallion-pmma sf-chicken-chicken sf-peanut-peanut
+                  sf-scallion-scallion sf-chicken-peanut sf-chicken-scallion sf-peanut-scallion rf-chicken-pmma
+                  rf-peanut-pmma rf-scallion-pmma rf-chicken-chicken rf-peanut-peanut rf-scallion-scallion
+                  rf-chicken-peanut rf-chicken-scallion rf-peanut-scallion e-chicken-pmma e-peanut-pmma
+                  e-scallion-pmma e-chicken-chicken e-peanut-peanut e-scallion-scallion e-chicken-peanut
+                  e-chicken-scallion e-peanut-scallion rf-chicken-pmma-2 rf-peanut-pmma-2 rf-scallion-pmma-2
+                  e-chicken-pmma-2 e-peanut-pmma-2 e-scallion-pmma-2 validation-sliding validation-pmma
+                  validation-boards-sliding validation-boards"/>
+
   <!-- ==== 3.2 Static friction: inclined plane, lab mu = tan(angle) ==============================
        The paper swept mu 0.1 .. 0.5 in steps of 0.05 and fitted mu as a quadratic of the sliding
        angle (mu = a + b theta + c theta^2), read at the lab angle. Its own results reach 0.809, far

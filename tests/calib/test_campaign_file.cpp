@@ -435,6 +435,12 @@ TEST_CASE("a preset may run a subset of the stages, never one without what it bu
   CHECK(stage(first, "rf-chicken-pmma-2").method == StageMethod::solve);
   CHECK(stage(first, "e-scallion-pmma-2").repeats == 200);
   CHECK(stage(first, "validation-pmma").repeats == 400);
+  // Every board test of every pair with its validations, no pile.
+  const CampaignFile boards = calib::apply_preset(c, "boards");
+  CHECK(boards.stages.size() == 37);
+  for (const auto& s : boards.stages)
+    for (const auto& m : s.measurements) CHECK(m.kind != io::LabKind::repose);
+  CHECK(boards.stages.back().name == "validation-boards");
   // The sliding stages measure a body that cannot roll (their own <set>, not the deck's value).
   REQUIRE(first.stages[0].settings.size() == 1);
   CHECK(first.stages[0].settings[0].path == "interaction:Chicken:PMMA:rolling_friction");
