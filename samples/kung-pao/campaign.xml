@@ -298,22 +298,27 @@
     <measurement kind="drop" particle="Scallion" surface="PMMA"/>
   </stage>
   <!-- ==== 4.1 Same-material surface energy: single-material piles on PMMA ========================
-       "Contact energies ... approximately within 2 J/m2, tested at intervals of 0.2 J/m2": 0.2 .. 2.0,
-       10 points. The paper gives neither the fitted model nor the repeats of these runs: the fit is
-       chosen by AICc, and 3 piles per point (a pile is the costliest test; the lab's 10 piles per
-       material set the spread to beat). -->
+       "Contact energies ... approximately within 2 J/m2, tested at intervals of 0.2 J/m2", in EDEM.
+       On our solver the piles steepen much sooner: a scallion pile (deck values, one seed) is
+       30.4 deg at 0, 32.5 at 0.2, 43.0 at 0.5 J/m2 and stands as a 20 cm column at the paper's
+       1.66; a chicken pile is 31 deg at 0, 32.4 at 0.2 and 40 at 0.88 (lab: scallion 35.9, chicken
+       33.0 deg). So the
+       sweep runs 0 .. 0.9 J/m2 in steps of 0.1 (10 points), where the angle still follows the
+       energy; on 0.2 .. 2.0 most points would be columns. The paper gives neither the fitted model
+       nor the repeats of these runs: the fit is chosen by AICc, and 3 piles per point (a pile is the
+       costliest test; the lab's 10 piles per material set the spread to beat). -->
   <stage name="jkr-chicken" method="sweep" repeats="3" note="4.1, Figure 12: 0.88 J/m2 in EDEM">
-    <parameter path="jkr:Chicken:Chicken:surface_energy" values="0.2:2.0:0.2 J/m2"/>
+    <parameter path="jkr:Chicken:Chicken:surface_energy" values="0:0.9:0.1 J/m2"/>
     <measurement kind="repose" particle="Chicken" surface="PMMA"/>
     <fit model="auto" x="measurement"/>
   </stage>
   <stage name="jkr-peanut" method="sweep" repeats="3" note="4.1, Figure 12: 0.39 J/m2 in EDEM">
-    <parameter path="jkr:Peanut:Peanut:surface_energy" values="0.2:2.0:0.2 J/m2"/>
+    <parameter path="jkr:Peanut:Peanut:surface_energy" values="0:0.9:0.1 J/m2"/>
     <measurement kind="repose" particle="Peanut" surface="PMMA"/>
     <fit model="auto" x="measurement"/>
   </stage>
   <stage name="jkr-scallion" method="sweep" repeats="3" note="4.1, Figure 12: 1.66 J/m2 in EDEM">
-    <parameter path="jkr:Scallion:Scallion:surface_energy" values="0.2:2.0:0.2 J/m2"/>
+    <parameter path="jkr:Scallion:Scallion:surface_energy" values="0:0.9:0.1 J/m2"/>
     <measurement kind="repose" particle="Scallion" surface="PMMA"/>
     <fit model="auto" x="measurement"/>
   </stage>
