@@ -67,7 +67,8 @@ TEST_CASE("demcal calibrate: every method on one campaign, outputs a reviewer ca
   const std::string html = slurp(dir + "/report.html");
   CHECK(html.find("<html") != std::string::npos);
   CHECK(html.find("<svg") != std::string::npos);
-  CHECK(r.out.find("validation (lab, simulated, relative error):") != std::string::npos);
+  CHECK(r.out.find("validation (lab, simulated +- standard error, relative error):") != std::string::npos);
+  CHECK(html.find("standard error") != std::string::npos);  // next to every simulated mean
 
   SECTION("a second run into the same folder needs --resume, and then simulates nothing") {
     const auto again = run_demcal("calibrate " + kCampaign + " -o " + dir);

@@ -54,8 +54,10 @@ std::string measurement_text(const Measurement& m) {
   if (m.repeats_ok == 0 || !std::isfinite(m.value)) return fmt::format("failed (0 of {} repeats)", total);
   const double f = display_factor(m.dimension);
   const std::string unit = display_unit(m.dimension);
-  return fmt::format("{} +- {}{} ({} of {} repeats)", num(m.value / f), num(m.std_dev / f),
-                     unit.empty() ? "" : " " + unit, m.repeats_ok, total);
+  // The standard error next to the spread: a validation's agreement means something only when
+  // it is well below the tolerance (a rolling piece scatters by a third of its mean).
+  return fmt::format("{}{} (SD {}, standard error {}; {} of {} repeats)", num(m.value / f),
+                     unit.empty() ? "" : " " + unit, num(m.std_dev / f), num(m.std_error / f), m.repeats_ok, total);
 }
 
 std::string parameter_value(double si, io::Dimension d) {

@@ -39,7 +39,8 @@ std::string display_unit(io::Dimension d);
 io::Dimension reading_dimension(io::LabKind kind);
 /// A reading in display units with its unit: 0.3249 rad -> "18.62 deg".
 std::string reading(double si, io::Dimension d);
-/// A measurement's mean and spread in display units: "18.62 +- 0.41 deg (9 of 10 repeats)";
+/// A measurement's mean, spread and standard error in display units:
+/// "18.62 deg (SD 0.41, standard error 0.14; 9 of 10 repeats)";
 /// "failed (0 of 10 repeats)" when no repeat succeeded.
 std::string measurement_text(const Measurement& m);
 /// A parameter value, SI with the SI unit of its dimension: "0.62 J/m2", "0.35".

@@ -90,11 +90,11 @@ std::string CampaignResult::text() const {
   for (const StageOutcome& o : stages)
     for (const ComparisonRow& r : o.comparisons) {
       if (o.stage->method != StageMethod::validate) continue;
-      if (!header) s += "validation (lab, simulated, relative error):\n";
+      if (!header) s += "validation (lab, simulated +- standard error, relative error):\n";
       header = true;
       const double f = 1.0 / io::display_factor(r.simulated.display_unit, r.simulated.dimension);
-      s += fmt::format("  {:<40} {:>9.4g} {:>9.4g} {} {:>6.2f} %{}\n", r.ref.text(), r.lab->value * f, r.simulated.value * f,
-                       r.simulated.display_unit, 100 * r.relative_error,
+      s += fmt::format("  {:<40} {:>9.4g} {:>9.4g} +- {:<8.2g} {} {:>6.2f} %{}\n", r.ref.text(), r.lab->value * f,
+                       r.simulated.value * f, r.simulated.std_error * f, r.simulated.display_unit, 100 * r.relative_error,
                        r.tolerance ? (r.within_tolerance ? "  ok" : "  OUT OF TOLERANCE") : "");
     }
   s += fmt::format("{} simulations ({} reused from the store), wall time {:.1f} s; outputs in {}\n", simulations, reused,
