@@ -306,21 +306,23 @@
        sweep runs 0 .. 0.9 J/m2 in steps of 0.1 (10 points), where the angle still follows the
        energy; on 0.2 .. 2.0 most points would be columns. The paper gives neither the fitted model
        nor the repeats of these runs: the fit is chosen by AICc, and 3 piles per point (a pile is the
-       costliest test; the lab's 10 piles per material set the spread to beat). -->
+       costliest test; the lab's 10 piles per material set the spread to beat). A pile's angle
+       scatters by degrees, so, as for the board tests, the angle is fitted as a function of the
+       energy and inverted (x="parameter"). -->
   <stage name="jkr-chicken" method="sweep" repeats="3" note="4.1, Figure 12: 0.88 J/m2 in EDEM">
     <parameter path="jkr:Chicken:Chicken:surface_energy" values="0:0.9:0.1 J/m2"/>
     <measurement kind="repose" particle="Chicken" surface="PMMA"/>
-    <fit model="auto" x="measurement"/>
+    <fit model="auto" x="parameter"/>
   </stage>
   <stage name="jkr-peanut" method="sweep" repeats="3" note="4.1, Figure 12: 0.39 J/m2 in EDEM">
     <parameter path="jkr:Peanut:Peanut:surface_energy" values="0:0.9:0.1 J/m2"/>
     <measurement kind="repose" particle="Peanut" surface="PMMA"/>
-    <fit model="auto" x="measurement"/>
+    <fit model="auto" x="parameter"/>
   </stage>
   <stage name="jkr-scallion" method="sweep" repeats="3" note="4.1, Figure 12: 1.66 J/m2 in EDEM">
     <parameter path="jkr:Scallion:Scallion:surface_energy" values="0:0.9:0.1 J/m2"/>
     <measurement kind="repose" particle="Scallion" surface="PMMA"/>
-    <fit model="auto" x="measurement"/>
+    <fit model="auto" x="parameter"/>
   </stage>
 
   <!-- ==== 4.2 Cross-pair surface energies X1..X3: steepest ascent on the mixture pile ==============
