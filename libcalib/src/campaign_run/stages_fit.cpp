@@ -36,6 +36,22 @@ std::optional<double> estimate_of(const SweepResult& r, std::string* why) {
   return r.estimate_si;
 }
 
+/// The sweep's estimate when the parameter can take it, else nullopt and why: a fit extrapolated
+/// past the lab value can read a negative friction or a restitution above 1.
+std::optional<double> usable_estimate(const io::Deck& deck, const std::string& path, const SweepResult& r,
+                                      std::string* why) {
+  const auto e = estimate_of(r, why);
+  if (!e) return e;
+  io::Deck probe = deck;
+  try {
+    set_parameter(probe, path, *e);
+  } catch (const std::exception& ex) {
+    *why = fmt::format("the fit reads a value the parameter cannot take ({})", ex.what());
+    return std::nullopt;
+  }
+  return e;
+}
+
 /// The closed form of a test's reading, where one exists: sliding mu = tan(angle), drop
 /// e = sqrt(h / H). The paper compares calibrated values against these (Tables 2 and 4).
 double closed_form(const io::LabMeasurement& lab) {
@@ -56,7 +72,7 @@ void run_sweep_stage(StageContext& c, StageOutcome& out) {
   const SweepResult& r = out.sweeps.back();
   out.simulations += r.simulations;
   std::string why;
-  const auto e = estimate_of(r, &why);
+  const auto e = usable_estimate(c.stage_deck(s), s.parameter->path, r, &why);
   if (!e) {
     out.message = why.rfind("no estimate", 0) == 0 ? why : "no estimate: " + why;  // said once
     return;
@@ -95,12 +111,14 @@ void run_pick_closer_stage(StageContext& c, StageOutcome& out) {
   const io::Deck deck = c.stage_deck(s);
   std::vector<const io::LabMeasurement*> labs;
   std::vector<std::optional<double>> estimates;
+  std::string dropped;  // the alternatives without a usable estimate, and why
   for (const MeasurementRef& ref : s.measurements) {
     labs.push_back(&c.lab_of(ref));
     out.sweeps.push_back(run_sweep(deck, test_spec(*labs.back()), sweep_options(c, s, *labs.back())));
     out.simulations += out.sweeps.back().simulations;
     std::string why;
-    estimates.push_back(estimate_of(out.sweeps.back(), &why));
+    estimates.push_back(usable_estimate(deck, s.parameter->path, out.sweeps.back(), &why));
+    if (!estimates.back()) dropped += fmt::format("; {}: {}", ref.text(), why);
   }
   const double inf = std::numeric_limits<double>::infinity();
   out.closer_errors.assign(labs.size(), inf);
@@ -139,7 +157,7 @@ void run_pick_closer_stage(StageContext& c, StageOutcome& out) {
   for (std::size_t i = 1; i < labs.size(); ++i)
     if (out.closer_errors[i] < out.closer_errors[best]) best = i;
   if (!std::isfinite(out.closer_errors[best])) {
-    out.message = "no alternative gave an estimate (see the sweeps)";
+    out.message = "no alternative gave an estimate (see the sweeps)" + dropped;
     return;
   }
   out.chosen = static_cast<int>(best);
@@ -147,7 +165,8 @@ void run_pick_closer_stage(StageContext& c, StageOutcome& out) {
   out.ok = true;
   out.message = fmt::format("{} = {:.4g} from {} (relative error {:.3g} %{})", s.parameter->path, *estimates[best],
                             s.measurements[best].text(), 100 * out.closer_errors[best],
-                            s.closer == CloserRule::closed_form ? " against the closed form" : " in the other test");
+                            s.closer == CloserRule::closed_form ? " against the closed form" : " in the other test") +
+                dropped;
 }
 
 }  // namespace demcal::calib::campaign_run

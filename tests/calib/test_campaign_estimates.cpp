@@ -1,0 +1,95 @@
+// A fit read past its data can land on a value the parameter cannot take (a restitution above 1,
+// a negative friction). The campaign then records the stage as without an estimate, says why,
+// leaves the deck's value, and goes on; it does not fail the stage on the deck writer's check.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "deck_builders.hpp"
+#include "demcal/calib/campaign.hpp"
+
+namespace {
+
+using namespace demcal;
+namespace fs = std::filesystem;
+
+/// A 5 mm sphere "Ball" of a soft "Body" over a stiff "Plate", e = 0.5: its rebound from 0.3 m is
+/// e^2 H, 27 mm at e = 0.3 and 243 mm at e = 0.9.
+io::Deck ball_deck() {
+  io::Deck d;
+  d.name = "estimates";
+  d.materials.push_back(test::material("Body", io::MaterialType::bulk, 0.3, 1e7, 1000.0));
+  d.materials.push_back(test::material("Plate", io::MaterialType::equipment, 0.3, 1e9, 2000.0));
+  d.interactions.push_back(test::interaction("Body", "Plate", 0.5, 0.5, 0.0));
+  d.interactions.push_back(test::interaction("Body", "Body", 0.5, 0.5, 0.0));
+  d.interactions.push_back(test::interaction("Plate", "Plate", 0.5, 0.5, 0.0));
+  test::use_hertz_mindlin_standard_rolling(d);
+  io::ParticleType ball;
+  ball.name = "Ball";
+  ball.material = "Body";
+  ball.spheres.push_back(test::sphere({0, 0, 0}, 5e-3));
+  d.particle_types.push_back(ball);
+  d.simulation.time_step = {false, 2e-6};
+  return d;
+}
+
+/// A lab rebound of 400 mm from 0.3 m: more than any restitution gives.
+io::LabData impossible_lab() {
+  io::LabData lab;
+  lab.name = "impossible";
+  io::LabMeasurement m;
+  m.kind = io::LabKind::drop;
+  m.particle = "Ball";
+  m.surface = "Plate";
+  m.value = 0.4;
+  m.setup["drop_height"] = 0.3;
+  lab.measurements.push_back(m);
+  return lab;
+}
+
+}  // namespace
+
+TEST_CASE("campaign: a fit that reads an impossible value leaves the deck and says why", "[campaign][estimate]") {
+  // The straight line through (0.3, 27), (0.6, 108), (0.9, 243) mm reaches 400 mm at e = 1.35,
+  // inside the range the inversion may extrapolate to (the data's width either side) but above 1.
+  const std::string text = R"(<campaign format="demcal-campaign" version="1" name="impossible">
+  <deck href="deck.xml"/>
+  <lab href="lab.xml"/>
+  <defaults repeats="1" seed="1"/>
+  <stage name="e" method="sweep">
+    <parameter path="interaction:Body:Plate:restitution" values="0.3:0.9:0.3"/>
+    <measurement kind="drop" particle="Ball" surface="Plate"/>
+    <fit model="linear" x="parameter"/>
+  </stage>
+  <stage name="check" method="validate">
+    <measurement kind="drop" particle="Ball" surface="Plate"/>
+  </stage>
+</campaign>
+)";
+  const auto read = calib::read_campaign_string(text, "camp.xml");
+  INFO(read.diagnostics.format());
+  REQUIRE(read.campaign);
+  const fs::path dir = fs::temp_directory_path() / ("demcal-estimates-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  calib::CampaignOptions o;
+  o.output_dir = dir.string();
+  o.jobs = 1;
+  const calib::CampaignResult r = calib::run_campaign(*read.campaign, ball_deck(), impossible_lab(), o);
+  fs::remove_all(dir);
+  REQUIRE(r.stages.size() == 2);
+  const auto& e = r.stages[0];
+  INFO(e.message);
+  CHECK_FALSE(e.ok);
+  CHECK_THAT(e.message, Catch::Contains("cannot take"));
+  CHECK_THAT(e.message, Catch::Contains("interaction:Body:Plate:restitution"));
+  REQUIRE(e.sweeps.size() == 1);
+  REQUIRE(e.sweeps[0].estimate_si);
+  CHECK(*e.sweeps[0].estimate_si > 1.0);
+  // The deck keeps its 0.5, and the next stage runs on it: 75 mm against the lab's 400.
+  CHECK(r.final_deck.interactions[0].restitution == 0.5);
+  REQUIRE(r.stages[1].comparisons.size() == 1);
+  CHECK(r.stages[1].comparisons[0].simulated.value == Approx(0.075).epsilon(0.02));
+}
