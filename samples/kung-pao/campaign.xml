@@ -13,7 +13,7 @@
   rolling friction 3 x 10 x 400 = 12000 cheap runs on PMMA, 9 x 10 x 10 = 900 on cluster boards
   and 3 x 2 x 10 = 60 cross-checks; restitution 3 x 9 x 200 = 5400 drops on PMMA, 6 x 9 x 10 =
   540 on boards; their second pass on PMMA, root searches of 4-9 x 400 and 4-9 x 200 runs;
-  surface energy 3 x 10 x 3 = 90 single-material piles, then up to 5 x 3 + 17 + 5 x 10 = 82
+  surface energy 3 x 11 x 3 = 99 single-material piles, then up to 5 x 3 + 17 + 5 x 10 = 82
   mixture piles, and 4 x 10 validation piles. The piles dominate. The preset "quick" runs 2 repeats, 5 points
   per sweep, 2 centre points and 2 candidate optima instead: about a tenth of the simulations.
 -->
@@ -298,29 +298,28 @@
     <measurement kind="drop" particle="Scallion" surface="PMMA"/>
   </stage>
   <!-- ==== 4.1 Same-material surface energy: single-material piles on PMMA ========================
-       "Contact energies ... approximately within 2 J/m2, tested at intervals of 0.2 J/m2", in EDEM.
-       On our solver the piles steepen much sooner: a scallion pile (deck values, one seed) is
-       30.4 deg at 0, 32.5 at 0.2, 43.0 at 0.5 J/m2 and stands as a 20 cm column at the paper's
-       1.66; a chicken pile is 31 deg at 0, 32.4 at 0.2 and 40 at 0.88 (lab: scallion 35.9, chicken
-       33.0 deg). So the
-       sweep runs 0 .. 0.9 J/m2 in steps of 0.1 (10 points), where the angle still follows the
-       energy; on 0.2 .. 2.0 most points would be columns. The paper gives neither the fitted model
-       nor the repeats of these runs: the fit is chosen by AICc, and 3 piles per point (a pile is the
-       costliest test; the lab's 10 piles per material set the spread to beat). A pile's angle
-       scatters by degrees, so, as for the board tests, the angle is fitted as a function of the
-       energy and inverted (x="parameter"). -->
+       "Contact energies ... approximately within 2 J/m2, tested at intervals of 0.2 J/m2", in EDEM:
+       0 .. 2.0 here, 11 points (0 added: no cohesion at all). Where the angle follows the energy
+       depends on the friction found before: with the deck's start values a scallion pile (one
+       seed) is 30.4 deg at 0, 32.5 at 0.2, 43.0 at 0.5 J/m2 and stands as a 20 cm column at the
+       paper's 1.66; with the calibrated board values (chicken on chicken mu 0.55, mu_r 0.02) a
+       chicken pile is 23-30 deg all over 0 .. 0.9 J/m2 (lab 33.0). The paper gives neither the
+       fitted model nor the repeats of these runs: the fit is chosen by AICc, and 3 piles per point
+       (a pile is the costliest test; the lab's 10 piles per material set the spread to beat). A
+       pile's angle scatters by degrees, so, as for the board tests, the angle is fitted as a
+       function of the energy and inverted (x="parameter"). -->
   <stage name="jkr-chicken" method="sweep" repeats="3" note="4.1, Figure 12: 0.88 J/m2 in EDEM">
-    <parameter path="jkr:Chicken:Chicken:surface_energy" values="0:0.9:0.1 J/m2"/>
+    <parameter path="jkr:Chicken:Chicken:surface_energy" values="0:2.0:0.2 J/m2"/>
     <measurement kind="repose" particle="Chicken" surface="PMMA"/>
     <fit model="auto" x="parameter"/>
   </stage>
   <stage name="jkr-peanut" method="sweep" repeats="3" note="4.1, Figure 12: 0.39 J/m2 in EDEM">
-    <parameter path="jkr:Peanut:Peanut:surface_energy" values="0:0.9:0.1 J/m2"/>
+    <parameter path="jkr:Peanut:Peanut:surface_energy" values="0:2.0:0.2 J/m2"/>
     <measurement kind="repose" particle="Peanut" surface="PMMA"/>
     <fit model="auto" x="parameter"/>
   </stage>
   <stage name="jkr-scallion" method="sweep" repeats="3" note="4.1, Figure 12: 1.66 J/m2 in EDEM">
-    <parameter path="jkr:Scallion:Scallion:surface_energy" values="0:0.9:0.1 J/m2"/>
+    <parameter path="jkr:Scallion:Scallion:surface_energy" values="0:2.0:0.2 J/m2"/>
     <measurement kind="repose" particle="Scallion" surface="PMMA"/>
     <fit model="auto" x="parameter"/>
   </stage>

@@ -90,14 +90,14 @@ TEST_CASE("the sample's stages are the paper's procedure", "[campaign]") {
   CHECK(stage(c, "rf-peanut-scallion").closer == calib::CloserRule::cross_check);
   CHECK(*stage(c, "rf-chicken-pmma").fit.model == calib::CurveModel::exponential);
 
-  // 4.1: surface energy 0 .. 0.9 J/m2 by 0.1 (10 values, SI = J/m2), 3 piles per point.
+  // 4.1: surface energy 0 .. 2.0 J/m2 by 0.2 (11 values, SI = J/m2), 3 piles per point.
   const auto& jkr = stage(c, "jkr-peanut");
   CHECK(jkr.repeats == 3);
   CHECK_FALSE(jkr.fit.model);  // auto
-  REQUIRE(jkr.parameter->values.size() == 10);
+  REQUIRE(jkr.parameter->values.size() == 11);
   CHECK(jkr.parameter->values.front() == 0.0);
-  CHECK(jkr.parameter->values[1] == Approx(0.1));
-  CHECK(jkr.parameter->values.back() == 0.9);
+  CHECK(jkr.parameter->values[1] == Approx(0.2));
+  CHECK(jkr.parameter->values.back() == 2.0);
   CHECK(jkr.parameter->unit_dimension == io::Dimension::surface_energy);
 
   // 4.2, Table 5: three factors; step k of X3 is 0.2 + 0.4 k J/m2.
