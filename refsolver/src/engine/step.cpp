@@ -70,14 +70,19 @@ void System::Impl::rebuild() {
   const std::size_t ns = st.sphere_count();
   const auto& sc = st.sphere_constants;
   ref_position = st.spheres.position;
+  // Two fixed particles never interact: their spheres share one group, so the search skips those
+  // pairs as it skips a body's own (a cluster board of overlapping pieces has more of them than
+  // of any other kind). The same list as finding them and erasing them after.
+  std::span<const int> group = sc.body;
+  if (any_fixed) {
+    pair_group.resize(ns);
+    for (std::size_t s = 0; s < ns; ++s) pair_group[s] = is_fixed(sc.body[s]) ? -1 : sc.body[s];
+    group = pair_group;
+  }
   if (ns < 64)
-    brute_force_pairs(st.spheres.position, sc.contact_radius, sc.body, pair_margin, new_pairs);
+    brute_force_pairs(st.spheres.position, sc.contact_radius, group, pair_margin, new_pairs);
   else
-    grid.find_pairs(st.spheres.position, sc.contact_radius, sc.body, pair_margin, new_pairs);
-  if (any_fixed)  // two fixed particles never interact
-    std::erase_if(new_pairs, [&](const SpherePair& p) {
-      return is_fixed(sc.body[p.i]) && is_fixed(sc.body[p.j]);
-    });
+    grid.find_pairs(st.spheres.position, sc.contact_radius, group, pair_margin, new_pairs);
   // Carry the history of pairs present in both lists (both sorted by key).
   const std::size_t np = new_pairs.size();
   new_history.assign(np * H, 0.0);

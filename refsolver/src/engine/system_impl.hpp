@@ -125,6 +125,8 @@ struct System::Impl {
   CellGrid grid;
   std::vector<Vec3> ref_position;   // sphere positions at the last rebuild
   std::vector<SpherePair> pairs, new_pairs;
+  /// The pair search's group of each sphere (rebuild): its body, or -1 for every fixed body's.
+  std::vector<int> pair_group;
   std::vector<PairConst> pair_const;  // per pair, set at rebuild (engine/pairs.cpp)
   bool any_jkr_fast = false;          // some pair_const[k].jkr_fast (the blocked one-thread pass)
   // per pair, (c_i + c_j + range_ij)^2, m^2: beyond it the pair does not interact. Apart from
