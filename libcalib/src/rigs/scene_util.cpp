@@ -186,9 +186,7 @@ io::ExplicitParticle place_on_surface(const io::Deck& deck, const std::string& t
   return p;
 }
 
-io::Quat flat_orientation(const io::Deck& deck, const io::ParticleType& type, std::mt19937_64& rng,
-                          const io::Vec3& normal) {
-  const io::Vec3 n = normalized(normal);
+io::Vec3 thinnest_axis(const io::Deck& deck, const io::ParticleType& type) {
   const io::MassProperties mp = io::effective_mass_properties(type, require_material(deck, type.material).density);
   const auto shape = template_shape(deck, type, 1.0);
   io::Vec3 thinnest{0, 0, 1};
@@ -207,6 +205,11 @@ io::Quat flat_orientation(const io::Deck& deck, const io::ParticleType& type, st
       thinnest = a;
     }
   }
+  return thinnest;
+}
+
+io::Quat flat_orientation(const io::Vec3& thinnest, std::mt19937_64& rng, const io::Vec3& normal) {
+  const io::Vec3 n = normalized(normal);
   const bool flip = io::uniform01(rng) < 0.5;
   const double turn = 2.0 * std::numbers::pi * io::uniform01(rng);
   return quat_multiply(axis_angle(n, turn), rotation_between(thinnest, flip ? mul(n, -1.0) : n));
@@ -266,6 +269,9 @@ ClusterBoard make_cluster_board(const io::Deck& deck, const std::string& surface
     throw std::invalid_argument(fmt::format("cluster board: spacing must be >= 0, got {} m", options.spacing));
   board.spacing = options.spacing > 0 ? options.spacing : 2.0 * bounding * options.spacing_factor;
   const bool hex = options.packing == ClusterBoardOptions::Packing::hexagonal;
+  // The thinnest axis needs the type's principal axes (a numerical integration): once per board.
+  const bool flat = options.pose == ClusterBoardOptions::Pose::flat;
+  const io::Vec3 thinnest = flat ? thinnest_axis(deck, pt) : io::Vec3{0, 0, 1};
   const double row_pitch = hex ? board.spacing * std::sqrt(3.0) / 2.0 : board.spacing;
   // Sites symmetric about the centre: rows j = -J..J, and along a row i = -I..I (shifted by half a
   // pitch on odd rows of the hexagonal lattice), kept when inside the square.
@@ -283,8 +289,7 @@ ClusterBoard make_cluster_board(const io::Deck& deck, const std::string& surface
       p.fixed = true;
       p.follow = options.follow;
       p.scale = 1.0;
-      p.orientation = options.pose == ClusterBoardOptions::Pose::flat ? flat_orientation(deck, pt, rng, n)
-                                                                      : random_orientation(rng);
+      p.orientation = flat ? flat_orientation(thinnest, rng, n) : random_orientation(rng);
       const double low = lowest_point(shape, {0, 0, 0}, p.orientation, n);
       const double high = -lowest_point(shape, {0, 0, 0}, p.orientation, mul(n, -1.0));
       p.position = add(add(options.centre, add(mul(u, a), mul(v, b))), mul(n, -low));

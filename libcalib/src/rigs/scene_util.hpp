@@ -108,13 +108,16 @@ io::ExplicitParticle place_on_surface(const io::Deck& deck, const std::string& t
                                       std::mt19937_64& rng, const io::Vec3& surface_point,
                                       const io::Vec3& normal, double height);
 
-/// The orientation of a piece of `type` lying on a flat face on a plane of unit normal `normal`, as
-/// a diced piece lies in the lab: its principal axis of smallest extent (over its spheres' contact
-/// radii) along +-normal, chosen by one generator output (< 0.5: +normal), turned about the normal
-/// by 2 pi times a second output. Principal axes from io::effective_mass_properties; ties between
-/// equal extents take the first axis.
-io::Quat flat_orientation(const io::Deck& deck, const io::ParticleType& type, std::mt19937_64& rng,
-                          const io::Vec3& normal);
+/// The principal axis of smallest extent (over its spheres' contact radii) of `type` at scale 1,
+/// in the template frame: the axis a piece lying on a flat face has along the normal. Principal
+/// axes from io::effective_mass_properties (a numerical integration: compute once per type); ties
+/// between equal extents take the first axis.
+io::Vec3 thinnest_axis(const io::Deck& deck, const io::ParticleType& type);
+
+/// The orientation of a piece lying on a flat face on a plane of unit normal `normal`, as a diced
+/// piece lies in the lab: its `thinnest` axis (thinnest_axis) along +-normal, chosen by one
+/// generator output (< 0.5: +normal), turned about the normal by 2 pi times a second output.
+io::Quat flat_orientation(const io::Vec3& thinnest, std::mt19937_64& rng, const io::Vec3& normal);
 
 /// The lowest point along unit `up` (m) of body `id` in a saved frame, from the trajectory's shapes
 /// (offsets already scaled). Throws std::runtime_error when the id is in neither the shapes nor

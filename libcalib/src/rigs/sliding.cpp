@@ -92,7 +92,7 @@ io::ExplicitParticle place_flat(const io::Deck& deck, const std::string& type, s
   const io::Vec3 n = normalized(normal);
   io::ExplicitParticle p;
   p.type = type;
-  p.orientation = flat_orientation(deck, pt, rng, n);
+  p.orientation = flat_orientation(thinnest_axis(deck, pt), rng, n);
   p.scale = io::sample_scale(pt.size, rng);
   const auto shape = template_shape(deck, pt, p.scale);
   p.position = add(surface_point, mul(n, height - lowest_point(shape, {0, 0, 0}, p.orientation, n)));

@@ -29,9 +29,14 @@ namespace demcal::refsolver {
 
 void System::Impl::update_sphere_positions() {
   const auto& sc = st.sphere_constants;
+  const auto& bc = st.body_constants;
   const std::size_t nb = st.body_count();
+  // A fixed body that follows no geometry never moves: its spheres keep the positions its first
+  // update gave them (a rolling rig's static cluster board is most of the scene's bodies).
+  const std::size_t placed = any_fixed ? placed_bodies : 0;
   for (std::size_t b = 0; b < nb; ++b) {
-    const int first = st.body_constants.first_sphere[b], count = st.body_constants.sphere_count[b];
+    if (b < placed && bc.fixed[b] != 0 && bc.follow[b] < 0) continue;
+    const int first = bc.first_sphere[b], count = bc.sphere_count[b];
     const Vec3& x = st.bodies.position[b];
     if (count == 1 && sc.offset[first].isZero(0.0)) {
       st.spheres.position[first] = x;
@@ -40,6 +45,7 @@ void System::Impl::update_sphere_positions() {
     const Eigen::Matrix3d R = st.bodies.orientation[b].toRotationMatrix();
     for (int k = first; k < first + count; ++k) st.spheres.position[k] = x + R * sc.offset[k];
   }
+  placed_bodies = nb;
 }
 
 void System::Impl::move_followers() {
@@ -79,6 +85,16 @@ void System::Impl::rebuild() {
     for (std::size_t s = 0; s < ns; ++s) pair_group[s] = is_fixed(sc.body[s]) ? -1 : sc.body[s];
     group = pair_group;
   }
+  // The spheres maybe_rebuild watches: all but those of fixed bodies that follow no geometry
+  // (they never move and ignore walls). Bodies are only appended, and always with a rebuild.
+  moving_spheres.clear();
+  for (std::size_t s = 0; s < ns; ++s)
+    if (!any_fixed || !is_fixed(sc.body[s]) || st.body_constants.follow[sc.body[s]] >= 0)
+      moving_spheres.push_back(static_cast<int>(s));
+  free_bodies.clear();
+  free_bodies_of = st.body_count();
+  for (std::size_t b = 0; b < free_bodies_of; ++b)
+    if (!is_fixed(b)) free_bodies.push_back(static_cast<int>(b));
   if (ns < 64)
     brute_force_pairs(st.spheres.position, sc.contact_radius, group, pair_margin, new_pairs);
   else
@@ -189,7 +205,10 @@ double System::Impl::wall_motion_bound() const {
 }
 
 void System::Impl::maybe_rebuild() {
-  const std::size_t ns = st.sphere_count();
+  if (ref_position.size() != st.sphere_count()) {  // spheres appended since: moving_spheres is stale
+    rebuild();
+    return;
+  }
   const double limit2 = 0.25 * skin * skin;
   // The near-wall filter expires once a sphere's motion plus the walls' motion reaches the skin
   // (refresh_near_wall); 0.999 keeps rounding in the distances from mattering.
@@ -197,7 +216,7 @@ void System::Impl::maybe_rebuild() {
   const double room = 0.999 * skin - wall_move;
   bool refresh = room <= 0.0;
   const double room2 = refresh ? 0.0 : room * room;
-  for (std::size_t s = 0; s < ns; ++s) {
+  for (const int s : moving_spheres) {
     const Vec3& p = st.spheres.position[s];
     if ((p - ref_position[s]).squaredNorm() > limit2) {
       rebuild();  // refreshes the filter too
@@ -404,9 +423,15 @@ double System::Impl::kinetic_energy() const {
 void System::Impl::check_finite() const {
   const std::size_t nb = st.body_count();
   double sum = 0.0;
-  for (std::size_t i = 0; i < nb; ++i)
-    sum += st.bodies.position[i].sum() + st.bodies.velocity[i].sum() +
-           st.bodies.angular_momentum[i].sum();
+  // Fixed bodies are not integrated (a follower's pose comes from its geometry's, finite): the
+  // sum runs over the others, listed at each rebuild (a static board is most of the bodies).
+  if (any_fixed && free_bodies_of == nb) {
+    for (const int i : free_bodies)
+      sum += st.bodies.position[i].sum() + st.bodies.velocity[i].sum() + st.bodies.angular_momentum[i].sum();
+  } else {
+    for (std::size_t i = 0; i < nb; ++i)
+      sum += st.bodies.position[i].sum() + st.bodies.velocity[i].sum() + st.bodies.angular_momentum[i].sum();
+  }
   if (std::isfinite(sum)) return;
   for (std::size_t i = 0; i < nb; ++i) {
     const Vec3* fields[] = {&st.bodies.position[i], &st.bodies.velocity[i],

@@ -127,6 +127,14 @@ struct System::Impl {
   std::vector<SpherePair> pairs, new_pairs;
   /// The pair search's group of each sphere (rebuild): its body, or -1 for every fixed body's.
   std::vector<int> pair_group;
+  /// Bodies whose spheres update_sphere_positions has placed at least once (bodies are only ever
+  /// appended): a static fixed body among them is not placed again.
+  std::size_t placed_bodies = 0;
+  /// Spheres that can move (rebuild): maybe_rebuild's displacement check skips the others.
+  std::vector<int> moving_spheres;
+  /// Bodies that are not fixed, listed at each rebuild for free_bodies_of bodies (check_finite).
+  std::vector<int> free_bodies;
+  std::size_t free_bodies_of = 0;
   std::vector<PairConst> pair_const;  // per pair, set at rebuild (engine/pairs.cpp)
   bool any_jkr_fast = false;          // some pair_const[k].jkr_fast (the blocked one-thread pass)
   // per pair, (c_i + c_j + range_ij)^2, m^2: beyond it the pair does not interact. Apart from
