@@ -10,9 +10,9 @@
   paper's EDEM results; our solver need not land on them, it must land on the lab values.
 
   Cost (simulations = points x repeats): static friction 12 sweeps x 9 x 10 = 1080 sliding runs;
-  rolling friction 3 x 10 x 400 = 12000 cheap runs on PMMA, 9 x 10 x 10 = 900 on cluster boards
-  and 3 x 2 x 10 = 60 cross-checks; restitution 3 x 9 x 200 = 5400 drops on PMMA, 6 x 9 x 10 =
-  540 on boards; their second pass on PMMA, root searches of 4-9 x 400 and 4-9 x 200 runs;
+  rolling friction 3 x 10 x 400 = 12000 cheap runs on PMMA, 9 x 10 x 100 = 9000 on cluster boards
+  and 3 x 2 x 100 = 600 cross-checks; restitution 3 x 9 x 200 = 5400 drops on PMMA, 6 x 9 x 100 =
+  5400 on boards; their second pass on PMMA, root searches of 4-9 x 400 and 4-9 x 200 runs;
   surface energy 3 x 11 x 3 = 99 single-material piles, then up to 5 x 3 + 17 + 5 x 10 = 82
   mixture piles, and 4 x 10 validation piles. The piles dominate. The preset "quick" runs 2 repeats, 5 points
   per sweep, 2 centre points and 2 candidate optima instead: about a tenth of the simulations.
@@ -156,43 +156,47 @@
     <measurement kind="rolling" particle="Scallion" surface="PMMA"/>
     <fit model="exponential" x="parameter"/>
   </stage>
-  <stage name="rf-chicken-chicken" method="sweep" note="3.3.2, Figure 8b">
+  <stage name="rf-chicken-chicken" method="sweep" repeats="100" note="3.3.2, Figure 8b">
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Chicken:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Chicken" surface="Chicken"/>
     <fit model="exponential" x="parameter"/>
   </stage>
-  <stage name="rf-peanut-peanut" method="sweep" note="3.3.3, Figure 8c">
+  <stage name="rf-peanut-peanut" method="sweep" repeats="100" note="3.3.3, Figure 8c">
     <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Peanut:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Peanut" surface="Peanut"/>
     <fit model="exponential" x="parameter"/>
   </stage>
-  <stage name="rf-scallion-scallion" method="sweep" note="3.3.4, Figure 8d">
+  <stage name="rf-scallion-scallion" method="sweep" repeats="100" note="3.3.4, Figure 8d">
     <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Scallion:Scallion:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Scallion" surface="Scallion"/>
     <fit model="exponential" x="parameter"/>
   </stage>
+  <!-- On a cluster board one roll-out scatters by two thirds of its mean (chicken on chicken,
+       seeds 1-10 at the calibrated values: 116 +- 76 mm): with 10 repeats, as the paper, the board
+       validations missed by 9-31 %. These stages run 100 repeats (0.05-1.4 s a run); the standard
+       error is still about 6 %, above the 5 % tolerance: 400 would reach it, at hours of runs. -->
   <!-- Cross pairs (3.3.5, Table 3). The paper compared against the mu_r its 3.3 formula gives from
        the lab distance; that formula is wrong (docs/virtual-tests.md, "What the paper's 3.3 formula
        gets wrong"), so there is no closed form to compare with. Instead each way's value is run in
        the other way's test and the one that reproduces the other lab distance better is kept. -->
-  <stage name="rf-chicken-peanut" method="pick-closer" rule="cross-check" note="Table 3; paper kept peanut on chicken board">
+  <stage name="rf-chicken-peanut" method="pick-closer" repeats="100" rule="cross-check" note="Table 3; paper kept peanut on chicken board">
     <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Peanut:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Chicken" surface="Peanut"/>
     <measurement kind="rolling" particle="Peanut" surface="Chicken"/>
     <fit model="exponential" x="parameter"/>
   </stage>
-  <stage name="rf-chicken-scallion" method="pick-closer" rule="cross-check" note="Table 3; paper kept scallion on chicken board">
+  <stage name="rf-chicken-scallion" method="pick-closer" repeats="100" rule="cross-check" note="Table 3; paper kept scallion on chicken board">
     <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Scallion:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Chicken" surface="Scallion"/>
     <measurement kind="rolling" particle="Scallion" surface="Chicken"/>
     <fit model="exponential" x="parameter"/>
   </stage>
-  <stage name="rf-peanut-scallion" method="pick-closer" rule="cross-check" note="Table 3; paper kept scallion on peanut board">
+  <stage name="rf-peanut-scallion" method="pick-closer" repeats="100" rule="cross-check" note="Table 3; paper kept scallion on peanut board">
     <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Scallion:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Peanut" surface="Scallion"/>
@@ -227,37 +231,37 @@
     <measurement kind="drop" particle="Scallion" surface="PMMA"/>
     <fit model="quadratic" x="parameter"/>
   </stage>
-  <stage name="e-chicken-chicken" method="sweep" note="Table 4">
+  <stage name="e-chicken-chicken" method="sweep" repeats="100" note="Table 4">
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Chicken:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Chicken" surface="Chicken"/>
     <fit model="quadratic" x="parameter"/>
   </stage>
-  <stage name="e-peanut-peanut" method="sweep" note="Table 4">
+  <stage name="e-peanut-peanut" method="sweep" repeats="100" note="Table 4">
     <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Peanut:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Peanut" surface="Peanut"/>
     <fit model="quadratic" x="parameter"/>
   </stage>
-  <stage name="e-scallion-scallion" method="sweep" note="Table 4">
+  <stage name="e-scallion-scallion" method="sweep" repeats="100" note="Table 4">
     <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Scallion:Scallion:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Scallion" surface="Scallion"/>
     <fit model="quadratic" x="parameter"/>
   </stage>
-  <stage name="e-chicken-peanut" method="sweep" note="Table 4">
+  <stage name="e-chicken-peanut" method="sweep" repeats="100" note="Table 4">
     <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Peanut:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Chicken" surface="Peanut"/>
     <fit model="quadratic" x="parameter"/>
   </stage>
-  <stage name="e-chicken-scallion" method="sweep" note="Table 4">
+  <stage name="e-chicken-scallion" method="sweep" repeats="100" note="Table 4">
     <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Scallion:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Chicken" surface="Scallion"/>
     <fit model="quadratic" x="parameter"/>
   </stage>
-  <stage name="e-peanut-scallion" method="sweep" note="Table 4">
+  <stage name="e-peanut-scallion" method="sweep" repeats="100" note="Table 4">
     <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Scallion:restitution" values="0.1:0.9:0.1"/>
     <measurement kind="drop" particle="Peanut" surface="Scallion"/>
@@ -404,7 +408,7 @@
     <measurement kind="sliding" particle="Scallion" surface="Peanut"/>
     <measurement kind="sliding" particle="Scallion" surface="Scallion"/>
   </stage>
-  <stage name="validation-boards" method="validate" repeats="10" tolerance="5 %"
+  <stage name="validation-boards" method="validate" repeats="100" tolerance="5 %"
          note="as the rolling and restitution stages measured">
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
     <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
