@@ -8,51 +8,14 @@
 #include <filesystem>
 #include <string>
 
-#include "deck_builders.hpp"
+#include "campaign_test_support.hpp"
 #include "demcal/calib/campaign.hpp"
-
-namespace {
 
 using namespace demcal;
 namespace fs = std::filesystem;
 
-/// A 5 mm sphere "Ball" of a soft "Body" over a stiff "Plate", e = 0.5: its rebound from 0.3 m is
-/// e^2 H, 27 mm at e = 0.3 and 243 mm at e = 0.9.
-io::Deck ball_deck() {
-  io::Deck d;
-  d.name = "estimates";
-  d.materials.push_back(test::material("Body", io::MaterialType::bulk, 0.3, 1e7, 1000.0));
-  d.materials.push_back(test::material("Plate", io::MaterialType::equipment, 0.3, 1e9, 2000.0));
-  d.interactions.push_back(test::interaction("Body", "Plate", 0.5, 0.5, 0.0));
-  d.interactions.push_back(test::interaction("Body", "Body", 0.5, 0.5, 0.0));
-  d.interactions.push_back(test::interaction("Plate", "Plate", 0.5, 0.5, 0.0));
-  test::use_hertz_mindlin_standard_rolling(d);
-  io::ParticleType ball;
-  ball.name = "Ball";
-  ball.material = "Body";
-  ball.spheres.push_back(test::sphere({0, 0, 0}, 5e-3));
-  d.particle_types.push_back(ball);
-  d.simulation.time_step = {false, 2e-6};
-  return d;
-}
-
-/// A lab rebound of 400 mm from 0.3 m: more than any restitution gives.
-io::LabData impossible_lab() {
-  io::LabData lab;
-  lab.name = "impossible";
-  io::LabMeasurement m;
-  m.kind = io::LabKind::drop;
-  m.particle = "Ball";
-  m.surface = "Plate";
-  m.value = 0.4;
-  m.setup["drop_height"] = 0.3;
-  lab.measurements.push_back(m);
-  return lab;
-}
-
-}  // namespace
-
 TEST_CASE("campaign: a fit that reads an impossible value leaves the deck and says why", "[campaign][estimate]") {
+  // The Ball rebounds e^2 H from H = 0.3 m; the lab says 400 mm, more than any restitution gives.
   // The straight line through (0.3, 27), (0.6, 108), (0.9, 243) mm reaches 400 mm at e = 1.35,
   // inside the range the inversion may extrapolate to (the data's width either side) but above 1.
   const std::string text = R"(<campaign format="demcal-campaign" version="1" name="impossible">
@@ -77,7 +40,7 @@ TEST_CASE("campaign: a fit that reads an impossible value leaves the deck and sa
   calib::CampaignOptions o;
   o.output_dir = dir.string();
   o.jobs = 1;
-  const calib::CampaignResult r = calib::run_campaign(*read.campaign, ball_deck(), impossible_lab(), o);
+  const calib::CampaignResult r = calib::run_campaign(*read.campaign, test::campaign_ball_deck(), test::ball_drop_lab(0.4), o);
   fs::remove_all(dir);
   REQUIRE(r.stages.size() == 2);
   const auto& e = r.stages[0];

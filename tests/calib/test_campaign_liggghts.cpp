@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "campaign_test_support.hpp"
 #include "deck_builders.hpp"
 #include "demcal/calib/campaign.hpp"
 #include "demcal/calib/liggghts_engine.hpp"
@@ -30,27 +31,7 @@ namespace fs = std::filesystem;
 
 using test::have_liggghts;
 
-/// A 5 mm sphere "Ball" of a soft "Body" (G = 10 MPa) over a stiff "Plate", e = 0.5, RVD rolling
-/// friction (LIGGGHTS' cdt is its twin; a drop does not roll), a fixed 2 us step: the drop of
-/// test_liggghts_engine.cpp, on which the engines agree to 0.01 %.
-io::Deck ball_deck() {
-  io::Deck d;
-  d.name = "campaign on liggghts";
-  d.materials.push_back(test::material("Body", io::MaterialType::bulk, 0.3, 1e7, 1000.0));
-  d.materials.push_back(test::material("Plate", io::MaterialType::equipment, 0.3, 1e9, 2000.0));
-  d.interactions.push_back(test::interaction("Body", "Plate", 0.5, 0.5, 0.0));
-  d.interactions.push_back(test::interaction("Body", "Body", 0.5, 0.5, 0.0));
-  d.interactions.push_back(test::interaction("Plate", "Plate", 0.5, 0.5, 0.0));
-  test::use_hertz_mindlin_standard_rolling(d);
-  for (auto* chain : {&d.physics.particle_particle, &d.physics.particle_geometry}) chain->models[1].type = "rvd";
-  io::ParticleType ball;
-  ball.name = "Ball";
-  ball.material = "Body";
-  ball.spheres.push_back(test::sphere({0, 0, 0}, 5e-3));
-  d.particle_types.push_back(ball);
-  d.simulation.time_step = {false, 2e-6};
-  return d;
-}
+io::Deck ball_deck() { return test::campaign_ball_deck(); }
 
 calib::TestSpec drop_spec() {
   calib::TestSpec spec;
@@ -62,18 +43,7 @@ calib::TestSpec drop_spec() {
 }
 
 /// The lab's rebound from 0.3 m: 75 mm, e^2 H for e = 0.5.
-io::LabData drop_lab() {
-  io::LabData lab;
-  lab.name = "drop lab";
-  io::LabMeasurement m;
-  m.kind = io::LabKind::drop;
-  m.particle = "Ball";
-  m.surface = "Plate";
-  m.value = 0.075;
-  m.setup["drop_height"] = 0.3;
-  lab.measurements.push_back(m);
-  return lab;
-}
+io::LabData drop_lab() { return test::ball_drop_lab(0.075); }
 
 /// The same 3-point restitution sweep (1 repeat, a linear fit: the fewest points a fit takes) as
 /// stage "e-bundled" and, on LIGGGHTS, as "e-liggghts".
