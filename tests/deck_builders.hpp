@@ -37,6 +37,26 @@ inline io::Sphere sphere(const io::Vec3& x, double r) {
   return s;
 }
 
+/// A particle type of one sphere of radius r at its centre of mass.
+inline io::ParticleType sphere_type(const std::string& name, const std::string& material, double r) {
+  io::ParticleType t;
+  t.name = name;
+  t.material = material;
+  t.spheres.push_back(sphere({0, 0, 0}, r));
+  return t;
+}
+
+/// "Table": four 2 mm spheres at the corners of a 10 mm square, so it lies on all four and cannot
+/// roll: a body whose sliding angle is atan(mu).
+inline io::ParticleType table_type(const std::string& material) {
+  io::ParticleType t;
+  t.name = "Table";
+  t.material = material;
+  for (double x : {-5e-3, 5e-3})
+    for (double y : {-5e-3, 5e-3}) t.spheres.push_back(sphere({x, y, 0.0}, 2e-3));
+  return t;
+}
+
 /// Both physics chains: Hertz-Mindlin with standard rolling friction (EDEM's default pair).
 inline void use_hertz_mindlin_standard_rolling(io::Deck& d) {
   for (auto* chain : {&d.physics.particle_particle, &d.physics.particle_geometry}) {

@@ -20,11 +20,7 @@ inline io::Deck campaign_ball_deck() {
   d.interactions.push_back(interaction("Plate", "Plate", 0.5, 0.5, 0.0));
   use_hertz_mindlin_standard_rolling(d);
   for (auto* chain : {&d.physics.particle_particle, &d.physics.particle_geometry}) chain->models[1].type = "rvd";
-  io::ParticleType ball;
-  ball.name = "Ball";
-  ball.material = "Body";
-  ball.spheres.push_back(sphere({0, 0, 0}, 5e-3));
-  d.particle_types.push_back(ball);
+  d.particle_types.push_back(sphere_type("Ball", "Body", 5e-3));
   d.simulation.time_step = {false, 2e-6};
   return d;
 }

@@ -39,22 +39,14 @@ io::Deck bead_deck() {
     for (int b = a; b < 3; ++b) d.interactions.push_back(test::interaction(names[a], names[b], 0.3, 0.5, 0.3));
   test::use_hertz_mindlin_standard_rolling(d);
   for (auto* chain : {&d.physics.particle_particle, &d.physics.particle_geometry}) chain->models[1].type = "rvd";
-  io::ParticleType bead;
-  bead.name = "Bead";
-  bead.material = "Bead";
-  bead.spheres.push_back(test::sphere({0, 0, 0}, 4e-3));
+  io::ParticleType bead = test::sphere_type("Bead", "Bead", 4e-3);
   // A narrow size spread (scale N(1, 0.05) capped at 0.9 and 1.1): each seed a different pile.
   bead.size.kind = io::SizeDistributionKind::normal;
   bead.size.std = 0.05;
   bead.size.min = 0.9;
   bead.size.max = 1.1;
   d.particle_types.push_back(bead);
-  io::ParticleType table;
-  table.name = "Table";
-  table.material = "Bead";
-  for (double x : {-5e-3, 5e-3})
-    for (double y : {-5e-3, 5e-3}) table.spheres.push_back(test::sphere({x, y, 0.0}, 2e-3));
-  d.particle_types.push_back(table);
+  d.particle_types.push_back(test::table_type("Bead"));
   d.simulation.time_step = {true, 0.2};
   return d;
 }

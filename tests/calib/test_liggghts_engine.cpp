@@ -33,17 +33,8 @@ io::Deck body_deck(double G, double e, double mu, double mu_r) {
   d.interactions.push_back(test::interaction("Plate", "Plate", e, mu, mu_r));
   test::use_hertz_mindlin_standard_rolling(d);
   for (auto* chain : {&d.physics.particle_particle, &d.physics.particle_geometry}) chain->models[1].type = "rvd";
-  io::ParticleType ball;
-  ball.name = "Ball";
-  ball.material = "Body";
-  ball.spheres.push_back(test::sphere({0, 0, 0}, 5e-3));
-  d.particle_types.push_back(ball);
-  io::ParticleType table;
-  table.name = "Table";
-  table.material = "Body";
-  for (double x : {-5e-3, 5e-3})
-    for (double y : {-5e-3, 5e-3}) table.spheres.push_back(test::sphere({x, y, 0.0}, 2e-3));
-  d.particle_types.push_back(table);
+  d.particle_types.push_back(test::sphere_type("Ball", "Body", 5e-3));
+  d.particle_types.push_back(test::table_type("Body"));
   return d;
 }
 

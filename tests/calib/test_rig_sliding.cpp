@@ -38,17 +38,8 @@ io::Deck table_deck(double mu, double mu_r) {
   d.interactions.push_back(interaction("Body", "Plate", 0.3, mu, mu_r));
   d.interactions.push_back(interaction("Body", "Body", 0.3, mu, mu_r));
   test::use_hertz_mindlin_standard_rolling(d);
-  io::ParticleType table;
-  table.name = "Table";
-  table.material = "Body";
-  for (double x : {-5e-3, 5e-3})
-    for (double y : {-5e-3, 5e-3}) table.spheres.push_back(sphere({x, y, 0.0}, 2e-3));
-  d.particle_types.push_back(table);
-  io::ParticleType ball;
-  ball.name = "Ball";
-  ball.material = "Body";
-  ball.spheres.push_back(sphere({0, 0, 0}, 5e-3));
-  d.particle_types.push_back(ball);
+  d.particle_types.push_back(test::table_type("Body"));
+  d.particle_types.push_back(test::sphere_type("Ball", "Body", 5e-3));
   return d;
 }
 
