@@ -137,6 +137,16 @@ TEST_CASE("repose rig: plate, funnel on the plate, fill inside the funnel, lift"
   CHECK(again.deck == scene.deck);
   const calib::RigScene other = rig->build(deck, spec, 4);
   CHECK(!(other.deck.particles == scene.deck.particles));
+  // Beads of one fixed size draw nothing from their orientation: the seed stirs them instead,
+  // with a start velocity of up to 1 % of sqrt(g r) per axis, so every seed makes another pile.
+  REQUIRE(other.deck.particles.size() == ps.size());
+  double fastest = 0.0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    CHECK(other.deck.particles[i].position == ps[i].position);
+    for (int a = 0; a < 3; ++a) fastest = std::max(fastest, std::abs(other.deck.particles[i].velocity[a]));
+  }
+  CHECK(fastest > 0.0);
+  CHECK(fastest <= 0.01 * std::sqrt(9.81 * 0.004));
 }
 
 TEST_CASE("repose rig: a fill too large for the cone gets a hopper lifted with the funnel",
@@ -226,6 +236,13 @@ TEST_CASE("repose rig: a quick pile forms, is measured, and repeats bit for bit"
   CHECK(pr.back() > 0.0);
   CHECK(*std::max_element(ph.begin(), ph.end()) == Approx(r.extras.at("height")));
   CHECK(r.extras.at("height") > 0.008);  // more than one bead layer
+  // Every view's profile (view_count 4 by default): the first is profile_r/h, the others _2 .. _4.
+  for (int view = 2; view <= 4; ++view) {
+    const auto& hv = r.series.at("profile_h_" + std::to_string(view));
+    CHECK(hv.size() == r.series.at("profile_r_" + std::to_string(view)).size());
+    CHECK(*std::max_element(hv.begin(), hv.end()) <= r.extras.at("height") + 0.008);
+  }
+  CHECK(r.series.count("profile_h_5") == 0);
   // The funnel was lifted and cleared the pile before the run stopped.
   CHECK(r.extras.at("settled_time") > 0.2);
   CHECK(m.repeats[0].simulated_time < m.spec.setup.at("settle_time") + 10.0);

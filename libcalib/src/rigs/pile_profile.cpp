@@ -247,15 +247,16 @@ PileProfile measure_pile_profile(const std::vector<PileSphere>& spheres,
     ViewResult v = measure_view(pile, options, azimuth, width);
     out.left_angle += v.view.left.angle / options.view_count;
     out.right_angle += v.view.right.angle / options.view_count;
+    v.view.r.resize(v.sil.h.size());
+    for (std::size_t i = 0; i < v.sil.h.size(); ++i) v.view.r[i] = (v.sil.first_bin + static_cast<long>(i)) * width;
+    v.view.h = v.sil.h;
     if (k == 0) {
       out.height = v.height;
       out.band_low = v.band_low;
       out.band_high = v.band_high;
       out.summit_r = (v.sil.first_bin + static_cast<long>(v.summit)) * width;
-      out.r.resize(v.sil.h.size());
-      for (std::size_t i = 0; i < v.sil.h.size(); ++i)
-        out.r[i] = (v.sil.first_bin + static_cast<long>(i)) * width;
-      out.h = v.sil.h;
+      out.r = v.view.r;
+      out.h = v.view.h;
     }
     out.views.push_back(v.view);
   }

@@ -34,7 +34,8 @@
 // Measurement: the last frame's spheres (physical radii), the profile seen along view_count
 // directions (default 4, spread over 180 degrees; the lab photographs one, set 1 for that), the
 // band 20 % .. 80 % of the pile's height (pile_profile.hpp gives the reasons). value = mean angle;
-// extras left_angle, right_angle, height, foot radius; series profile_r, profile_h (first view).
+// extras left_angle, right_angle, height, foot radius; series profile_r, profile_h (first view),
+// profile_r_K, profile_h_K (view K = 2 .. view_count).
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -279,6 +280,15 @@ RigScene build(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
   scene.deck.geometries.push_back(fg);
 
   std::mt19937_64 rng(seed);
+  // A fill of single spheres of one fixed size draws nothing from the seed (an orientation does
+  // not change a sphere), and every seed would make the same pile. Such a fill is stirred instead:
+  // each piece starts with a random velocity of up to 1 % of sqrt(g b) per axis (b its radius; a
+  // few mm/s, against the ~1 m/s of the settling), and the piles of two seeds part within the
+  // settling. Other fills are not stirred, so their piles do not change with this rule.
+  const bool seedless = std::all_of(comps.begin(), comps.end(), [](const Component& c) {
+    return c.type->spheres.size() == 1 && c.type->size.kind == io::SizeDistributionKind::fixed;
+  });
+  const double stir = 0.01 * std::sqrt(g * b_max);
   double placed = 0.0;
   std::size_t used = 0;
   for (; used < sites.size() && placed < mass; ++used) {
@@ -294,6 +304,8 @@ RigScene build(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
     p.orientation = rig_util::random_orientation(rng);
     p.scale = io::sample_scale(comps[k].type->size, rng);
     p.position = sites[used];
+    if (seedless)
+      for (int a = 0; a < 3; ++a) p.velocity[a] = stir * (2.0 * io::uniform01(rng) - 1.0);
     const double m = comps[k].mass * p.scale * p.scale * p.scale;
     comps[k].placed += m;
     placed += m;
@@ -346,6 +358,11 @@ RepeatValue measure(const RigScene& scene, const refsolver::Trajectory& trajecto
   r.extras["settled_time"] = last.t;
   r.series["profile_r"] = p.r;
   r.series["profile_h"] = p.h;
+  // The other views' profiles: other photographs of the same pile (a diagnosis averages them).
+  for (std::size_t k = 1; k < p.views.size(); ++k) {
+    r.series[fmt::format("profile_r_{}", k + 1)] = p.views[k].r;
+    r.series[fmt::format("profile_h_{}", k + 1)] = p.views[k].h;
+  }
   return r;
 }
 
@@ -363,7 +380,8 @@ const Rig& repose_rig() {
       "the funnel is lifted at lift_speed until it clears the pile, and the pile settles (all grains "
       "below 5 mm/s for 0.1 s). Measured: the angle of a line fitted to each flank of the pile's side "
       "silhouette between 20 % and 80 % of its height, averaged over view_count directions; extras "
-      "left_angle, right_angle, height, foot_radius; series profile_r, profile_h.",
+      "left_angle, right_angle, height, foot_radius; series profile_r, profile_h (first view) and "
+      "profile_r_K, profile_h_K (view K).",
       {{"mass", io::Dimension::mass, 0.25, "mass of the fill (paper: 250 g)"},
        {"lift_speed", io::Dimension::velocity, 0.02, "speed the funnel is lifted at (paper: 20 mm/s)"},
        {"outlet_gap", io::Dimension::length, 0.0,

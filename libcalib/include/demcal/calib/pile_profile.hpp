@@ -88,6 +88,8 @@ struct PileFlank {
 struct PileView {
   double azimuth = 0.0;  ///< rad, direction of this view's r axis
   PileFlank left, right;
+  /// This view's profile, as PileProfile::r and h are the first view's.
+  std::vector<double> r, h;
 };
 
 struct PileProfile {
