@@ -51,7 +51,16 @@ const std::vector<KindSpec>& kind_specs() {
        {{nullptr, Dimension::time, true}, {"s", Dimension::length, true}},
        true},
       {"repose",
-       {{"mass", Dimension::mass, kPositive}, {"lift_speed", Dimension::velocity, kPositive}},
+       // The spec's two, then the funnel a lab reports with its piles (an extension: the repose
+       // rig's own set-up values, docs/diagnosis.md; the rig's defaults where they are absent).
+       {{"mass", Dimension::mass, kPositive},
+        {"lift_speed", Dimension::velocity, kPositive},
+        {"funnel_top_diameter", Dimension::length, kPositive},
+        {"funnel_outlet_diameter", Dimension::length, kPositive},
+        {"funnel_cone_height", Dimension::length, kPositive},
+        {"funnel_spout_length", Dimension::length, kNonNegative},
+        {"outlet_gap", Dimension::length, kNonNegative},
+        {"settle_time", Dimension::time, kNonNegative}},
        {{"r", Dimension::length, true}, {"h", Dimension::length, true}},
        false},
   };

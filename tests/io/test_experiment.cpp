@@ -2,6 +2,7 @@
 // one broken file per class of error, each message naming the file, the line and what was expected.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -118,6 +119,17 @@ TEST_CASE("a repose profile of a blend", "[experiment]") {
   CHECK(e.setup.count("blend") == 0);  // text, not a number
   CHECK(e.rows() == 21);
   CHECK(e.column("r")->values.front() == Approx(-0.05).epsilon(1e-15));
+  // The funnel the lab used (demcal's extension of the spec: the repose rig's own set-up names).
+  CHECK(e.setup.at("funnel_outlet_diameter") == Approx(0.03).epsilon(1e-15));
+  CHECK(e.setup.at("settle_time") == Approx(0.4).epsilon(1e-15));
+}
+
+TEST_CASE("broken: a funnel of negative size", "[experiment]") {
+  const auto e = only_error(errors_of("bad_funnel.xml"), "bad_funnel.xml");
+  CHECK(e.line == 5);
+  CHECK(e.element == "setup");
+  CHECK(e.attribute == "funnel_outlet_diameter");
+  CHECK(e.expected == "a value > 0");
 }
 
 TEST_CASE("kinds and time series", "[experiment]") {
@@ -291,6 +303,18 @@ TEST_CASE("the diagnosis samples read, with the series the generator wrote", "[e
     if (e.kind == "drop-series") {
       CHECK(e.rows() >= io::kMinDropSeriesRows);
       CHECK(e.rows() <= 12);  // the diagnosis simulates each trial at every evaluation
+      continue;
+    }
+    if (e.kind == "repose") {
+      // A side profile every 1 mm across the pile and the plate beside it, a few points lost, and
+      // the funnel the lab used.
+      const auto& r = e.column("r")->values;
+      CHECK(e.rows() >= 90);
+      CHECK(r.front() < -0.04);
+      CHECK(r.back() > 0.04);
+      CHECK(std::is_sorted(r.begin(), r.end()));
+      CHECK(e.setup.at("funnel_outlet_diameter") == Approx(0.025));
+      CHECK(e.setup.at("mass") == Approx(0.008));
       continue;
     }
     REQUIRE(io::is_time_series_kind(e.kind));

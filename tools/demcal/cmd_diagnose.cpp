@@ -1,4 +1,5 @@
 // demcal diagnose EXPERIMENT.xml -o DIR [--json] [--jobs N] [--effect NAME ...] [--seed S] [--alpha A]
+//                 [--pile-repeats R]
 //   Where a lab recording and the simulation differ, which physics the model left out, fitted, and
 //   the improvement shown: DIR/diagnosis.json, DIR/report.html and DIR/deck-diagnosed.xml.
 #include <iostream>
@@ -20,6 +21,7 @@ void add_diagnose(CLI::App& app) {
     int jobs = 1;
     unsigned long seed = 1;
     double alpha = 0.01;
+    int pile_repeats = 3;
     std::vector<std::string> effects;
   };
   auto args = std::make_shared<Args>();
@@ -32,17 +34,22 @@ void add_diagnose(CLI::App& app) {
                  fmt::format("Try only these effects (repeatable): {}", fmt::join(calib::diagnosis_effects(), ", ")));
   app.add_option("--seed", args->seed, "Seed of the rig's scene (particle orientation and size draw)")->capture_default_str();
   app.add_option("--alpha", args->alpha, "False-alarm rate over the whole catalogue (Bonferroni)")->capture_default_str();
+  app.add_option("--pile-repeats", args->pile_repeats,
+                 "Repose: simulated piles averaged per evaluation (>= 2; docs/diagnosis.md, Piles)")
+      ->capture_default_str();
   app.add_flag("-q,--quiet", args->quiet, "No progress lines on standard error");
   app.callback([args] {
     const auto& a = *args;
     if (a.jobs < 0) throw UsageError("--jobs must be >= 0");
     if (!(a.alpha > 0 && a.alpha < 1)) throw UsageError("--alpha must be in (0, 1)");
+    if (a.pile_repeats < 2) throw UsageError("--pile-repeats must be >= 2");
     const io::Experiment ex = io::read_experiment(a.experiment);
     for (const auto& w : ex.warnings.items) std::cerr << w.format() << "\n";
     calib::DiagnoseOptions o;
     o.jobs = a.jobs;
     o.seed = a.seed;
     o.alpha = a.alpha;
+    o.pile_repeats = a.pile_repeats;
     o.effects = a.effects;
     std::string last;
     if (!a.quiet)

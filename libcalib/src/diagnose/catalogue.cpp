@@ -3,10 +3,14 @@
 #include "diagnose/catalogue.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <set>
 #include <stdexcept>
 
 #include <fmt/format.h>
+
+#include "demcal/io/mass_properties.hpp"
 
 namespace demcal::calib::diagnose_detail {
 namespace {
@@ -25,6 +29,20 @@ std::string particle_material(const io::Experiment& e) {
 std::string pair_of(const io::Experiment& e) {
   const std::string m = particle_material(e);
   return e.kind == "repose" ? m + ":" + m : m + ":" + e.surface;
+}
+
+/// The JKR surface energy whose pull-off force 3/2 pi gamma R* between two of the experiment's
+/// pieces equals one piece's weight, J/m2 (R* half the piece's largest sphere's contact radius).
+double weight_energy(const io::Experiment& e) {
+  const std::string type = !e.particle.empty() ? e.particle : e.blend_components.front().type;
+  const io::ParticleType& t = *e.deck.particle_type(type);
+  const double mass = io::effective_mass_properties(t, e.deck.material(t.material)->density).mass;
+  double r = 0;
+  for (const auto& s : t.spheres) r = std::max(r, s.contact_radius > 0 ? s.contact_radius : s.radius);
+  const double g = std::sqrt(e.deck.simulation.gravity[0] * e.deck.simulation.gravity[0] +
+                             e.deck.simulation.gravity[1] * e.deck.simulation.gravity[1] +
+                             e.deck.simulation.gravity[2] * e.deck.simulation.gravity[2]);
+  return mass * (g > 0 ? g : 9.81) / (1.5 * std::numbers::pi * 0.5 * r);
 }
 
 bool deck_has_jkr_row(const io::Experiment& e, const std::string& a, const std::string& b) {
@@ -101,9 +119,11 @@ std::vector<FreeParameter> base_parameters(const io::Experiment& e) {
     return {{"interaction:" + pair + ":restitution", "", 0.02, 1.0, false, {}}};
   if (e.kind == "sliding") return {{"interaction:" + pair + ":static_friction", "", 0.01, 3.0, false, {}}};
   if (e.kind == "rolling") return {{"interaction:" + pair + ":rolling_friction", "", 0.0, 1.0, false, {}}};
+  // A pile is fitted on a grid (sim_fit.hpp): these are its values, spanning what food piles take.
   const std::string m = particle_material(e);
-  if (deck_has_jkr_row(e, m, m)) return {{"jkr:" + pair + ":surface_energy", "J/m2", 0.0, 20.0, false, {}}};
-  return {{"interaction:" + pair + ":rolling_friction", "", 0.0, 1.0, false, {}}};
+  if (deck_has_jkr_row(e, m, m))
+    return {{"jkr:" + pair + ":surface_energy", "J/m2", 0.0, 20.0, false, {0.05, 0.2, 0.5, 1.0, 2.0, 5.0}}};
+  return {{"interaction:" + pair + ":rolling_friction", "", 0.0, 1.0, false, {0.02, 0.05, 0.1, 0.2, 0.4, 0.8}}};
 }
 
 std::vector<Effect> applicable_effects(const io::Experiment& e, const std::vector<std::string>& only) {
@@ -120,6 +140,14 @@ std::vector<Effect> applicable_effects(const io::Experiment& e, const std::vecto
     Effect eff{r.name, r.parameters(pair), {}};
     // Real air lifts what it drags: buoyancy comes with the drag (it is the same fluid density).
     if (eff.name == std::string("air-drag")) eff.settings.push_back({"physics:body-forces:air-drag:buoyancy", 1.0});
+    // Sticky pieces in a pile stick to each other and to the plate they stand on, alike; and what
+    // matters in a pile is the pull-off force against the piece's weight (a cohesive Bond number),
+    // so the probes are the energies that pull off a tenth, half and twice the weight.
+    if (eff.name == std::string("adhesion") && e.kind == "repose") {
+      eff.parameters.front().tied.push_back("jkr:" + particle_material(e) + ":" + e.surface + ":surface_energy");
+      eff.parameters.front().probes.clear();
+      for (double bond : {0.1, 0.5, 2.0}) eff.parameters.front().probes.push_back(bond * weight_energy(e));
+    }
     // A pile fitted by its surface energy already has adhesion among its base parameters.
     if (std::any_of(base.begin(), base.end(), [&](const FreeParameter& b) { return b.path == eff.parameters.front().path; }))
       continue;

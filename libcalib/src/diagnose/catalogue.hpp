@@ -17,9 +17,12 @@ struct FreeParameter {
   double lower = 0, upper = 1; ///< bounds, SI
   /// Fitted as log(value): for a parameter whose plausible values span decades (then lower > 0).
   bool log_scale = false;
-  /// Start values to try (effects only; the base starts at the deck's); an effect's fit starts from
-  /// the best of every combination of its parameters' probes.
+  /// Start values to try: an effect's fit starts from the best of every combination of its
+  /// parameters' probes; a grid fit (a pile, grid_fit.hpp) runs on them, base parameters included.
   std::vector<double> probes;
+  /// Other paths that take the same value (a pile's adhesion: the pieces' surface energy with
+  /// each other and with the plate).
+  std::vector<std::string> tied;
 };
 
 /// A catalogue entry: a physical effect the base model leaves out.

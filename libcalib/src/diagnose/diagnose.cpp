@@ -16,8 +16,10 @@
 #include "demcal/calib/param_path.hpp"
 #include "demcal/calib/virtual_test.hpp"
 #include "diagnose/catalogue.hpp"
+#include "diagnose/grid_fit.hpp"
 #include "diagnose/locate.hpp"
 #include "diagnose/observations.hpp"
+#include "diagnose/pile_noise.hpp"
 #include "diagnose/sim_fit.hpp"
 
 namespace demcal::calib {
@@ -120,6 +122,21 @@ double noise_scale(const Observations& o, const std::vector<double>& z) {
   return order.size() > 2 ? std::max(1.0, std::sqrt(s / (2.0 * static_cast<double>(order.size() - 1)))) : 1.0;
 }
 
+/// Every combination of the parameters' probe values (a grid: a few values per parameter).
+std::vector<std::vector<double>> probe_grid(const std::vector<FreeParameter>& ps) {
+  std::vector<std::vector<double>> grid{{}};
+  for (const auto& p : ps) {
+    std::vector<std::vector<double>> next;
+    for (const auto& g : grid)
+      for (double v : p.probes) {
+        next.push_back(g);
+        next.back().push_back(v);
+      }
+    grid = std::move(next);
+  }
+  return grid;
+}
+
 }  // namespace
 
 std::vector<std::string> diagnosis_effects() { return effect_names(); }
@@ -129,8 +146,12 @@ Diagnosis diagnose(const io::Experiment& ex, const DiagnoseOptions& opt) {
   Diagnosis d;
   d.experiment = ex.name.empty() ? ex.file.string() : ex.name;
   d.kind = ex.kind;
-  const Observations obs = make_observations(ex);
+  Observations obs = make_observations(ex);
   const std::size_t n = obs.y.size();
+  // A pile is chaotic: no two simulated piles, nor a pile and the recorded one, agree grain by
+  // grain, so its fits run on grids over the mean of several piles (pile_noise.hpp).
+  const bool chaotic = ex.kind == "repose";
+  if (chaotic) obs.repeats = std::max(2, opt.pile_repeats);
   d.unit = obs.relative_noise ? "fraction" : obs.y_unit;
   d.noise = obs.relative_noise ? ex.noise.value : ex.noise.value * obs.y_factor;
 
@@ -156,15 +177,32 @@ Diagnosis diagnose(const io::Experiment& ex, const DiagnoseOptions& opt) {
   report();
   std::vector<double> start;
   for (const auto& p : base.parameters) start.push_back(clamp_into(p, get_parameter(ex.deck, p.path)));
-  const SimFit bf = fit_simulation(base, start);
+  SimFit bf;
+  if (chaotic) {
+    std::vector<std::string> failures;
+    const std::vector<Prediction> at_start = simulate_batch(base, {start}, &failures);
+    if (at_start.front().y.empty())
+      throw std::runtime_error(fmt::format("{}: the piles at the deck's values failed: {}", ex.file.string(), failures.front()));
+    const PileNoise pn = pile_noise(obs, at_start.front());
+    apply_pile_noise(obs, pn);
+    d.pile_scatter = pn.scatter * obs.y_factor;
+    d.independent_points = obs.effective_points;
+    std::vector<std::vector<double>> grid{start};
+    for (const auto& g : probe_grid(base.parameters)) grid.push_back(g);
+    bf = refine_grid_fit(base, fit_on_grid(base, grid, &at_start.front()));
+  } else {
+    bf = fit_simulation(base, start);
+  }
   if (!bf.ok) throw std::runtime_error(fmt::format("{}: the base model could not be fitted: {}", ex.file.string(), bf.failure));
   const int kb = static_cast<int>(base.parameters.size());
+  // The tests count independent points, and a chi-square of that many (observations.hpp).
+  const double n_ind = independent_points(obs), w = obs.chi2_weight;
   d.parameters_base = fitted(base.parameters, bf);
   d.chi2_base = bf.chi2;
   d.rms_base = rms_of(obs, bf.prediction.y, {});
-  d.aic_base = bf.chi2 + 2.0 * kb;
-  const double dof_base = std::max(1.0, static_cast<double>(n) - kb);
-  d.noise_p_value = boost::math::cdf(boost::math::complement(boost::math::chi_squared(dof_base), bf.chi2));
+  d.aic_base = w * bf.chi2 + 2.0 * kb;
+  const double dof_base = std::max(1.0, n_ind - kb);
+  d.noise_p_value = boost::math::cdf(boost::math::complement(boost::math::chi_squared(dof_base), w * bf.chi2));
 
   // 2. Locate.
   const std::vector<double> zb = standardised(obs, bf.prediction.y);
@@ -176,6 +214,7 @@ Diagnosis diagnose(const io::Experiment& ex, const DiagnoseOptions& opt) {
   const std::vector<Effect> effects = applicable_effects(ex, opt.effects);
   std::vector<SimFit> fits(effects.size());
   std::vector<std::vector<FreeParameter>> fit_params(effects.size());
+  std::vector<SimFitProblem> problems;
   for (std::size_t e = 0; e < effects.size(); ++e) {
     step = "candidate " + effects[e].name;
     report();
@@ -188,67 +227,86 @@ Diagnosis diagnose(const io::Experiment& ex, const DiagnoseOptions& opt) {
     // Starts: the effect's probe values, each with the base fit's values and with the base values
     // read off the recording directly where the kind allows it; the best by chi-square is refined.
     std::vector<std::vector<double>> base_starts{bf.values};
-    if (start != bf.values) base_starts.push_back(start);  // the deck's own (calibrated) values
+    if (start != bf.values && !chaotic) base_starts.push_back(start);  // the deck's own (calibrated) values
     if (auto alt = recording_start(ex, obs, base.parameters)) base_starts.push_back(*alt);
-    // Every combination of the effect's probe values (a grid: a few values per parameter).
-    std::vector<std::vector<double>> grid{{}};
-    for (const auto& p : effects[e].parameters) {
-      std::vector<std::vector<double>> next;
-      for (const auto& g : grid)
-        for (double v : p.probes) {
-          next.push_back(g);
-          next.back().push_back(v);
-        }
-      grid = std::move(next);
-    }
     std::vector<std::vector<double>> probes;
     for (const auto& b : base_starts)
-      for (const auto& g : grid) {
+      for (const auto& g : probe_grid(effects[e].parameters)) {
         std::vector<double> v = b;
         v.insert(v.end(), g.begin(), g.end());
         probes.push_back(v);
       }
-    std::vector<std::string> failures;
-    const std::vector<Prediction> pp = simulate_batch(cp, probes, &failures);
-    std::vector<std::pair<double, std::size_t>> ranked;
-    for (std::size_t k = 0; k < pp.size(); ++k)
-      if (!pp[k].y.empty()) ranked.push_back({chi_square(obs, pp[k], {}), k});
-    std::sort(ranked.begin(), ranked.end());
     CandidateResult cr;
     cr.effect = effects[e].name;
-    if (ranked.empty()) {
-      cr.failure = "every probe value failed: " + failures.front();
-    } else {
-      // The landscape of an effect can be rugged (several parameters, a threshold like a capture):
-      // refine the best three probes where simulations are cheap, else the best one.
-      const std::size_t starts = std::min<std::size_t>(ranked.size(), cheap ? 3 : 1);
-      for (std::size_t r = 0; r < starts; ++r) {
-        SimFit f = fit_simulation(cp, probes[ranked[r].second]);
-        if (f.ok && (!fits[e].ok || f.chi2 < fits[e].chi2)) fits[e] = std::move(f);
-        else if (!f.ok && !fits[e].ok) fits[e].failure = f.failure;
+    if (chaotic) {
+      fits[e] = fit_on_grid(cp, probes);
+      if (fits[e].ok) {
+        for (std::size_t j = 0; j < base.parameters.size(); ++j) fits[e].std_errors[j] = bf.std_errors[j];
+      } else {
+        cr.failure = fits[e].failure;
       }
-      if (!fits[e].ok) cr.failure = fits[e].failure;
+    } else {
+      std::vector<std::string> failures;
+      const std::vector<Prediction> pp = simulate_batch(cp, probes, &failures);
+      std::vector<std::pair<double, std::size_t>> ranked;
+      for (std::size_t k = 0; k < pp.size(); ++k)
+        if (!pp[k].y.empty()) ranked.push_back({chi_square(obs, pp[k], {}), k});
+      std::sort(ranked.begin(), ranked.end());
+      if (ranked.empty()) {
+        cr.failure = "every probe value failed: " + failures.front();
+      } else {
+        // The landscape of an effect can be rugged (several parameters, a threshold like a
+        // capture): refine the best three probes where simulations are cheap, else the best one.
+        const std::size_t starts = std::min<std::size_t>(ranked.size(), cheap ? 3 : 1);
+        for (std::size_t r = 0; r < starts; ++r) {
+          SimFit f = fit_simulation(cp, probes[ranked[r].second]);
+          if (f.ok && (!fits[e].ok || f.chi2 < fits[e].chi2)) fits[e] = std::move(f);
+          else if (!f.ok && !fits[e].ok) fits[e].failure = f.failure;
+        }
+        if (!fits[e].ok) cr.failure = fits[e].failure;
+      }
     }
+    problems.push_back(cp);
+    d.candidates.push_back(std::move(cr));
+  }
+  // A grid fit refines only the strongest candidate (by chi-square): each refinement costs
+  // simulations of several piles, and the weaker ones would not be named anyway.
+  if (chaotic) {
+    int strongest = -1;
+    for (std::size_t e = 0; e < fits.size(); ++e)
+      if (fits[e].ok && (strongest < 0 || fits[e].chi2 < fits[strongest].chi2)) strongest = static_cast<int>(e);
+    if (strongest >= 0) {
+      step = "refining " + effects[strongest].name;
+      report();
+      const std::vector<double> base_se(bf.std_errors);
+      fits[strongest] = refine_grid_fit(problems[strongest], std::move(fits[strongest]));
+      // Along the base parameters the candidate's grid has one value; the base fit's errors stand.
+      for (std::size_t j = 0; j < base_se.size(); ++j)
+        if (fits[strongest].std_errors[j] == 0.0) fits[strongest].std_errors[j] = base_se[j];
+    }
+  }
+  for (std::size_t e = 0; e < effects.size(); ++e) {
+    CandidateResult& cr = d.candidates[e];
+    const SimFitProblem& cp = problems[e];
     if (cr.failure.empty()) {
       const SimFit& f = fits[e];
       const int k = static_cast<int>(effects[e].parameters.size());
-      const double dof = static_cast<double>(n) - kb - k;
+      const double dof = n_ind - kb - k;
       const double gain = std::max(0.0, bf.chi2 - f.chi2);
       if (dof >= 1 && f.chi2 > 0) {
-        cr.statistic = (gain / k) / (f.chi2 / dof);
+        cr.statistic = (gain / k) / (f.chi2 / dof);  // w cancels
         cr.p_value = boost::math::cdf(boost::math::complement(boost::math::fisher_f(k, dof), cr.statistic));
       } else if (gain > 0) {
         cr.statistic = std::numeric_limits<double>::infinity();
         cr.p_value = 0.0;
       }
       cr.rms = rms_of(obs, f.prediction.y, {});
-      cr.aic = f.chi2 + 2.0 * (kb + k);
+      cr.aic = w * f.chi2 + 2.0 * (kb + k);
       cr.parameters = fitted(cp.parameters, f);
     } else {
       cr.rms = d.rms_base;
       cr.aic = d.aic_base;
     }
-    d.candidates.push_back(std::move(cr));
   }
   const double level = opt.alpha / std::max<std::size_t>(1, effects.size());
   int chosen = -1;
@@ -286,12 +344,13 @@ Diagnosis diagnose(const io::Experiment& ex, const DiagnoseOptions& opt) {
     if (!use.empty()) {
       SimFitProblem hb = base;
       hb.use = use;
-      const SimFit hbf = fit_simulation(hb, bf.values);
       SimFitProblem he = base;
       he.deck = bf.deck;
       he.parameters = fit_params[chosen];
       he.use = use;
-      const SimFit hef = fit_simulation(he, fits[chosen].values);
+      // A grid fit refits on the part from the points it simulated; Ceres fits again.
+      const SimFit hbf = chaotic ? refit_on_subset(hb, bf, use) : fit_simulation(hb, bf.values);
+      const SimFit hef = chaotic ? refit_on_subset(he, fits[chosen], use) : fit_simulation(he, fits[chosen].values);
       if (hbf.ok && hef.ok) {
         d.held_out.done = true;
         d.held_out.what = what;
@@ -304,7 +363,7 @@ Diagnosis diagnose(const io::Experiment& ex, const DiagnoseOptions& opt) {
       }
     }
   } else {
-    const double z_rms = std::sqrt(bf.chi2 / static_cast<double>(n));
+    const double z_rms = std::sqrt(w * bf.chi2 / n_ind);
     // A residual larger than the stated noise but without structure (no located window: every
     // phase passes the mean and runs tests) is noise that was understated, not missing physics.
     const bool noise_like = d.noise_p_value >= opt.alpha || z_rms <= opt.noise_tolerance || d.located.empty();

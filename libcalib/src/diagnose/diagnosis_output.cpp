@@ -56,6 +56,9 @@ std::string Diagnosis::text() const {
   s += effect == "none" ? "\n" : fmt::format(", effect: {}\n", effect);
   s += fmt::format("  noise {:.4g}{}; RMS base {:.4g}{}, extended {:.4g}{}; AIC base {:.1f}, extended {:.1f}\n", noise,
                    unit_suffix(unit), rms_base, unit_suffix(unit), rms_extended, unit_suffix(unit), aic_base, aic_extended);
+  if (independent_points > 0)
+    s += fmt::format("  one pile scatters by {:.4g}{} about the mean of the simulated piles; the profile counts as {:.1f} "
+                     "independent points\n", pile_scatter, unit_suffix(unit), independent_points);
   if (effect != "none" && effect != "unknown")
     s += fmt::format("  F = {:.4g}, p = {:.3g} (extra sum of squares against the base fit)\n", lr_statistic, lr_p_value);
   s += "  base fit:\n" + param_lines(parameters_base);
@@ -115,6 +118,10 @@ std::string Diagnosis::json() const {
   j["lr_p_value"] = finite_or_null(lr_p_value);
   j["chi2_base"] = finite_or_null(chi2_base);
   j["noise_p_value"] = finite_or_null(noise_p_value);
+  if (independent_points > 0) {
+    j["pile_scatter"] = finite_or_null(pile_scatter);
+    j["independent_points"] = finite_or_null(independent_points);
+  }
   j["held_out"] = {{"done", held_out.done},
                    {"what", held_out.what},
                    {"fit_points", held_out.fit_points},
@@ -197,6 +204,9 @@ void write_diagnosis(Diagnosis& d, const io::Experiment& experiment, const std::
   h += fmt::format("<tr><td>RMS residual ({})</td><td>{:.4g}</td><td>{:.4g}</td></tr>\n", xml_escape(d.unit), d.rms_base,
                    d.rms_extended);
   h += fmt::format("<tr><td>AIC (chi&#178; + 2k)</td><td>{:.1f}</td><td>{:.1f}</td></tr>\n", d.aic_base, d.aic_extended);
+  if (d.independent_points > 0)
+    h += fmt::format("<tr><td>one pile's scatter about the simulated mean ({}); independent points</td><td colspan=\"2\">{:.4g}; "
+                     "{:.1f}</td></tr>\n", xml_escape(d.unit), d.pile_scatter, d.independent_points);
   if (d.held_out.done)
     h += fmt::format("<tr><td>held-out RMS ({})</td><td>{:.4g}</td><td>{:.4g}</td></tr>\n", xml_escape(d.held_out.what),
                      d.held_out.rms_base, d.held_out.rms_extended);

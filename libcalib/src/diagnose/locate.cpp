@@ -46,16 +46,24 @@ std::vector<LocatedWindow> locate(const Observations& obs, const std::vector<Pha
                                   const std::vector<double>& z, double alpha, double scale) {
   struct Seg {
     const Phase* phase;
-    std::vector<double> z;
+    std::vector<double> z;  ///< the residuals tested (every decorrelation-th point)
+    int points = 0;         ///< every point inside
   };
   std::vector<Seg> segs;
   for (const auto& ph : phases) {
-    Seg s{&ph, {}};
+    Seg s{&ph, {}, 0};
+    // Correlated points (a pile's profile) are thinned to one per decorrelation length, so that
+    // the tests see independent residuals.
+    int skip = 0;
     for (std::size_t i = 0; i < obs.x.size(); ++i) {
       const double x = obs.x[i];
       const bool inside = ph.closed ? (x >= ph.from && x <= ph.to)
                                     : (x >= ph.from && x < ph.to) || (x == ph.to && &ph == &phases.back());
-      if (inside) s.z.push_back(z[i]);
+      s.points += inside;
+      if (inside && skip-- <= 0) {
+        s.z.push_back(z[i]);
+        skip = obs.decorrelation - 1;
+      }
     }
     if (s.z.size() >= 3) segs.push_back(std::move(s));
   }
@@ -72,7 +80,7 @@ std::vector<LocatedWindow> locate(const Observations& obs, const std::vector<Pha
     w.to = s.phase->to * obs.x_factor;
     w.unit = obs.x_unit;
     w.what = s.phase->what;
-    w.points = static_cast<int>(s.z.size());
+    w.points = s.points;
     double sum = 0;
     for (double v : s.z) sum += v;
     w.mean_z = sum / static_cast<double>(s.z.size());

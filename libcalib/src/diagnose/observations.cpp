@@ -233,18 +233,37 @@ Prediction predict_drop_series(const Observations& obs, const io::Deck& deck, co
 Prediction predict_repose(const Observations& obs, const io::Deck& deck, const TestSpec& spec,
                           unsigned long seed) {
   Prediction p;
-  const RepeatValue v = run_measured(deck, spec, seed, p.steps);
-  const auto& r = v.series.at("profile_r");
-  const auto& h = v.series.at("profile_h");
-  std::vector<std::size_t> order(r.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return r[a] < r[b]; });
-  std::vector<double> rs, hs;
-  for (auto i : order) {
-    rs.push_back(r[i]);
-    hs.push_back(h[i]);
+  p.y.assign(obs.x.size(), 0.0);
+  const int repeats = std::max(1, obs.repeats);
+  // Each pile is photographed from every view the rig takes (4 by default, over 180 degrees):
+  // four photographs of one pile, averaged with the other piles' into the prediction.
+  std::vector<std::vector<double>> profiles;
+  for (int k = 0; k < repeats; ++k) {
+    const RepeatValue v = run_measured(deck, spec, seed + static_cast<unsigned long>(k), p.steps);
+    for (int view = 1;; ++view) {
+      const std::string suffix = view == 1 ? "" : fmt::format("_{}", view);
+      const auto rit = v.series.find("profile_r" + suffix), hit = v.series.find("profile_h" + suffix);
+      if (rit == v.series.end() || hit == v.series.end()) break;
+      const auto& r = rit->second;
+      const auto& h = hit->second;
+      std::vector<std::size_t> order(r.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::sort(order.begin(), order.end(), [&](auto a, auto b) { return r[a] < r[b]; });
+      std::vector<double> rs, hs;
+      for (auto i : order) {
+        rs.push_back(r[i]);
+        hs.push_back(h[i]);
+      }
+      std::vector<double> y;
+      // Beyond the profile's ends the plate shows: height 0, not the end value held.
+      for (double x : obs.x) y.push_back(rs.empty() || x < rs.front() || x > rs.back() ? 0.0 : interpolate(rs, hs, x));
+      profiles.push_back(std::move(y));
+    }
   }
-  for (double x : obs.x) p.y.push_back(interpolate(rs, hs, x));
+  for (const auto& y : profiles)
+    for (std::size_t i = 0; i < y.size(); ++i) p.y[i] += y[i] / static_cast<double>(profiles.size());
+  p.trials = std::move(profiles);
+  if (p.trials.size() == 1) p.trials.clear();
   const auto [lo, hi] = std::minmax_element(obs.x.begin(), obs.x.end());
   if (*lo < 0) p.phases.push_back({"left flank", *lo, std::min(0.0, *hi)});
   if (*hi > 0) p.phases.push_back({"right flank", std::max(0.0, *lo), *hi});
@@ -252,6 +271,10 @@ Prediction predict_repose(const Observations& obs, const io::Deck& deck, const T
 }
 
 }  // namespace
+
+double independent_points(const Observations& obs) {
+  return obs.effective_points > 0 ? obs.effective_points : static_cast<double>(obs.y.size());
+}
 
 Observations make_observations(const io::Experiment& e) {
   Observations o;

@@ -17,17 +17,11 @@
 namespace demcal::calib::diagnose_detail {
 namespace {
 
-/// Internal coordinate: log(value) for log-scale parameters, else the value.
-double to_internal(const FreeParameter& p, double v) { return p.log_scale ? std::log(v) : v; }
-double to_value(const FreeParameter& p, double u) { return p.log_scale ? std::exp(u) : u; }
-
 /// Forward-difference step in internal coordinates.
 double step_of(const FreeParameter& p, double u) {
   if (p.log_scale) return 0.02;  // 2 % of the value
   return 0.01 * std::max(std::abs(u), 0.05 * (p.upper - p.lower));
 }
-
-bool in_use(const std::vector<char>& use, std::size_t i) { return use.empty() || use[i]; }
 
 class Evaluator {
  public:
@@ -119,9 +113,16 @@ class SimulatedResiduals : public ceres::CostFunction {
 
 }  // namespace
 
+double to_internal(const FreeParameter& p, double v) { return p.log_scale ? std::log(v) : v; }
+double to_value(const FreeParameter& p, double u) { return p.log_scale ? std::exp(u) : u; }
+bool in_use(const std::vector<char>& use, std::size_t i) { return use.empty() || use[i]; }
+
 io::Deck deck_with(const SimFitProblem& problem, const std::vector<double>& values) {
   io::Deck d = problem.deck;
-  for (std::size_t j = 0; j < values.size(); ++j) set_parameter(d, problem.parameters[j].path, values[j]);
+  for (std::size_t j = 0; j < values.size(); ++j) {
+    set_parameter(d, problem.parameters[j].path, values[j]);
+    for (const auto& path : problem.parameters[j].tied) set_parameter(d, path, values[j]);
+  }
   return d;
 }
 

@@ -36,7 +36,16 @@ struct SimFit {
   int points = 0;      ///< in the fit
   Prediction prediction;  ///< at the fitted values, every observation
   io::Deck deck;          ///< the start deck with the fitted values set
+  /// fit_on_grid: every point simulated (values, SI) with its prediction, to refit on a subset of
+  /// the observations without simulating again.
+  std::vector<std::pair<std::vector<double>, Prediction>> evaluated;
 };
+
+/// The fit's coordinate of a parameter value: log(value) for log-scale parameters, else the value.
+double to_internal(const FreeParameter& p, double value);
+double to_value(const FreeParameter& p, double internal);
+/// Whether observation i is in the fit (an empty mask: all are).
+bool in_use(const std::vector<char>& use, std::size_t i);
 
 /// The deck with `values` (SI) set at the problem's parameter paths.
 io::Deck deck_with(const SimFitProblem& problem, const std::vector<double>& values);

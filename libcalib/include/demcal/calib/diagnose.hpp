@@ -9,7 +9,9 @@
 //  1. Base fit: the base model's parameters the test is sensitive to (restitution for a drop,
 //     static friction for sliding, rolling friction for rolling, ...) are fitted to the recording
 //     with Ceres; residuals are weighted by the stated noise; Jacobians are finite differences over
-//     simulations that share the rig's seed (common random numbers), so they are smooth.
+//     simulations that share the rig's seed (common random numbers), so they are smooth. A pile
+//     (repose) is chaotic instead: it is fitted on a grid, each point the mean of pile_repeats
+//     piles, and one pile's scatter about that mean joins the noise (docs/diagnosis.md, "Piles").
 //  2. Locate: the base fit's standardised residuals are split by the simulation's own phases (free
 //     fall, each rebound, rest; before and during sliding; ramp, flat, rest; one drop height) and each
 //     segment gets a mean test and a runs test; a segment where either is significant (Bonferroni
@@ -66,6 +68,10 @@ struct DiagnoseOptions {
   double noise_tolerance = 1.5;
   /// Ceres iterations per fit.
   int max_iterations = 30;
+  /// Repose: simulated piles averaged per evaluation (seeds seed, seed + 1, ...; >= 2). A pile is
+  /// chaotic, so a repose diagnosis fits on a grid of parameter values instead of with Ceres, and
+  /// the scatter of these piles about their mean joins the tracking noise (docs/diagnosis.md).
+  int pile_repeats = 3;
   /// Held-out check: the fraction of the recording's frames (in time order), or of its distinct
   /// conditions (drop heights, every other one), that both models are fitted on.
   double held_out_fraction = 0.6;
@@ -133,6 +139,10 @@ struct Diagnosis {
   double rms_base = 0, rms_extended = 0;
   double chi2_base = 0;    ///< sum of squared standardised residuals of the base fit
   double noise_p_value = 1;  ///< chi-square test of the base residual against the noise
+  /// Repose: one simulated pile's scatter about the mean of pile_repeats piles (report's unit), and
+  /// the independent points the profile's tests count (0 for other kinds: every point).
+  double pile_scatter = 0;
+  double independent_points = 0;
   std::vector<FittedParameter> parameters_base, parameters_extended;
   double aic_base = 0, aic_extended = 0;
   double lr_statistic = 0, lr_p_value = 1;  ///< the named effect's F and p (0, 1 for none)

@@ -1,0 +1,9 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<experiment format="demcal-experiment" version="1" name="repose">
+  <deck file="../good/deck.xml"/>
+  <test kind="repose" surface="PMMA">
+    <setup mass="200 g" lift_speed="20 mm/s" blend="Pea:0.7,Cracker:0.3" funnel_outlet_diameter="-25 mm"/>
+  </test>
+  <recording file="../good/repose.csv"/>
+  <noise position="1 mm"/>
+</experiment>
