@@ -1,10 +1,12 @@
 // The diagnosis on every sample experiment (samples/diagnosis/, made by tools/recording_generator
-// with other functional forms of the physics): a case named after an effect must be diagnosed with
-// that effect, its RMS falling at least threefold or to the noise (1.5 sigma), with the held-out
-// check improving too; a "-null" case must be "consistent". The written deck must run.
+// with other functional forms of the physics): a case named after an effect (a pile's: "pile-"
+// and the effect) must be diagnosed with that effect, its RMS falling at least threefold or to the
+// noise (1.5 sigma; a pile's noise includes one pile's scatter about the simulated mean), with the
+// held-out check improving too; a "-null" case must be "consistent". The written deck must run.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "demcal/calib/diagnose.hpp"
@@ -46,8 +48,9 @@ TEST_CASE("diagnosis of the samples: every hidden effect named, every null consi
       continue;
     }
     CHECK(d.verdict == "missing-physics");
-    CHECK(d.effect == name);
-    CHECK((d.rms_extended <= d.rms_base / 3.0 || d.rms_extended <= 1.5 * d.noise));
+    CHECK(d.effect == (name.starts_with("pile-") ? name.substr(5) : name));
+    const double noise = std::hypot(d.noise, std::sqrt(1.0 + 1.0 / o.pile_repeats) * d.pile_scatter);
+    CHECK((d.rms_extended <= d.rms_base / 3.0 || d.rms_extended <= 1.5 * noise));
     CHECK(d.aic_extended < d.aic_base);
     if (d.held_out.done) CHECK(d.held_out.rms_extended < d.held_out.rms_base);
     // The deck with the effect runs in the virtual test of the same kind.
@@ -55,6 +58,7 @@ TEST_CASE("diagnosis of the samples: every hidden effect named, every null consi
     spec.kind = ex.kind == "drop-series" ? "drop" : ex.kind;
     spec.particle = ex.particle;
     spec.surface = ex.surface;
+    if (ex.kind == "repose") spec.setup = ex.setup;  // the recorded funnel and mass
     calib::TestOptions to;
     to.repeats = 1;
     const calib::Measurement m = calib::run_virtual_test(d.deck, spec, to);

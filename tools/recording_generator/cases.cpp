@@ -140,6 +140,33 @@ const std::vector<Case>& all_cases() {
       k.seed = hidden ? 108 : 109;
       c.push_back(k);
     }
+    for (const bool hidden : {true, false}) {
+      Case k;
+      k.name = hidden ? "pile-adhesion" : "pile-null";
+      k.title = hidden ? "pile of sauced lentils on PMMA, 8 g from a 25 mm funnel"
+                       : "pile of lentils on PMMA, 8 g from a 25 mm funnel (no hidden effect)";
+      k.story = hidden ? "Lentils tossed in a sticky glaze: where two touch, a neck of glaze holds them "
+                         "together until they are pulled 0.3 mm apart, and the pile stands steeper."
+                       : "The same lentils dry: the base model alone.";
+      k.kind = "repose";
+      k.deck = "pile-deck.xml";
+      k.particle = "Lentil";
+      k.surface = "PMMA";
+      k.setup = {{"mass", 8e-3},
+                 {"lift_speed", 40 * kMm},
+                 {"settle_time", 0.3},
+                 {"funnel_top_diameter", 60 * kMm},
+                 {"funnel_outlet_diameter", 25 * kMm},
+                 {"funnel_cone_height", 30 * kMm}};
+      k.profile_half_width = 50 * kMm;
+      k.profile_step = 1 * kMm;
+      k.noise = 0.3 * kMm;
+      k.dropped_frames = 3;
+      if (hidden) k.effect = {"adhesion", {{"surface_energy", 0.4}, {"range", 0.3 * kMm}}};
+      k.seed = hidden ? 110 : 111;
+      k.rig_seed = hidden ? 210 : 211;
+      c.push_back(k);
+    }
     return c;
   }();
   return cases;

@@ -14,7 +14,8 @@ struct Case {
   std::string name;   ///< folder name, e.g. "air-drag"
   std::string title;  ///< the experiment's name attribute
   std::string story;  ///< one sentence: the piece and why the effect is there (README)
-  std::string kind;   ///< drop | drop-series | sliding | rolling
+  std::string kind;   ///< drop | drop-series | sliding | rolling | repose
+  std::string deck = "deck.xml";  ///< the deck, next to the generator's --deck (repose: pile-deck.xml)
   std::string particle, surface;
   /// Set-up values written to the experiment file, SI, by the experiment format's names.
   std::map<std::string, double> setup;
@@ -27,8 +28,11 @@ struct Case {
   double noise = 0.0;                ///< one standard deviation: m (absolute) or a fraction (relative)
   bool noise_relative = false;
   int dropped_frames = 0;            ///< time series: frames the tracker lost (removed at random)
+  double profile_half_width = 0.0;   ///< repose: the photograph spans r = -w .. w, m
+  double profile_step = 0.0;         ///< repose: one profile point every step, m
   HiddenEffect effect;
   unsigned long seed = 1;            ///< noise and dropped frames
+  unsigned long rig_seed = 1;        ///< the rig's scene (a pile's fill); the single pieces use 1
 };
 
 /// Every sample case, in README order.

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -44,8 +45,10 @@ void print_truth(const std::vector<const Case*>& cases) {
       params += fmt::format("{}{} = {:g}{}", params.empty() ? "" : ", ", d.name, c->effect.params.at(d.name),
                             d.unit.empty() ? "" : " " + d.unit);
     const std::string camera =
-        c->kind == "drop-series"
-            ? fmt::format("{} trials, noise {}", c->drop_heights.size(), noise_text(*c))
+        c->kind == "drop-series" ? fmt::format("{} trials, noise {}", c->drop_heights.size(), noise_text(*c))
+        : c->kind == "repose"
+            ? fmt::format("profile r = -{0:g} .. {0:g} mm every {1:g} mm, noise {2}, {3} points dropped",
+                          c->profile_half_width * 1e3, c->profile_step * 1e3, noise_text(*c), c->dropped_frames)
             : fmt::format("{:g} s at {:g} fps, noise {}, {} frames dropped", c->duration, c->fps,
                           noise_text(*c), c->dropped_frames);
     fmt::print("| {} | {} | {} on {} | {} | {} | {} |\n", c->name, c->kind, c->particle, c->surface,
@@ -113,6 +116,28 @@ Distance refit(const io::Deck& deck, const Case& c, const Series& target, double
 /// against the hidden-effect recording without noise: what the diagnosis has to find). And what one
 /// base simulation at the deck's time step costs (the diagnosis runs dozens).
 void print_check(const io::Deck& deck, const Case& c) {
+  if (c.kind == "repose") {
+    // A pile is chaotic: no refit of one value makes two piles alike (the diagnosis averages
+    // several and counts their scatter as noise); the heights show the effect's size instead.
+    SimulationStats deck_stats;
+    const Series base = simulate_case(deck, c, false, 1.0, &deck_stats);
+    const Series base_half = simulate_case(deck, c, false, 0.5);
+    const Series hidden = simulate_case(deck, c, true, 0.5);
+    // Height and width (where the silhouette stands above 1 mm) of the pile, mm.
+    auto shape = [](const Series& s) {
+      double top = 0, lo = 0, hi = 0;
+      for (std::size_t i = 0; i < s.y.size(); ++i) {
+        top = std::max(top, s.y[i]);
+        if (s.y[i] > 1e-3) lo = std::min(lo, s.x[i]), hi = std::max(hi, s.x[i]);
+      }
+      return fmt::format("{:.1f} x {:.0f}", top * 1e3, (hi - lo) * 1e3);
+    };
+    fmt::print("{:30} {:4} values  pile height x width (mm): {} at the deck's dt, {} at half, {} with the "
+               "effect  base at dt {:.3g} s: {:.3f} s wall, {} steps\n",
+               c.name, base.y.size(), shape(base), shape(base_half), shape(hidden), deck_stats.time_step,
+               deck_stats.wall_time, deck_stats.steps);
+    return;
+  }
   SimulationStats deck_stats;
   simulate_case(deck, c, false, 1.0, &deck_stats);
   const Series base_half = simulate_case(deck, c, false, 0.5);
@@ -171,8 +196,17 @@ int main(int argc, char** argv) {
     }
     const io::Deck deck = io::read_deck_or_throw(deck_path);
     if (self_test) return run_self_test(deck) == 0 ? 0 : 1;
+    // A case's deck lies next to --deck (the piles have their own: pile-deck.xml).
+    std::map<std::string, io::Deck> decks;
+    auto deck_of = [&](const Case& c) -> const io::Deck& {
+      if (!decks.count(c.deck))
+        decks[c.deck] = c.deck == std::filesystem::path(deck_path).filename().string()
+                            ? deck
+                            : io::read_deck_or_throw((std::filesystem::path(deck_path).parent_path() / c.deck).string());
+      return decks.at(c.deck);
+    };
     if (check) {
-      for (const Case* c : cases) print_check(deck, *c);
+      for (const Case* c : cases) print_check(deck_of(*c), *c);
       return 0;
     }
     if (out_dir.empty()) {
@@ -181,7 +215,7 @@ int main(int argc, char** argv) {
     }
     for (const Case* c : cases) {
       SimulationStats stats;
-      const Series clean = simulate_case(deck, *c, true, 0.5, &stats);
+      const Series clean = simulate_case(deck_of(*c), *c, true, 0.5, &stats);
       const Series recorded = add_tracking_noise(clean, *c);
       const std::filesystem::path dir = std::filesystem::path(out_dir) / c->name;
       std::filesystem::create_directories(dir);

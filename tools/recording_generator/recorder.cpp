@@ -16,6 +16,7 @@
 #include "demcal/calib/virtual_test.hpp"
 #include "demcal/io/size_sampling.hpp"
 #include "demcal/refsolver/solver.hpp"
+#include "pile_physics.hpp"
 
 namespace demcal::recgen {
 
@@ -51,9 +52,9 @@ Run prepare(const io::Deck& deck, const Case& c, bool with_effect, double dt_fac
   const calib::Rig* rig = calib::find_rig(spec.kind);
   if (!rig) throw std::invalid_argument("no rig for kind " + spec.kind);
   Run r;
-  r.scene = rig->build(deck, spec, 1);
+  r.scene = rig->build(deck, spec, c.rig_seed);
   r.options = r.scene.options;
-  if (c.kind != "drop-series") r.options.duration = c.duration + 0.01;
+  if (c.kind != "drop-series" && c.kind != "repose") r.options.duration = c.duration + 0.01;
   if (c.kind == "sliding") {
     r.board.angle = spec.setup.at("start_angle");
     r.board.rate = spec.setup.at("tilt_rate");
@@ -62,7 +63,8 @@ Run prepare(const io::Deck& deck, const Case& c, bool with_effect, double dt_fac
   r.options.time_step = dt_factor * deck_dt;
   if (with_effect)
     r.options.external_forces =
-        make_hidden_force(c.effect, r.board, r.scene.deck, c.surface, r.scene.deck.simulation.gravity);
+        c.kind == "repose" ? make_pile_force(c.effect)
+                           : make_hidden_force(c.effect, r.board, r.scene.deck, c.surface, r.scene.deck.simulation.gravity);
   return r;
 }
 
@@ -161,6 +163,40 @@ double rebound_height(const io::Deck& deck, const Case& c, bool with_effect, dou
                            std::to_string(r.options.duration) + " s");
 }
 
+/// The settled pile photographed from the side: the rig's own silhouette (first view), sampled
+/// every profile_step over r = -w .. w; the plate (height 0) beyond the pile.
+Series pile_profile(const io::Deck& deck, const Case& c, bool with_effect, double dt_factor, SimulationStats* stats) {
+  Run r = prepare(deck, c, with_effect, dt_factor, 0.0);
+  const auto t0 = std::chrono::steady_clock::now();
+  r.options.record_trajectory = true;
+  r.options.threads = 1;
+  std::vector<refsolver::Observer*> observers;
+  if (r.scene.stop) observers.push_back(r.scene.stop.get());
+  const refsolver::RunResult run = refsolver::run(r.scene.deck, r.options, observers);
+  if (stats) {
+    stats->time_step = r.options.time_step;
+    stats->steps += run.summary.steps;
+    stats->wall_time += seconds_since(t0);
+  }
+  const calib::RepeatValue v = calib::find_rig("repose")->measure(r.scene, run.trajectory);
+  const std::vector<double>& pr = v.series.at("profile_r");
+  const std::vector<double>& ph = v.series.at("profile_h");
+  Series out;
+  const long half = std::lround(c.profile_half_width / c.profile_step);
+  for (long k = -half; k <= half; ++k) {
+    const double x = static_cast<double>(k) * c.profile_step;
+    double h = 0.0;
+    for (std::size_t i = 1; i < pr.size(); ++i)
+      if (pr[i - 1] <= x && x <= pr[i]) {
+        h = ph[i - 1] + (ph[i] - ph[i - 1]) * (x - pr[i - 1]) / (pr[i] - pr[i - 1]);
+        break;
+      }
+    out.x.push_back(x);
+    out.y.push_back(h);
+  }
+  return out;
+}
+
 /// A standard normal deviate from two raw generator outputs (Box-Muller), so the same seed gives
 /// the same noise with any standard library.
 double gaussian(std::mt19937_64& rng) {
@@ -184,6 +220,7 @@ std::string number(double v) {
 
 Series simulate_case(const io::Deck& deck, const Case& c, bool with_effect, double dt_factor,
                      SimulationStats* stats) {
+  if (c.kind == "repose") return pile_profile(deck, c, with_effect, dt_factor, stats);
   if (c.kind != "drop-series") return time_series(deck, c, with_effect, dt_factor, stats);
   Series out;
   for (const double H : c.drop_heights) {
@@ -218,6 +255,12 @@ std::string recording_csv(const Case& c, const Series& s) {
       text += fixed(s.x[i] * 1e3, 1) + ", " + fixed(s.y[i] * 1e3, 4) + "\n";
     return text;
   }
+  if (c.kind == "repose") {
+    text = "r [mm], h [mm]\n";
+    for (std::size_t i = 0; i < s.x.size(); ++i)
+      text += fixed(s.x[i] * 1e3, 2) + ", " + fixed(s.y[i] * 1e3, 4) + "\n";
+    return text;
+  }
   text = c.kind == "drop" ? "t [s], z [mm]\n" : "t [s], s [mm]\n";
   for (std::size_t i = 0; i < s.x.size(); ++i)
     text += fixed(s.x[i], 6) + ", " + fixed(s.y[i] * 1e3, 4) + "\n";
@@ -228,19 +271,22 @@ std::string experiment_xml(const Case& c) {
   std::string setup;
   for (const auto& [name, v] : c.setup) {
     const bool angle = name == "start_angle" || name == "ramp_angle";
-    const std::string text = angle ? number(v / kDeg) + " deg"
-                           : name == "tilt_rate" ? number(v / kDeg) + " deg/s"
-                                                 : number(v * 1e3) + " mm";
+    const std::string text = angle                  ? number(v / kDeg) + " deg"
+                             : name == "tilt_rate"  ? number(v / kDeg) + " deg/s"
+                             : name == "mass"       ? number(v * 1e3) + " g"
+                             : name == "lift_speed" ? number(v * 1e3) + " mm/s"
+                             : name == "settle_time" ? number(v) + " s"
+                                                     : number(v * 1e3) + " mm";
     setup += " " + name + "=\"" + text + "\"";
   }
   std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   s += "<!-- Made by demcal-recording-generator (tools/recording_generator); see ../README.md. -->\n";
   s += "<experiment format=\"demcal-experiment\" version=\"1\" name=\"" + c.title + "\">\n";
-  s += "  <deck file=\"../deck.xml\"/>\n";
+  s += "  <deck file=\"../" + c.deck + "\"/>\n";
   s += "  <test kind=\"" + c.kind + "\" particle=\"" + c.particle + "\" surface=\"" + c.surface + "\"";
   s += setup.empty() ? "/>\n" : ">\n    <setup" + setup + "/>\n  </test>\n";
   s += "  <recording file=\"recording.csv\"" +
-       std::string(c.kind == "drop-series" ? "" : " time=\"t\"") + "/>\n";
+       std::string(c.kind == "drop-series" || c.kind == "repose" ? "" : " time=\"t\"") + "/>\n";
   s += "  <noise position=\"" +
        (c.noise_relative ? number(c.noise * 100) + " %" : number(c.noise * 1e3) + " mm") + "\"/>\n";
   s += "</experiment>\n";

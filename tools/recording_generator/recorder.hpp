@@ -1,12 +1,14 @@
 // Simulating a case and recording it as a camera and a tracker would (cases.hpp).
 //
-// The scene is the virtual-test rig's (calib::find_rig(kind)->build(deck, spec, 1)), run on the
+// The scene is the virtual-test rig's (calib::find_rig(kind)->build(deck, spec, Case::rig_seed)), run on the
 // bundled engine with HALF the deck's time step (so the recording is not the diagnosis' own
 // discretisation) and the hidden effect as an external force. The recorded series are the ones
 // experiment-format.md defines: drop: z of the centre of mass above the board surface; sliding:
 // displacement of the centre of mass along the board, downhill positive, relative to the board and
 // to its position at t = 0; rolling: path length of the centre of mass from release; drop-series:
-// the highest point the lowest point of the piece reaches after the first impact, per trial.
+// the highest point the lowest point of the piece reaches after the first impact, per trial;
+// repose: the settled pile's side silhouette (the rig's first view) every profile_step, the hidden
+// effect acting between all pieces and with the plate (pile_physics.hpp).
 #pragma once
 
 #include <string>
@@ -17,7 +19,7 @@
 
 namespace demcal::recgen {
 
-/// A recording: x = time (s) or drop height (m), y = the recorded value (m).
+/// A recording: x = time (s), drop height (m) or pile radius (m), y = the recorded value (m).
 struct Series {
   std::vector<double> x, y;
 };
