@@ -12,7 +12,8 @@
   Cost (simulations = points x repeats): static friction 12 sweeps x 9 x 10 = 1080 sliding runs;
   rolling friction 3 x 10 x 400 = 12000 cheap runs on PMMA, 9 x 10 x 100 = 9000 on cluster boards
   and 3 x 2 x 100 = 600 cross-checks; restitution 3 x 9 x 200 = 5400 drops on PMMA, 6 x 9 x 100 =
-  5400 on boards; their second pass on PMMA, root searches of 4-9 x 400 and 4-9 x 200 runs;
+  5400 on boards; their second pass on PMMA, root searches of 4-9 x 400 and 4-9 x 200 runs, and on
+  the same-material boards, of 4-9 x 200 and 4-9 x 100;
   surface energy 3 x 11 x 3 = 99 single-material piles, then up to 5 x 3 + 17 + 5 x 10 = 82
   mixture piles, and 4 x 10 validation piles. The piles dominate. The preset "quick" runs 2 repeats, 5 points
   per sweep, 2 centre points and 2 candidate optima instead: about a tenth of the simulations.
@@ -43,8 +44,9 @@
                   rf-chicken-peanut rf-chicken-scallion rf-peanut-scallion e-chicken-pmma e-peanut-pmma
                   e-scallion-pmma e-chicken-chicken e-peanut-peanut e-scallion-scallion e-chicken-peanut
                   e-chicken-scallion e-peanut-scallion rf-chicken-pmma-2 rf-peanut-pmma-2 rf-scallion-pmma-2
-                  e-chicken-pmma-2 e-peanut-pmma-2 e-scallion-pmma-2 validation-sliding validation-pmma
-                  validation-boards-sliding validation-boards"/>
+                  e-chicken-pmma-2 e-peanut-pmma-2 e-scallion-pmma-2 rf-chicken-chicken-2 rf-peanut-peanut-2
+                  rf-scallion-scallion-2 e-chicken-chicken-2 e-peanut-peanut-2 e-scallion-scallion-2
+                  validation-sliding validation-pmma validation-boards-sliding validation-boards"/>
 
   <!-- ==== 3.2 Static friction: inclined plane, lab mu = tan(angle) ==============================
        The paper swept mu 0.1 .. 0.5 in steps of 0.05 and fitted mu as a quadratic of the sliding
@@ -300,6 +302,44 @@
   <stage name="e-scallion-pmma-2" method="solve" repeats="200" tolerance="1 %" note="second pass">
     <parameter path="interaction:Scallion:PMMA:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Scallion" surface="PMMA"/>
+  </stage>
+  <!-- The same second pass on the same-material cluster boards. The first pass swept rolling
+       friction at the deck's start restitutions (0.12-0.35); the restitution stages then raised the
+       board restitutions to 0.37-0.57, and the pieces bounced and rolled 18-51 % farther than the
+       lab (100 repeats each, standard errors 5-9 mm). A roll-out on a board scatters by two thirds
+       of its mean: 200 repeats for the rolling (a standard error near 5 %), 100 for the drops, and a
+       2 % tolerance (finer would chase the repeats' own scatter). The lower bound is 0: four of the
+       nine first-pass fits read a negative rolling friction. The cross pairs keep their first pass
+       (pick-closer chose one way of two; a solve takes one measurement). -->
+  <stage name="rf-chicken-chicken-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
+    <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
+    <parameter path="interaction:Chicken:Chicken:rolling_friction" min="0" max="0.38"/>
+    <measurement kind="rolling" particle="Chicken" surface="Chicken"/>
+  </stage>
+  <stage name="rf-peanut-peanut-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
+    <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
+    <parameter path="interaction:Peanut:Peanut:rolling_friction" min="0" max="0.38"/>
+    <measurement kind="rolling" particle="Peanut" surface="Peanut"/>
+  </stage>
+  <stage name="rf-scallion-scallion-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
+    <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
+    <parameter path="interaction:Scallion:Scallion:rolling_friction" min="0" max="0.38"/>
+    <measurement kind="rolling" particle="Scallion" surface="Scallion"/>
+  </stage>
+  <stage name="e-chicken-chicken-2" method="solve" repeats="100" tolerance="2 %" note="second pass">
+    <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
+    <parameter path="interaction:Chicken:Chicken:restitution" min="0.1" max="0.9"/>
+    <measurement kind="drop" particle="Chicken" surface="Chicken"/>
+  </stage>
+  <stage name="e-peanut-peanut-2" method="solve" repeats="100" tolerance="2 %" note="second pass">
+    <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
+    <parameter path="interaction:Peanut:Peanut:restitution" min="0.1" max="0.9"/>
+    <measurement kind="drop" particle="Peanut" surface="Peanut"/>
+  </stage>
+  <stage name="e-scallion-scallion-2" method="solve" repeats="100" tolerance="2 %" note="second pass">
+    <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
+    <parameter path="interaction:Scallion:Scallion:restitution" min="0.1" max="0.9"/>
+    <measurement kind="drop" particle="Scallion" surface="Scallion"/>
   </stage>
   <!-- ==== 4.1 Same-material surface energy: single-material piles on PMMA ========================
        "Contact energies ... approximately within 2 J/m2, tested at intervals of 0.2 J/m2", in EDEM:

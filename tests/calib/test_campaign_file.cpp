@@ -47,10 +47,11 @@ TEST_CASE("the Kung Pao campaign loads and validates against its deck and lab", 
   CHECK(r.diagnostics.items.empty());  // not even a warning
   const CampaignFile& c = *r.campaign;
   // 9 static friction + 9 rolling friction + 9 restitution + 3 surface energies + ascent, design,
-  // optimum, a second pass of rolling friction and restitution on PMMA, the board validations
+  // optimum, a second pass of rolling friction and restitution on PMMA and on the three
+  // same-material cluster boards, the board validations
   // (PMMA sliding, PMMA rolling and drop, cluster-board sliding, cluster-board rolling and drop)
   // and the pile validation.
-  CHECK(c.stages.size() == 44);
+  CHECK(c.stages.size() == 50);
   CHECK(stage(c, "validation-boards-sliding").measurements.size() == 9);
   CHECK(stage(c, "validation-boards").measurements.size() == 15);
   CHECK(c.defaults.repeats == 10);
