@@ -348,6 +348,9 @@ Diagnosis diagnose(const io::Experiment& ex, const DiagnoseOptions& opt) {
       he.deck = bf.deck;
       he.parameters = fit_params[chosen];
       he.use = use;
+      // Both start at their full fit, a few steps from the part's optimum: 10 iterations are
+      // plenty (the check reports a prediction, not a parameter).
+      hb.max_iterations = he.max_iterations = std::min(opt.max_iterations, 10);
       // A grid fit refits on the part from the points it simulated; Ceres fits again.
       const SimFit hbf = chaotic ? refit_on_subset(hb, bf, use) : fit_simulation(hb, bf.values);
       const SimFit hef = chaotic ? refit_on_subset(he, fits[chosen], use) : fit_simulation(he, fits[chosen].values);
