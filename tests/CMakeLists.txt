@@ -36,3 +36,7 @@ add_test(NAME consumer_against_installed_package
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
 set_tests_properties(consumer_against_installed_package PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+
+# The recording generator's hidden laws against closed forms (samples/diagnosis/README.md).
+add_test(NAME recording_generator_self_test
+  COMMAND demcal-recording-generator --deck ${PROJECT_SOURCE_DIR}/samples/diagnosis/deck.xml --self-test)

@@ -9,6 +9,7 @@
 #include "demcal/calib/virtual_test.hpp"
 #include "demcal/refsolver/solver.hpp"
 #include "hidden_physics.hpp"
+#include "pile_physics.hpp"
 
 namespace demcal::recgen {
 
@@ -74,6 +75,38 @@ bool sliding_acceleration(const io::Deck& deck, bool hidden) {
                 a, 9.81 * (std::sin(theta) - mu * std::cos(theta)), 2e-3);
 }
 
+/// The pile's neck (pile_physics.hpp) on two 2.5 mm spheres of two pieces, away from the plate:
+/// touching, it pulls each towards the other with 2 pi R* w (R* = 1.25 mm); pulled 0.2 mm apart it
+/// still does (the neck holds to the range, 0.3 mm); at 0.4 mm it is torn, and brought back to
+/// 0.2 mm from there it does not pull (no neck on approach). A sphere touching the plate is pulled
+/// down with 2 pi R w. Forces are read off the state the hook adds to.
+bool pile_neck() {
+  const double R = 2.5e-3, w = 0.4, range = 0.3e-3;
+  refsolver::State s;
+  s.sphere_constants.body = {0, 1};
+  s.sphere_constants.contact_radius = {R, R};
+  s.bodies.position = {refsolver::Vec3(0, 0, 0.05), refsolver::Vec3(0, 0, 0.05)};
+  auto hook = make_pile_force({"adhesion", {{"surface_energy", w}, {"range", range}}});
+  auto pull_at = [&](double gap, double z) {
+    s.spheres.position = {refsolver::Vec3(0, 0, z), refsolver::Vec3(2 * R + gap, 0, z)};
+    s.bodies.position = s.spheres.position;
+    s.bodies.force.assign(2, refsolver::Vec3::Zero());
+    s.bodies.torque.assign(2, refsolver::Vec3::Zero());
+    hook(0.0, s);
+    return s.bodies.force[0];
+  };
+  const double expected = 2.0 * std::numbers::pi * (0.5 * R) * w;
+  bool ok = report("pile adhesion: pull of a neck at contact (N)", pull_at(-1e-6, 0.05).x(), expected, 1e-12);
+  ok = report("pile adhesion: pull of the neck 0.2 mm apart (N)", pull_at(0.2e-3, 0.05).x(), expected, 1e-12) && ok;
+  const double torn = pull_at(0.4e-3, 0.05).norm(), approach = pull_at(0.2e-3, 0.05).norm();
+  const bool none = torn == 0.0 && approach == 0.0 && s.bodies.torque[0].norm() == 0.0;
+  fmt::print("{} pile adhesion: no pull once torn ({:.3g} N) nor on approach ({:.3g} N)\n", none ? "ok  " : "FAIL", torn,
+             approach);
+  const refsolver::Vec3 down = pull_at(0.4e-3, R - 1e-6);  // both touch the plate, apart from each other
+  ok = report("pile adhesion: pull towards the plate at contact (N)", -down.z(), 2.0 * std::numbers::pi * R * w, 1e-12) && ok;
+  return ok && none;
+}
+
 }  // namespace
 
 int run_self_test(const io::Deck& deck) {
@@ -82,6 +115,7 @@ int run_self_test(const io::Deck& deck) {
   failures += terminal_speed(deck) ? 0 : 1;
   failures += sliding_acceleration(deck, false) ? 0 : 1;
   failures += sliding_acceleration(deck, true) ? 0 : 1;
+  failures += pile_neck() ? 0 : 1;
   fmt::print("{} failure(s)\n", failures);
   return failures;
 }
