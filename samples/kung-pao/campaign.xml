@@ -13,7 +13,7 @@
   rolling friction 3 x 10 x 400 = 12000 cheap runs on PMMA, 9 x 10 x 100 = 9000 on cluster boards
   and 3 x 2 x 100 = 600 cross-checks; restitution 3 x 9 x 200 = 5400 drops on PMMA, 6 x 9 x 100 =
   5400 on boards; their second pass on PMMA, root searches of 4-9 x 400 and 4-9 x 200 runs, and on
-  the same-material boards, of 4-9 x 200 and 4-9 x 100;
+  the cluster boards, of 4-9 x 200 and 4-9 x 100;
   surface energy 3 x 11 x 3 = 99 single-material piles, then up to 5 x 3 + 17 + 5 x 10 = 82
   mixture piles, and 4 x 10 validation piles. The piles dominate. The preset "quick" runs 2 repeats, 5 points
   per sweep, 2 centre points and 2 candidate optima instead: about a tenth of the simulations.
@@ -46,7 +46,9 @@
                   e-chicken-scallion e-peanut-scallion rf-chicken-pmma-2 rf-peanut-pmma-2 rf-scallion-pmma-2
                   e-chicken-pmma-2 e-peanut-pmma-2 e-scallion-pmma-2 rf-chicken-chicken-2 rf-peanut-peanut-2
                   rf-scallion-scallion-2 e-chicken-chicken-2 e-peanut-peanut-2 e-scallion-scallion-2
-                  validation-sliding validation-pmma validation-boards-sliding validation-boards"/>
+                  rf-chicken-peanut-2 rf-chicken-scallion-2 rf-peanut-scallion-2 e-chicken-peanut-2
+                  e-chicken-scallion-2 e-peanut-scallion-2 validation-sliding validation-pmma
+                  validation-boards-sliding validation-boards"/>
 
   <!-- ==== 3.2 Static friction: inclined plane, lab mu = tan(angle) ==============================
        The paper swept mu 0.1 .. 0.5 in steps of 0.05 and fitted mu as a quadratic of the sliding
@@ -309,8 +311,7 @@
        lab (100 repeats each, standard errors 5-9 mm). A roll-out on a board scatters by two thirds
        of its mean: 200 repeats for the rolling (a standard error near 5 %), 100 for the drops, and a
        2 % tolerance (finer would chase the repeats' own scatter). The lower bound is 0: four of the
-       nine first-pass fits read a negative rolling friction. The cross pairs keep their first pass
-       (pick-closer chose one way of two; a solve takes one measurement). -->
+       nine first-pass fits read a negative rolling friction. -->
   <stage name="rf-chicken-chicken-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Chicken:rolling_friction" min="0" max="0.38"/>
@@ -340,6 +341,39 @@
     <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Scallion:Scallion:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Scallion" surface="Scallion"/>
+  </stage>
+  <!-- The cross pairs: their rolling friction solved again in the way the pick-closer kept (the
+       paper's Table 3 ways: peanut and scallion on a chicken board, scallion on a peanut board), then
+       their restitution in the drop their first pass measured. -->
+  <stage name="rf-chicken-peanut-2" method="solve" repeats="200" tolerance="2 %" note="second pass, the way kept">
+    <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
+    <parameter path="interaction:Chicken:Peanut:rolling_friction" min="0" max="0.38"/>
+    <measurement kind="rolling" particle="Peanut" surface="Chicken"/>
+  </stage>
+  <stage name="rf-chicken-scallion-2" method="solve" repeats="200" tolerance="2 %" note="second pass, the way kept">
+    <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
+    <parameter path="interaction:Chicken:Scallion:rolling_friction" min="0" max="0.38"/>
+    <measurement kind="rolling" particle="Scallion" surface="Chicken"/>
+  </stage>
+  <stage name="rf-peanut-scallion-2" method="solve" repeats="200" tolerance="2 %" note="second pass, the way kept">
+    <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
+    <parameter path="interaction:Peanut:Scallion:rolling_friction" min="0" max="0.38"/>
+    <measurement kind="rolling" particle="Scallion" surface="Peanut"/>
+  </stage>
+  <stage name="e-chicken-peanut-2" method="solve" repeats="100" tolerance="2 %" note="second pass">
+    <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
+    <parameter path="interaction:Chicken:Peanut:restitution" min="0.1" max="0.9"/>
+    <measurement kind="drop" particle="Chicken" surface="Peanut"/>
+  </stage>
+  <stage name="e-chicken-scallion-2" method="solve" repeats="100" tolerance="2 %" note="second pass">
+    <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
+    <parameter path="interaction:Chicken:Scallion:restitution" min="0.1" max="0.9"/>
+    <measurement kind="drop" particle="Chicken" surface="Scallion"/>
+  </stage>
+  <stage name="e-peanut-scallion-2" method="solve" repeats="100" tolerance="2 %" note="second pass">
+    <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
+    <parameter path="interaction:Peanut:Scallion:restitution" min="0.1" max="0.9"/>
+    <measurement kind="drop" particle="Peanut" surface="Scallion"/>
   </stage>
   <!-- ==== 4.1 Same-material surface energy: single-material piles on PMMA ========================
        "Contact energies ... approximately within 2 J/m2, tested at intervals of 0.2 J/m2", in EDEM:
@@ -448,7 +482,9 @@
     <measurement kind="sliding" particle="Scallion" surface="Peanut"/>
     <measurement kind="sliding" particle="Scallion" surface="Scallion"/>
   </stage>
-  <stage name="validation-boards" method="validate" repeats="100" tolerance="5 %"
+  <!-- 200 repeats, as the rolling solves ran (seeds 1-200, the campaign's common random numbers):
+       a board roll-out's standard error is still 3-5 % of its mean with them. -->
+  <stage name="validation-boards" method="validate" repeats="200" tolerance="5 %"
          note="as the rolling and restitution stages measured">
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
     <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
