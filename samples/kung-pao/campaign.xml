@@ -13,7 +13,7 @@
   rolling friction 3 x 10 x 400 = 12000 cheap runs on PMMA, 9 x 10 x 100 = 9000 on cluster boards
   and 3 x 2 x 100 = 600 cross-checks; restitution 3 x 9 x 200 = 5400 drops on PMMA, 6 x 9 x 100 =
   5400 on boards; their second pass on PMMA, root searches of 4-9 x 400 and 4-9 x 200 runs, and on
-  the cluster boards, of 4-9 x 200 and 4-9 x 100;
+  the cluster boards, of 4-9 x 200;
   surface energy 3 x 11 x 3 = 99 single-material piles, then up to 5 x 3 + 17 + 5 x 10 = 82
   mixture piles, and 4 x 10 validation piles. The piles dominate. The preset "quick" runs 2 repeats, 5 points
   per sweep, 2 centre points and 2 candidate optima instead: about a tenth of the simulations.
@@ -305,13 +305,13 @@
     <parameter path="interaction:Scallion:PMMA:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Scallion" surface="PMMA"/>
   </stage>
-  <!-- The same second pass on the same-material cluster boards. The first pass swept rolling
+  <!-- The same second pass on the cluster boards. The first pass swept rolling
        friction at the deck's start restitutions (0.12-0.35); the restitution stages then raised the
        board restitutions to 0.37-0.57, and the pieces bounced and rolled 18-51 % farther than the
        lab (100 repeats each, standard errors 5-9 mm). A roll-out on a board scatters by two thirds
-       of its mean: 200 repeats for the rolling (a standard error near 5 %), 100 for the drops, and a
-       2 % tolerance (finer would chase the repeats' own scatter). The lower bound is 0: four of the
-       nine first-pass fits read a negative rolling friction. -->
+       of its mean: 200 repeats for the rolling (a standard error near 5 %) and for the drops (the
+       validation's seeds), and a 2 % tolerance (finer would chase the repeats' own scatter). The
+       lower bound is 0: four of the nine first-pass fits read a negative rolling friction. -->
   <stage name="rf-chicken-chicken-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Chicken:rolling_friction" min="0" max="0.38"/>
@@ -327,17 +327,17 @@
     <parameter path="interaction:Scallion:Scallion:rolling_friction" min="0" max="0.38"/>
     <measurement kind="rolling" particle="Scallion" surface="Scallion"/>
   </stage>
-  <stage name="e-chicken-chicken-2" method="solve" repeats="100" tolerance="2 %" note="second pass">
+  <stage name="e-chicken-chicken-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Chicken:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Chicken" surface="Chicken"/>
   </stage>
-  <stage name="e-peanut-peanut-2" method="solve" repeats="100" tolerance="2 %" note="second pass">
+  <stage name="e-peanut-peanut-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
     <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Peanut:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Peanut" surface="Peanut"/>
   </stage>
-  <stage name="e-scallion-scallion-2" method="solve" repeats="100" tolerance="2 %" note="second pass">
+  <stage name="e-scallion-scallion-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
     <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Scallion:Scallion:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Scallion" surface="Scallion"/>
@@ -360,17 +360,17 @@
     <parameter path="interaction:Peanut:Scallion:rolling_friction" min="0" max="0.38"/>
     <measurement kind="rolling" particle="Scallion" surface="Peanut"/>
   </stage>
-  <stage name="e-chicken-peanut-2" method="solve" repeats="100" tolerance="2 %" note="second pass">
+  <stage name="e-chicken-peanut-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
     <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Peanut:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Chicken" surface="Peanut"/>
   </stage>
-  <stage name="e-chicken-scallion-2" method="solve" repeats="100" tolerance="2 %" note="second pass">
+  <stage name="e-chicken-scallion-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
     <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Scallion:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Chicken" surface="Scallion"/>
   </stage>
-  <stage name="e-peanut-scallion-2" method="solve" repeats="100" tolerance="2 %" note="second pass">
+  <stage name="e-peanut-scallion-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
     <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Scallion:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Peanut" surface="Scallion"/>
