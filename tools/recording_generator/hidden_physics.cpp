@@ -17,12 +17,7 @@ using refsolver::Vec3;
 
 constexpr double kPi = std::numbers::pi;
 
-double param(const HiddenEffect& e, const std::string& name) {
-  const auto it = e.params.find(name);
-  if (it == e.params.end())
-    throw std::invalid_argument("hidden effect " + e.name + ": parameter " + name + " missing");
-  return it->second;
-}
+double param(const HiddenEffect& e, const std::string& name) { return hidden_effect_parameter(e, name); }
 
 /// What every law needs to know about body 0 and the board at time t.
 struct Scene {
@@ -162,6 +157,13 @@ std::function<void(double, State&)> hook(Law law) {
 }
 
 }  // namespace
+
+double hidden_effect_parameter(const HiddenEffect& e, const std::string& name) {
+  const auto it = e.params.find(name);
+  if (it == e.params.end())
+    throw std::invalid_argument("hidden effect " + e.name + ": parameter " + name + " missing");
+  return it->second;
+}
 
 double clift_gauvin_cd(double re) {
   return 24.0 / re * (1.0 + 0.15 * std::pow(re, 0.687)) + 0.42 / (1.0 + 42500.0 * std::pow(re, -1.16));

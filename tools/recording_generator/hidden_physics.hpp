@@ -48,6 +48,9 @@ struct ParameterDoc {
 };
 std::vector<ParameterDoc> hidden_effect_parameters(const std::string& effect);
 
+/// The effect's parameter `name`, SI; throws std::invalid_argument when it is missing.
+double hidden_effect_parameter(const HiddenEffect& effect, const std::string& name);
+
 /// One line: the functional form of an effect (README, the generator's --truth table).
 std::string hidden_effect_formula(const std::string& effect);
 

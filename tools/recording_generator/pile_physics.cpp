@@ -60,18 +60,12 @@ struct PileNecks {
   }
 };
 
-double param(const HiddenEffect& e, const std::string& name) {
-  const auto it = e.params.find(name);
-  if (it == e.params.end()) throw std::invalid_argument("hidden effect " + e.name + ": parameter " + name + " missing");
-  return it->second;
-}
-
 }  // namespace
 
 std::function<void(double, refsolver::State&)> make_pile_force(const HiddenEffect& e) {
   if (e.name == "none") return {};
   if (e.name != "adhesion") throw std::invalid_argument("a pile recording takes no hidden " + e.name);
-  auto law = std::make_shared<PileNecks>(PileNecks{param(e, "surface_energy"), param(e, "range"), {}});
+  auto law = std::make_shared<PileNecks>(PileNecks{hidden_effect_parameter(e, "surface_energy"), hidden_effect_parameter(e, "range"), {}});
   return [law](double t, State& s) { (*law)(t, s); };
 }
 
