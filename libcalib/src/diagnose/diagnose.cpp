@@ -213,7 +213,6 @@ Diagnosis diagnose(const io::Experiment& ex, const DiagnoseOptions& opt) {
   const bool cheap = base_seconds < 0.02 * std::max(1, sims.load());  // under 20 ms a simulation
   const std::vector<Effect> effects = applicable_effects(ex, opt.effects);
   std::vector<SimFit> fits(effects.size());
-  std::vector<std::vector<FreeParameter>> fit_params(effects.size());
   std::vector<SimFitProblem> problems;
   for (std::size_t e = 0; e < effects.size(); ++e) {
     step = "candidate " + effects[e].name;
@@ -223,15 +222,15 @@ Diagnosis diagnose(const io::Experiment& ex, const DiagnoseOptions& opt) {
     for (const auto& [path, value] : effects[e].settings) set_parameter(cp.deck, path, value);
     cp.parameters = base.parameters;
     for (const auto& p : effects[e].parameters) cp.parameters.push_back(p);
-    fit_params[e] = cp.parameters;
     // Starts: the effect's probe values, each with the base fit's values and with the base values
     // read off the recording directly where the kind allows it; the best by chi-square is refined.
     std::vector<std::vector<double>> base_starts{bf.values};
     if (start != bf.values && !chaotic) base_starts.push_back(start);  // the deck's own (calibrated) values
     if (auto alt = recording_start(ex, obs, base.parameters)) base_starts.push_back(*alt);
+    const std::vector<std::vector<double>> effect_grid = probe_grid(effects[e].parameters);
     std::vector<std::vector<double>> probes;
     for (const auto& b : base_starts)
-      for (const auto& g : probe_grid(effects[e].parameters)) {
+      for (const auto& g : effect_grid) {
         std::vector<double> v = b;
         v.insert(v.end(), g.begin(), g.end());
         probes.push_back(v);
@@ -346,7 +345,7 @@ Diagnosis diagnose(const io::Experiment& ex, const DiagnoseOptions& opt) {
       hb.use = use;
       SimFitProblem he = base;
       he.deck = bf.deck;
-      he.parameters = fit_params[chosen];
+      he.parameters = problems[chosen].parameters;
       he.use = use;
       // Both start at their full fit, a few steps from the part's optimum: 10 iterations are
       // plenty (the check reports a prediction, not a parameter).
