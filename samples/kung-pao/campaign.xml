@@ -47,7 +47,8 @@
                   e-chicken-pmma-2 e-peanut-pmma-2 e-scallion-pmma-2 rf-chicken-chicken-2 rf-peanut-peanut-2
                   rf-scallion-scallion-2 e-chicken-chicken-2 e-peanut-peanut-2 e-scallion-scallion-2
                   rf-chicken-peanut-2 rf-chicken-scallion-2 rf-peanut-scallion-2 e-chicken-peanut-2
-                  e-chicken-scallion-2 e-peanut-scallion-2 validation-sliding validation-pmma
+                  e-chicken-scallion-2 e-peanut-scallion-2 rf-chicken-chicken-3 rf-peanut-peanut-3
+                  rf-scallion-scallion-3 rf-chicken-peanut-3 rf-chicken-scallion-3 rf-peanut-scallion-3 validation-sliding validation-pmma
                   validation-boards-sliding validation-boards"/>
 
   <!-- ==== 3.2 Static friction: inclined plane, lab mu = tan(angle) ==============================
@@ -374,6 +375,40 @@
     <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Scallion:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Peanut" surface="Scallion"/>
+  </stage>
+  <!-- A third pass of the boards' rolling: the second pass's restitution solves moved the roll-outs
+       the rolling solves had just set (scallion on scallion from within 2 % to 5.4 % of the lab),
+       as the first pass's had, but by a tenth as much. The rolling is solved once more on the
+       final restitutions; the drops move by less again (their rolling friction changes little). -->
+  <stage name="rf-chicken-chicken-3" method="solve" repeats="200" tolerance="2 %" note="third pass">
+    <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
+    <parameter path="interaction:Chicken:Chicken:rolling_friction" min="0" max="0.38"/>
+    <measurement kind="rolling" particle="Chicken" surface="Chicken"/>
+  </stage>
+  <stage name="rf-peanut-peanut-3" method="solve" repeats="200" tolerance="2 %" note="third pass">
+    <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
+    <parameter path="interaction:Peanut:Peanut:rolling_friction" min="0" max="0.38"/>
+    <measurement kind="rolling" particle="Peanut" surface="Peanut"/>
+  </stage>
+  <stage name="rf-scallion-scallion-3" method="solve" repeats="200" tolerance="2 %" note="third pass">
+    <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
+    <parameter path="interaction:Scallion:Scallion:rolling_friction" min="0" max="0.38"/>
+    <measurement kind="rolling" particle="Scallion" surface="Scallion"/>
+  </stage>
+  <stage name="rf-chicken-peanut-3" method="solve" repeats="200" tolerance="2 %" note="third pass, the way kept">
+    <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
+    <parameter path="interaction:Chicken:Peanut:rolling_friction" min="0" max="0.38"/>
+    <measurement kind="rolling" particle="Peanut" surface="Chicken"/>
+  </stage>
+  <stage name="rf-chicken-scallion-3" method="solve" repeats="200" tolerance="2 %" note="third pass, the way kept">
+    <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
+    <parameter path="interaction:Chicken:Scallion:rolling_friction" min="0" max="0.38"/>
+    <measurement kind="rolling" particle="Scallion" surface="Chicken"/>
+  </stage>
+  <stage name="rf-peanut-scallion-3" method="solve" repeats="200" tolerance="2 %" note="third pass, the way kept">
+    <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
+    <parameter path="interaction:Peanut:Scallion:rolling_friction" min="0" max="0.38"/>
+    <measurement kind="rolling" particle="Scallion" surface="Peanut"/>
   </stage>
   <!-- ==== 4.1 Same-material surface energy: single-material piles on PMMA ========================
        "Contact energies ... approximately within 2 J/m2, tested at intervals of 0.2 J/m2", in EDEM:

@@ -1,6 +1,8 @@
 // A fit read past its data can land on a value the parameter cannot take (a restitution above 1,
 // a negative friction). The campaign then records the stage as without an estimate, says why,
 // leaves the deck's value, and goes on; it does not fail the stage on the deck writer's check.
+// Unless the sweep ran the parameter's own bound: then the bound is the closest the model comes to
+// the lab, and the stage takes it.
 #include <catch2/catch.hpp>
 
 #include <unistd.h>
@@ -14,16 +16,15 @@
 using namespace demcal;
 namespace fs = std::filesystem;
 
-TEST_CASE("campaign: a fit that reads an impossible value leaves the deck and says why", "[campaign][estimate]") {
-  // The Ball rebounds e^2 H from H = 0.3 m; the lab says 400 mm, more than any restitution gives.
-  // The straight line through (0.3, 27), (0.6, 108), (0.9, 243) mm reaches 400 mm at e = 1.35,
-  // inside the range the inversion may extrapolate to (the data's width either side) but above 1.
+namespace {
+
+calib::CampaignResult run_drop_campaign(const std::string& values, double lab_rebound) {
   const std::string text = R"(<campaign format="demcal-campaign" version="1" name="impossible">
   <deck href="deck.xml"/>
   <lab href="lab.xml"/>
   <defaults repeats="1" seed="1"/>
   <stage name="e" method="sweep">
-    <parameter path="interaction:Body:Plate:restitution" values="0.3:0.9:0.3"/>
+    <parameter path="interaction:Body:Plate:restitution" values=")" + values + R"("/>
     <measurement kind="drop" particle="Ball" surface="Plate"/>
     <fit model="linear" x="parameter"/>
   </stage>
@@ -40,8 +41,19 @@ TEST_CASE("campaign: a fit that reads an impossible value leaves the deck and sa
   calib::CampaignOptions o;
   o.output_dir = dir.string();
   o.jobs = 1;
-  const calib::CampaignResult r = calib::run_campaign(*read.campaign, test::campaign_ball_deck(), test::ball_drop_lab(0.4), o);
+  calib::CampaignResult r =
+      calib::run_campaign(*read.campaign, test::campaign_ball_deck(), test::ball_drop_lab(lab_rebound), o);
   fs::remove_all(dir);
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("campaign: a fit that reads an impossible value leaves the deck and says why", "[campaign][estimate]") {
+  // The Ball rebounds e^2 H from H = 0.3 m; the lab says 400 mm, more than any restitution gives.
+  // The straight line through (0.3, 27), (0.6, 108), (0.9, 243) mm reaches 400 mm at e = 1.35,
+  // inside the range the inversion may extrapolate to (the data's width either side) but above 1.
+  const calib::CampaignResult r = run_drop_campaign("0.3:0.9:0.3", 0.4);
   REQUIRE(r.stages.size() == 2);
   const auto& e = r.stages[0];
   INFO(e.message);
@@ -55,4 +67,22 @@ TEST_CASE("campaign: a fit that reads an impossible value leaves the deck and sa
   CHECK(r.final_deck.interactions[0].restitution == 0.5);
   REQUIRE(r.stages[1].comparisons.size() == 1);
   CHECK(r.stages[1].comparisons[0].simulated.value == Approx(0.075).epsilon(0.02));
+}
+
+TEST_CASE("campaign: a fit that reads past a swept bound of the parameter takes the bound", "[campaign][estimate]") {
+  // The same lab (400 mm), swept up to e = 1, restitution's own bound: the line through
+  // (0.4, 48), (0.7, 147), (1.0, 300) mm reaches 400 mm at e = 1.24. No restitution rebounds higher
+  // than 1 does, so the stage takes 1 and the validation shows what it gives: the full 300 mm.
+  const calib::CampaignResult r = run_drop_campaign("0.4:1.0:0.3", 0.4);
+  REQUIRE(r.stages.size() == 2);
+  const auto& e = r.stages[0];
+  INFO(e.message);
+  CHECK(e.ok);
+  CHECK_THAT(e.message, Catch::Contains("bound 1: the bound is taken"));
+  REQUIRE(e.sweeps.size() == 1);
+  REQUIRE(e.sweeps[0].estimate_si);
+  CHECK(*e.sweeps[0].estimate_si > 1.0);
+  CHECK(r.final_deck.interactions[0].restitution == 1.0);
+  REQUIRE(r.stages[1].comparisons.size() == 1);
+  CHECK(r.stages[1].comparisons[0].simulated.value == Approx(0.3).epsilon(0.02));
 }

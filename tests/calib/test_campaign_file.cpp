@@ -36,6 +36,11 @@ const CampaignStage& stage(const CampaignFile& c, const std::string& name) {
   return *s;
 }
 
+std::size_t stage_index(const CampaignFile& c, const std::string& name) {
+  const CampaignStage* s = &stage(c, name);
+  return static_cast<std::size_t>(s - c.stages.data());
+}
+
 }  // namespace
 
 TEST_CASE("the Kung Pao campaign loads and validates against its deck and lab", "[campaign]") {
@@ -48,10 +53,10 @@ TEST_CASE("the Kung Pao campaign loads and validates against its deck and lab", 
   const CampaignFile& c = *r.campaign;
   // 9 static friction + 9 rolling friction + 9 restitution + 3 surface energies + ascent, design,
   // optimum, a second pass of rolling friction and restitution on PMMA and on the six pairs'
-  // cluster boards, the board validations
+  // cluster boards, a third pass of the cluster boards' rolling, the board validations
   // (PMMA sliding, PMMA rolling and drop, cluster-board sliding, cluster-board rolling and drop)
   // and the pile validation.
-  CHECK(c.stages.size() == 56);
+  CHECK(c.stages.size() == 62);
   CHECK(stage(c, "validation-boards-sliding").measurements.size() == 9);
   CHECK(stage(c, "validation-boards").measurements.size() == 15);
   CHECK(c.defaults.repeats == 10);
@@ -439,11 +444,14 @@ TEST_CASE("a preset may run a subset of the stages, never one without what it bu
   CHECK(stage(first, "validation-pmma").repeats == 400);
   // Every board test of every pair with its validations, no pile.
   const CampaignFile boards = calib::apply_preset(c, "boards");
-  CHECK(boards.stages.size() == 49);
+  CHECK(boards.stages.size() == 55);
   // The second pass on the cluster boards: a root search on the simulation, 200 rolling repeats.
   CHECK(stage(boards, "rf-peanut-scallion-2").method == StageMethod::solve);
   CHECK(stage(boards, "rf-peanut-scallion-2").repeats == 200);
   CHECK(stage(boards, "validation-boards").repeats == 200);
+  // The third pass solves the boards' rolling again, after the second pass's restitutions.
+  CHECK(stage(boards, "rf-scallion-scallion-3").method == StageMethod::solve);
+  CHECK(stage_index(boards, "rf-scallion-scallion-3") > stage_index(boards, "e-scallion-scallion-2"));
   for (const auto& s : boards.stages)
     for (const auto& m : s.measurements) CHECK(m.kind != io::LabKind::repose);
   CHECK(boards.stages.back().name == "validation-boards");

@@ -253,3 +253,29 @@ TEST_CASE("repose rig: a quick pile forms, is measured, and repeats bit for bit"
   CHECK(again.repeats[0].result.series.at("profile_h") == ph);
   CHECK(again.repeats[0].steps == m.repeats[0].steps);
 }
+
+TEST_CASE("repose rig: pieces that cling to the funnel ride with it and the run stops at rest",
+          "[rigs][repose]") {
+  // Beads stuck to the steel funnel by JKR (pull-off 1.5 pi w R = 0.019 N, 7 times a bead's weight)
+  // rise with it and never reach the plate. The run stops once the rest of the pile is at rest,
+  // not at the duration cap (which waits 2 s more after the outlet clears the fill's top).
+  io::Deck deck = bead_deck();
+  io::Model jkr{"jkr", "", {}, {}, {}};
+  jkr.pairs.push_back(io::ModelPair{"Bulk", "Steel", {{"surface_energy", 1.0}}, {}});
+  deck.physics.particle_geometry.models.push_back(jkr);
+  const calib::TestSpec spec = quick_spec();
+  const calib::RigScene scene = calib::find_rig("repose")->build(deck, spec, 5);
+  calib::TestOptions options;
+  options.seed = 5;
+  options.jobs = 1;
+  const calib::Measurement m = calib::run_virtual_test(deck, spec, options);
+  REQUIRE(m.repeats_ok == 1);
+  const auto& r = m.repeats[0].result;
+  CHECK(r.extras.at("carried_pieces") > 0.0);
+  CHECK(r.extras.at("carried_pieces") < static_cast<double>(scene.deck.particles.size()));
+  CHECK(m.repeats[0].simulated_time < scene.options.duration - 1.0);
+  // The pieces left on the plate make a pile that is measured as any other.
+  CHECK(r.extras.at("height") > 0.004);
+  CHECK(m.display_value() > 5.0);
+  CHECK(m.display_value() < 60.0);
+}

@@ -36,16 +36,45 @@ std::optional<double> estimate_of(const SweepResult& r, std::string* why) {
   return r.estimate_si;
 }
 
+/// Whether the parameter refuses values just past `end` on the side of `beyond`: then `end` is
+/// its own bound (a surface energy of 0, a restitution of 1), not merely the sweep's last value.
+bool is_bound(const io::Deck& deck, const std::string& path, double end, double beyond) {
+  const double step = 1e-9 * std::max(1.0, std::abs(end));
+  io::Deck probe = deck;
+  try {
+    set_parameter(probe, path, end);
+  } catch (const std::exception&) {
+    return false;
+  }
+  try {
+    set_parameter(probe, path, beyond < end ? end - step : end + step);
+  } catch (const std::exception&) {
+    return true;
+  }
+  return false;
+}
+
 /// The sweep's estimate when the parameter can take it, else nullopt and why: a fit extrapolated
-/// past the lab value can read a negative friction or a restitution above 1.
+/// past the lab value can read a negative friction or a restitution above 1. One exception: when
+/// the sweep ran the parameter's own bound and the fit reads past it, the bound is taken (`note`
+/// says so): the lab lies beyond what the parameter can do, and its bound is the closest the
+/// model comes (a pile steeper than the lab's already without cohesion takes surface energy 0).
 std::optional<double> usable_estimate(const io::Deck& deck, const std::string& path, const SweepResult& r,
-                                      std::string* why) {
+                                      std::string* why, std::string* note) {
   const auto e = estimate_of(r, why);
   if (!e) return e;
   io::Deck probe = deck;
   try {
     set_parameter(probe, path, *e);
   } catch (const std::exception& ex) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& p : r.points)
+      if (p.fitted) lo = std::min(lo, p.parameter), hi = std::max(hi, p.parameter);
+    const double end = *e < lo ? lo : hi;
+    if ((*e < lo || *e > hi) && is_bound(deck, path, end, *e)) {
+      *note = fmt::format(" (the fit reads {:.4g}, past the parameter's bound {:.4g}: the bound is taken)", *e, end);
+      return end;
+    }
     *why = fmt::format("the fit reads a value the parameter cannot take ({})", ex.what());
     return std::nullopt;
   }
@@ -71,8 +100,8 @@ void run_sweep_stage(StageContext& c, StageOutcome& out) {
   out.sweeps.push_back(run_sweep(c.stage_deck(s), test_spec(lab), sweep_options(c, s, lab)));
   const SweepResult& r = out.sweeps.back();
   out.simulations += r.simulations;
-  std::string why;
-  const auto e = usable_estimate(c.stage_deck(s), s.parameter->path, r, &why);
+  std::string why, note;
+  const auto e = usable_estimate(c.stage_deck(s), s.parameter->path, r, &why, &note);
   if (!e) {
     out.message = why.rfind("no estimate", 0) == 0 ? why : "no estimate: " + why;  // said once
     return;
@@ -80,7 +109,9 @@ void run_sweep_stage(StageContext& c, StageOutcome& out) {
   set_result(c, out, s.parameter->path, *e);
   out.ok = true;
   out.message = fmt::format("{} = {:.4g} +- {:.2g}{}", s.parameter->path, *e, r.estimate_std_error_si,
-                            r.estimate_inside_range ? "" : " (extrapolated beyond the swept range)");
+                            !note.empty()                ? note
+                            : r.estimate_inside_range ? ""
+                                                         : " (extrapolated beyond the swept range)");
 }
 
 void run_solve_stage(StageContext& c, StageOutcome& out) {
@@ -112,12 +143,14 @@ void run_pick_closer_stage(StageContext& c, StageOutcome& out) {
   std::vector<const io::LabMeasurement*> labs;
   std::vector<std::optional<double>> estimates;
   std::string dropped;  // the alternatives without a usable estimate, and why
+  std::vector<std::string> notes;  // an estimate that took the parameter's bound says so
   for (const MeasurementRef& ref : s.measurements) {
     labs.push_back(&c.lab_of(ref));
     out.sweeps.push_back(run_sweep(deck, test_spec(*labs.back()), sweep_options(c, s, *labs.back())));
     out.simulations += out.sweeps.back().simulations;
     std::string why;
-    estimates.push_back(usable_estimate(deck, s.parameter->path, out.sweeps.back(), &why));
+    notes.emplace_back();
+    estimates.push_back(usable_estimate(deck, s.parameter->path, out.sweeps.back(), &why, &notes.back()));
     if (!estimates.back()) dropped += fmt::format("; {}: {}", ref.text(), why);
   }
   const double inf = std::numeric_limits<double>::infinity();
@@ -163,8 +196,8 @@ void run_pick_closer_stage(StageContext& c, StageOutcome& out) {
   out.chosen = static_cast<int>(best);
   set_result(c, out, s.parameter->path, *estimates[best]);
   out.ok = true;
-  out.message = fmt::format("{} = {:.4g} from {} (relative error {:.3g} %{})", s.parameter->path, *estimates[best],
-                            s.measurements[best].text(), 100 * out.closer_errors[best],
+  out.message = fmt::format("{} = {:.4g}{} from {} (relative error {:.3g} %{})", s.parameter->path,
+                            *estimates[best], notes[best], s.measurements[best].text(), 100 * out.closer_errors[best],
                             s.closer == CloserRule::closed_form ? " against the closed form" : " in the other test") +
                 dropped;
 }

@@ -37,6 +37,7 @@
 // extras left_angle, right_angle, height, foot radius; series profile_r, profile_h (first view),
 // profile_r_K, profile_h_K (view K = 2 .. view_count).
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <memory>
@@ -151,22 +152,46 @@ std::vector<io::Vec3> fill_sites(const refsolver::FunnelShape& f, double gap, do
   return sites;
 }
 
-/// Ends the run once the funnel has cleared the pile and the pile is at rest.
+/// The funnel's outlet height and whether a body rides with the funnel: it reaches above the
+/// outlet (it is in the funnel or hangs from its rim) and moves with it (speed relative to the
+/// funnel below kRestSpeed). Sticky pieces that arch or cling to the wall rise with the funnel and
+/// never reach the plate; the stop and the measurement leave them out.
+struct FunnelLift {
+  double lift_start = 0.0, lift_speed = 0.0, gap = 0.0, bounding = 0.0;
+
+  double outlet(double t) const { return gap + lift_speed * std::max(0.0, t - lift_start); }
+  bool carried(double t, const std::array<double, 3>& position, const std::array<double, 3>& velocity) const {
+    if (t <= lift_start || position[2] + bounding <= outlet(t)) return false;
+    return std::hypot(velocity[0], velocity[1], velocity[2] - lift_speed) < kRestSpeed;
+  }
+};
+
+/// Ends the run once the funnel has cleared the pile and the pile is at rest. The pieces the
+/// funnel carries (FunnelLift::carried) count neither as in the funnel nor as moving, so a sticky
+/// fill whose last pieces cling to the funnel stops when its pile is at rest, not at the duration
+/// cap (a pile of sticky lentils: 3.6 s simulated waiting for the cap, the pile at rest by 1.3 s).
+/// While pieces are carried, the outlet must clear the pile by one piece (twice the bounding
+/// radius), so a piece hanging from the rim is clear of the pile it is measured without.
 class ReposeStop : public refsolver::Observer {
  public:
-  ReposeStop(double lift_start, double lift_speed, double gap, double bounding)
-      : lift_start_(lift_start), lift_speed_(lift_speed), gap_(gap), bounding_(bounding) {}
+  explicit ReposeStop(const FunnelLift& lift) : lift_(lift) {}
 
   bool on_check(double t, const refsolver::System& system, const char** reason) override {
-    if (t <= lift_start_) return false;
-    const double outlet = gap_ + lift_speed_ * (t - lift_start_);
+    if (t <= lift_.lift_start) return false;
+    const double outlet = lift_.outlet(t);
     double top = -INFINITY, fastest = 0.0;
+    bool any_carried = false;
     for (std::size_t b = 0; b < system.body_count(); ++b) {
-      top = std::max(top, system.position(b)[2] + bounding_);
-      fastest = std::max(fastest, system.velocity(b).norm());
+      const auto x = system.position(b), v = system.velocity(b);
+      if (lift_.carried(t, {x[0], x[1], x[2]}, {v[0], v[1], v[2]})) {
+        any_carried = true;
+        continue;
+      }
+      top = std::max(top, x[2] + lift_.bounding);
+      fastest = std::max(fastest, v.norm());
     }
     if (!cleared_) {
-      if (outlet <= top) return false;
+      if (outlet <= top + (any_carried ? 2.0 * lift_.bounding : 0.0)) return false;
       cleared_ = true;
     }
     if (fastest >= kRestSpeed) {
@@ -175,14 +200,15 @@ class ReposeStop : public refsolver::Observer {
     }
     if (rest_since_ < 0) rest_since_ = t;
     if (t - rest_since_ >= kRestTime) {
-      *reason = "repose: the funnel has cleared the pile and the pile is at rest";
+      *reason = any_carried ? "repose: the funnel has cleared the pile, the pile is at rest, pieces cling to the funnel"
+                            : "repose: the funnel has cleared the pile and the pile is at rest";
       return true;
     }
     return false;
   }
 
  private:
-  double lift_start_, lift_speed_, gap_, bounding_;
+  FunnelLift lift_;
   bool cleared_ = false;
   double rest_since_ = -1.0;
 };
@@ -323,10 +349,13 @@ RigScene build(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
   scene.options.duration = settle + (fill_top + pitch) / lift_speed + 2.0;
   scene.options.save_interval = kSaveInterval;
   scene.options.check_interval = 2e-3;
-  scene.stop = std::make_shared<ReposeStop>(settle, lift_speed, gap, b_max);
+  scene.stop = std::make_shared<ReposeStop>(FunnelLift{settle, lift_speed, gap, b_max});
   scene.context["mass"] = placed;
   scene.context["pieces"] = static_cast<double>(used);
   scene.context["lift_start"] = settle;
+  scene.context["lift_speed"] = lift_speed;
+  scene.context["outlet_gap"] = gap;
+  scene.context["bounding_radius"] = b_max;
   scene.context["funnel_cone_height"] = funnel.cone_height;
   scene.context["hopper_height"] = hopper;
   scene.context["pitch"] = pitch;
@@ -342,7 +371,13 @@ RepeatValue measure(const RigScene& scene, const refsolver::Trajectory& trajecto
     throw std::runtime_error(fmt::format("repose: the run ended at t = {} s, before the funnel was lifted", last.t));
   PileProfileOptions o;
   o.view_count = static_cast<int>(scene.context.at("view_count"));
-  const PileProfile p = measure_pile_profile(frame_spheres(trajectory, last), o);
+  // The pieces the funnel carries are not on the plate (FunnelLift::carried).
+  const FunnelLift lift{scene.context.at("lift_start"), scene.context.at("lift_speed"),
+                        scene.context.at("outlet_gap"), scene.context.at("bounding_radius")};
+  refsolver::Frame on_plate{last.t, {}};
+  for (const auto& b : last.bodies)
+    if (!lift.carried(last.t, b.position, b.velocity)) on_plate.bodies.push_back(b);
+  const PileProfile p = measure_pile_profile(frame_spheres(trajectory, on_plate), o);
   RepeatValue r;
   r.value = p.mean_angle;
   r.extras["left_angle"] = p.left_angle;
@@ -352,6 +387,7 @@ RepeatValue measure(const RigScene& scene, const refsolver::Trajectory& trajecto
   for (const auto& v : p.views) foot += 0.5 * (v.right.foot - v.left.foot) / p.views.size();
   r.extras["foot_radius"] = foot;
   r.extras["stray_spheres"] = p.spheres_dropped;
+  r.extras["carried_pieces"] = static_cast<double>(last.bodies.size() - on_plate.bodies.size());
   int steep = 0;
   for (const auto& v : p.views) steep += !v.left.fitted + !v.right.fitted;
   r.extras["steep_flanks"] = steep;  // flanks measured from the band's crossings, not fitted
