@@ -417,24 +417,27 @@
        seed) is 30.4 deg at 0, 32.5 at 0.2, 43.0 at 0.5 J/m2 and stands as a 20 cm column at the
        paper's 1.66; with the calibrated board values (chicken on chicken mu 0.55, mu_r 0.02) a
        chicken pile is 23-30 deg all over 0 .. 0.9 J/m2 (lab 33.0). The paper gives neither the
-       fitted model nor the repeats of these runs: the fit is chosen by AICc, and 3 piles per point
-       (a pile is the costliest test; the lab's 10 piles per material set the spread to beat). A
-       pile's angle scatters by degrees, so, as for the board tests, the angle is fitted as a
-       function of the energy and inverted (x="parameter"). -->
+       fitted model nor the repeats of these runs; here 3 piles per point (a pile is the costliest
+       test; the lab's 10 piles per material set the spread to beat). A pile's angle scatters by
+       degrees (250 g is only 74 chicken dice: one pile's angle scatters by 3-12 deg), so, as for the
+       board tests, the angle is fitted as a function of the energy and inverted (x="parameter"),
+       and by a straight line: all that 11 means of 3 such piles can carry. Chosen by AICc, an
+       exponential bent up by the cohesive plug at 2 J/m2 (56.6 deg) stayed above the lab's
+       33.0 deg everywhere, though the piles at 0 and 1.0 J/m2 stood at 32.3 and 32.4 deg. -->
   <stage name="jkr-chicken" method="sweep" repeats="3" note="4.1, Figure 12: 0.88 J/m2 in EDEM">
     <parameter path="jkr:Chicken:Chicken:surface_energy" values="0:2.0:0.2 J/m2"/>
     <measurement kind="repose" particle="Chicken" surface="PMMA"/>
-    <fit model="auto" x="parameter"/>
+    <fit model="linear" x="parameter"/>
   </stage>
   <stage name="jkr-peanut" method="sweep" repeats="3" note="4.1, Figure 12: 0.39 J/m2 in EDEM">
     <parameter path="jkr:Peanut:Peanut:surface_energy" values="0:2.0:0.2 J/m2"/>
     <measurement kind="repose" particle="Peanut" surface="PMMA"/>
-    <fit model="auto" x="parameter"/>
+    <fit model="linear" x="parameter"/>
   </stage>
   <stage name="jkr-scallion" method="sweep" repeats="3" note="4.1, Figure 12: 1.66 J/m2 in EDEM">
     <parameter path="jkr:Scallion:Scallion:surface_energy" values="0:2.0:0.2 J/m2"/>
     <measurement kind="repose" particle="Scallion" surface="PMMA"/>
-    <fit model="auto" x="parameter"/>
+    <fit model="linear" x="parameter"/>
   </stage>
 
   <!-- ==== 4.2 Cross-pair surface energies X1..X3: steepest ascent on the mixture pile ==============

@@ -99,7 +99,8 @@ TEST_CASE("the sample's stages are the paper's procedure", "[campaign]") {
   // 4.1: surface energy 0 .. 2.0 J/m2 by 0.2 (11 values, SI = J/m2), 3 piles per point.
   const auto& jkr = stage(c, "jkr-peanut");
   CHECK(jkr.repeats == 3);
-  CHECK_FALSE(jkr.fit.model);  // auto
+  REQUIRE(jkr.fit.model);  // a line: the piles scatter too much for more
+  CHECK(*jkr.fit.model == calib::CurveModel::linear);
   REQUIRE(jkr.parameter->values.size() == 11);
   CHECK(jkr.parameter->values.front() == 0.0);
   CHECK(jkr.parameter->values[1] == Approx(0.2));
