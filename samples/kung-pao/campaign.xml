@@ -13,7 +13,7 @@
   rolling friction 3 x 10 x 400 = 12000 cheap runs on PMMA, 9 x 10 x 100 = 9000 on cluster boards
   and 3 x 2 x 100 = 600 cross-checks; restitution 3 x 9 x 200 = 5400 drops on PMMA, 6 x 9 x 100 =
   5400 on boards; their second pass on PMMA, root searches of 4-9 x 400 and 4-9 x 200 runs, and on
-  the cluster boards, of 4-9 x 200;
+  the cluster boards, of 4-9 x 200, and a third pass of the boards' rolling, 4-8 x 200 each;
   surface energy 3 x 11 x 3 = 99 single-material piles, then up to 5 x 3 + 17 + 5 x 10 = 82
   mixture piles, and 4 x 10 validation piles. The piles dominate. The preset "quick" runs 2 repeats, 5 points
   per sweep, 2 centre points and 2 candidate optima instead: about a tenth of the simulations.
