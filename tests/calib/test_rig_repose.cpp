@@ -279,3 +279,23 @@ TEST_CASE("repose rig: pieces that cling to the funnel ride with it and the run 
   CHECK(m.display_value() > 5.0);
   CHECK(m.display_value() < 60.0);
 }
+
+TEST_CASE("repose rig: a fill that sticks in the funnel as a plug is a failure that says so", "[rigs][repose]") {
+  // 5 J/m2 between the beads and with the funnel: the whole fill rises with the funnel. The lift
+  // is at constant speed, so at rest in the funnel the plug stays there; the run stops soon after
+  // the lift starts (0.2 s) instead of at the cap, and the repeat fails naming the plug.
+  io::Deck deck = bead_deck();
+  io::Model jkr{"jkr", "", {}, {}, {}};
+  jkr.pairs.push_back(io::ModelPair{"Bulk", "Steel", {{"surface_energy", 5.0}}, {}});
+  jkr.pairs.push_back(io::ModelPair{"Bulk", "Bulk", {{"surface_energy", 5.0}}, {}});
+  deck.physics.particle_geometry.models.push_back(jkr);
+  deck.physics.particle_particle.models.push_back(jkr);
+  calib::TestOptions options;
+  options.seed = 5;
+  options.jobs = 1;
+  const calib::Measurement m = calib::run_virtual_test(deck, quick_spec(), options);
+  REQUIRE(m.repeats.size() == 1);
+  CHECK(m.repeats_ok == 0);
+  CHECK_THAT(m.repeats[0].failure, Catch::Contains("stick in the funnel"));
+  CHECK(m.repeats[0].simulated_time < 0.2 + 0.5);
+}

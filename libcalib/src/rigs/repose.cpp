@@ -377,6 +377,11 @@ RepeatValue measure(const RigScene& scene, const refsolver::Trajectory& trajecto
   refsolver::Frame on_plate{last.t, {}};
   for (const auto& b : last.bodies)
     if (!lift.carried(last.t, b.position, b.velocity)) on_plate.bodies.push_back(b);
+  // A plug: the funnel's constant lift is an inertial frame, so pieces at rest in it stay there.
+  if (on_plate.bodies.empty())
+    throw std::runtime_error(fmt::format(
+        "repose: no pile: all {} pieces stick in the funnel and rise with it (at t = {:.3g} s)",
+        last.bodies.size(), last.t));
   const PileProfile p = measure_pile_profile(frame_spheres(trajectory, on_plate), o);
   RepeatValue r;
   r.value = p.mean_angle;
