@@ -423,21 +423,25 @@
        board tests, the angle is fitted as a function of the energy and inverted (x="parameter"),
        and by a straight line: all that 11 means of 3 such piles can carry. Chosen by AICc, an
        exponential bent up by the cohesive plug at 2 J/m2 (56.6 deg) stayed above the lab's
-       33.0 deg everywhere, though the piles at 0 and 1.0 J/m2 stood at 32.3 and 32.4 deg. -->
+       33.0 deg everywhere, though the piles at 0 and 1.0 J/m2 stood at 32.3 and 32.4 deg.
+       From about 1 J/m2 a peanut or scallion fill may stay in the funnel as a plug (a failed
+       repeat: no pile). The piles of such an energy that did form are the least cohesive of its
+       seeds, so the energy is shown but not fitted (points="complete"): with them the line read
+       0.37 J/m2 for the scallion, where the piles at 0 already stood at the lab's 35.9 deg. -->
   <stage name="jkr-chicken" method="sweep" repeats="3" note="4.1, Figure 12: 0.88 J/m2 in EDEM">
     <parameter path="jkr:Chicken:Chicken:surface_energy" values="0:2.0:0.2 J/m2"/>
     <measurement kind="repose" particle="Chicken" surface="PMMA"/>
-    <fit model="linear" x="parameter"/>
+    <fit model="linear" x="parameter" points="complete"/>
   </stage>
   <stage name="jkr-peanut" method="sweep" repeats="3" note="4.1, Figure 12: 0.39 J/m2 in EDEM">
     <parameter path="jkr:Peanut:Peanut:surface_energy" values="0:2.0:0.2 J/m2"/>
     <measurement kind="repose" particle="Peanut" surface="PMMA"/>
-    <fit model="linear" x="parameter"/>
+    <fit model="linear" x="parameter" points="complete"/>
   </stage>
   <stage name="jkr-scallion" method="sweep" repeats="3" note="4.1, Figure 12: 1.66 J/m2 in EDEM">
     <parameter path="jkr:Scallion:Scallion:surface_energy" values="0:2.0:0.2 J/m2"/>
     <measurement kind="repose" particle="Scallion" surface="PMMA"/>
-    <fit model="linear" x="parameter"/>
+    <fit model="linear" x="parameter" points="complete"/>
   </stage>
 
   <!-- ==== 4.2 Cross-pair surface energies X1..X3: steepest ascent on the mixture pile ==============

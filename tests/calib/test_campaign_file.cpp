@@ -101,6 +101,7 @@ TEST_CASE("the sample's stages are the paper's procedure", "[campaign]") {
   CHECK(jkr.repeats == 3);
   REQUIRE(jkr.fit.model);  // a line: the piles scatter too much for more
   CHECK(*jkr.fit.model == calib::CurveModel::linear);
+  CHECK(jkr.fit.complete_points);  // a value with a plug among its piles is not fitted
   REQUIRE(jkr.parameter->values.size() == 11);
   CHECK(jkr.parameter->values.front() == 0.0);
   CHECK(jkr.parameter->values[1] == Approx(0.2));
@@ -249,6 +250,7 @@ TEST_CASE("each broken campaign gives one error, on its line", "[campaign]") {
   const Case cases[] = {
       {"ambiguous-measurement",
        "8: measurement: found 4 measurements sliding Chicken in ../../../../samples/kung-pao/lab.xml (lines 45, 48, 51, 54), expected exactly one: add surface or funnel"},
+      {"bad-fit-points", "9: fit@points: found 'successful', expected one of all, complete"},
       {"bad-grid",
        "7: parameter@values: found '0.1:0.5:0.03', expected FROM:TO:STEP with FROM < TO and STEP > 0 dividing TO - FROM, e.g. '0.1:0.5:0.05'"},
       {"closed-form-rolling",

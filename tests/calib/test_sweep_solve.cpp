@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "demcal/calib/param_path.hpp"
 #include "demcal/calib/repeat_cache.hpp"
 #include "demcal/calib/solve.hpp"
 #include "demcal/calib/sweep.hpp"
@@ -207,4 +208,54 @@ TEST_CASE("solve: the result does not depend on the number of jobs", "[solve][sl
   const calib::SolveResult three = calib::solve_parameter(ball_deck(), drop_spec(), o);
   CHECK(three.converged);
   CHECK(three.estimate == Approx(0.6).epsilon(0.01));
+}
+
+namespace {
+
+/// A store that knows one failed repeat (as a pile that stayed in the funnel) and nothing else.
+class OneFailure : public calib::RepeatCache {
+ public:
+  explicit OneFailure(std::string key) : key_(std::move(key)) {}
+  std::optional<calib::RepeatResult> find(const std::string& key) override {
+    if (key != key_) return std::nullopt;
+    ++hits_;
+    calib::RepeatResult r;
+    r.seed = 2;
+    r.failure = "stored failure";
+    return r;
+  }
+  void store(const std::string&, const calib::RepeatResult&) override {}
+
+ private:
+  std::string key_;
+};
+
+}  // namespace
+
+TEST_CASE("sweep: complete_points fits only the values where every repeat succeeded", "[sweep]") {
+  // Two repeats (seeds 1, 2) at e = 0.4 .. 0.7; the second repeat at 0.6 failed. Its point is a
+  // mean over seed 1 alone: fitted by default, shown but not fitted with complete_points.
+  calib::SweepOptions o;
+  o.parameter = kRestitution;
+  o.values = calib::parse_value_range("0.4:0.7:0.1", io::Dimension::fraction);
+  o.model = calib::CurveModel::linear;
+  o.direction = calib::SweepOptions::Direction::measurement_of_parameter;
+  o.test.repeats = 2;
+  o.test.jobs = 1;
+  io::Deck at = ball_deck();
+  calib::set_parameter(at, kRestitution, o.values[2]);
+  o.test.cache = std::make_shared<OneFailure>(calib::repeat_key(at, drop_spec(), 2));
+  const calib::SweepResult all = calib::run_sweep(ball_deck(), drop_spec(), o);
+  REQUIRE(o.test.cache->hits() == 1);
+  REQUIRE(all.points.size() == 4);
+  CHECK(all.points[2].measurement.repeats_failed == 1);
+  CHECK(all.points[2].fitted);
+  CHECK(all.fit.n == 4);
+  o.complete_points = true;
+  const calib::SweepResult complete = calib::run_sweep(ball_deck(), drop_spec(), o);
+  CHECK_FALSE(complete.points[2].fitted);
+  CHECK(complete.points[1].fitted);
+  CHECK(complete.points[3].fitted);
+  CHECK(complete.fit.n == 3);
+  CHECK(complete.points[2].measurement.value == all.points[2].measurement.value);  // still shown
 }

@@ -497,7 +497,7 @@ class CampaignReader {
   }
 
   void read_fit(const XMLElement* e, CampaignStage& s) {
-    check_attributes(e, {"model", "x", "loss"});
+    check_attributes(e, {"model", "x", "loss", "points"});
     if (auto m = text(e, "model", false); m && *m != "auto") {
       s.fit.model = curve_model_from_string(*m);
       if (!s.fit.model)
@@ -509,6 +509,7 @@ class CampaignReader {
     using L = FitOptions::Loss;
     s.fit.loss = choice<L>(e, "loss", {{"none", L::none}, {"huber", L::huber}, {"cauchy", L::cauchy}})
                      .value_or(L::none);
+    s.fit.complete_points = choice<bool>(e, "points", {{"all", false}, {"complete", true}}).value_or(false);
   }
 
   void read_parameter(const XMLElement* e, CampaignStage& s) {

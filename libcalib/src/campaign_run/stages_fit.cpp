@@ -19,6 +19,7 @@ SweepOptions sweep_options(const StageContext& c, const CampaignStage& s, const 
   o.values = s.parameter->values;
   o.model = s.fit.model;
   o.fit.loss = s.fit.loss;
+  o.complete_points = s.fit.complete_points;
   o.direction = s.fit.x == FitSpec::Abscissa::measurement ? SweepOptions::Direction::parameter_of_measurement
                                                           : SweepOptions::Direction::measurement_of_parameter;
   o.target = lab.value;

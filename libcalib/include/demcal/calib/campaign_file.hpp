@@ -130,6 +130,9 @@ struct FitSpec {
   enum class Abscissa { measurement, parameter };
   Abscissa x = Abscissa::measurement;
   FitOptions::Loss loss = FitOptions::Loss::none;
+  /// Fit only the values where every repeat succeeded (`points="complete"`), as
+  /// SweepOptions::complete_points.
+  bool complete_points = false;
   bool operator==(const FitSpec&) const = default;
 };
 

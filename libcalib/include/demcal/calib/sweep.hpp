@@ -59,6 +59,12 @@ struct SweepOptions {
   ///   estimate inverts it at the target (invert_curve), with the target's std carried through.
   enum class Direction { parameter_of_measurement, measurement_of_parameter };
   Direction direction = Direction::parameter_of_measurement;
+  /// Fit only the values where every repeat succeeded. The repeats of every value share their
+  /// seeds (common random numbers), so a value with some repeats failed is a mean over other
+  /// seeds, and, where the failures are physical (a pile that stays in the funnel as a plug),
+  /// over the least extreme of them: it is shown but not fitted. false: every value with at
+  /// least one repeat is fitted.
+  bool complete_points = false;
   /// Lab value of the measurement, SI; nullopt = fit only.
   std::optional<double> target;
   /// Standard deviation of the lab value, SI (0 = exact); used by measurement_of_parameter.
@@ -69,7 +75,7 @@ struct SweepOptions {
 struct SweepPoint {
   double parameter = 0.0;  ///< SI
   Measurement measurement;
-  bool fitted = false;     ///< false when every repeat failed (the point is left out of the fit)
+  bool fitted = false;     ///< false when every repeat failed, or any with complete_points (left out of the fit)
 };
 
 struct SweepResult {
