@@ -86,3 +86,22 @@ TEST_CASE("campaign: a fit that reads past a swept bound of the parameter takes 
   REQUIRE(r.stages[1].comparisons.size() == 1);
   CHECK(r.stages[1].comparisons[0].simulated.value == Approx(0.3).epsilon(0.02));
 }
+
+TEST_CASE("campaign: a curve that reaches the lab value only past a swept bound takes the bound", "[campaign][estimate]") {
+  // A lab rebound of 2 m from 0.3 m: the line through the rebounds at e = 0.4 .. 1.0 reaches it
+  // nowhere near the swept range, so the fit has no estimate; the curve comes closest at e = 1,
+  // restitution's own bound, and rises towards it: the stage takes 1.
+  const calib::CampaignResult r = run_drop_campaign("0.4:1.0:0.3", 2.0);
+  REQUIRE(r.stages.size() == 2);
+  const auto& e = r.stages[0];
+  INFO(e.message);
+  CHECK(e.ok);
+  CHECK_THAT(e.message, Catch::Contains("comes closest to the lab value at the parameter's bound 1"));
+  REQUIRE(e.sweeps.size() == 1);
+  CHECK_FALSE(e.sweeps[0].estimate_si);
+  CHECK(r.final_deck.interactions[0].restitution == 1.0);
+  // Swept short of the bound (0.3 .. 0.9), the same lab leaves the deck's value.
+  const calib::CampaignResult short_of = run_drop_campaign("0.3:0.9:0.3", 2.0);
+  CHECK_FALSE(short_of.stages[0].ok);
+  CHECK(short_of.final_deck.interactions[0].restitution == 0.5);
+}

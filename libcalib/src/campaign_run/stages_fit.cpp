@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "demcal/calib/param_path.hpp"
+#include "demcal/io/units.hpp"
 #include "stage_context.hpp"
 
 namespace demcal::calib::campaign_run {
@@ -55,6 +56,39 @@ bool is_bound(const io::Deck& deck, const std::string& path, double end, double 
   return false;
 }
 
+/// The response curve (x = parameter) misses the lab value over the swept range, on the side of
+/// a swept end that is the parameter's own bound, with the curve running away from the lab value
+/// into the range: the curve reaches the lab value only past the bound (or not at all), so the
+/// bound is the closest the parameter comes. nullopt otherwise.
+std::optional<double> bound_beyond_curve(const io::Deck& deck, const std::string& path, const SweepResult& r) {
+  if (r.direction != SweepOptions::Direction::measurement_of_parameter || !r.target_si ||
+      r.fit.parameters.size() == 0 || !r.fit.converged)
+    return std::nullopt;
+  const double pf = io::display_factor(r.parameter_unit, r.parameter_dimension);
+  const double mf = io::display_factor(r.measurement_unit, r.measurement_dimension);
+  const double target = *r.target_si / mf;
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& p : r.points)
+    if (p.fitted) lo = std::min(lo, p.parameter), hi = std::max(hi, p.parameter);
+  if (!(lo < hi)) return std::nullopt;
+  // The curve on a fine grid of the swept range: its closest approach to the lab value.
+  constexpr int kGrid = 200;
+  double best = INFINITY, at = lo;
+  bool crosses = false;
+  double previous = NAN;
+  for (int i = 0; i <= kGrid; ++i) {
+    const double x = lo + (hi - lo) * i / kGrid;
+    const double d = r.fit.evaluate(x / pf) - target;
+    if (i > 0 && (d == 0 || (d > 0) != (previous > 0))) crosses = true;
+    if (std::abs(d) < best) best = std::abs(d), at = x;
+    previous = d;
+  }
+  if (crosses || (at != lo && at != hi)) return std::nullopt;
+  const double beyond = at == lo ? lo - (hi - lo) : hi + (hi - lo);
+  if (!is_bound(deck, path, at, beyond)) return std::nullopt;
+  return at;
+}
+
 /// The sweep's estimate when the parameter can take it, else nullopt and why: a fit extrapolated
 /// past the lab value can read a negative friction or a restitution above 1. One exception: when
 /// the sweep ran the parameter's own bound and the fit reads past it, the bound is taken (`note`
@@ -63,7 +97,14 @@ bool is_bound(const io::Deck& deck, const std::string& path, double end, double 
 std::optional<double> usable_estimate(const io::Deck& deck, const std::string& path, const SweepResult& r,
                                       std::string* why, std::string* note) {
   const auto e = estimate_of(r, why);
-  if (!e) return e;
+  if (!e) {
+    if (const auto b = bound_beyond_curve(deck, path, r)) {
+      *note = fmt::format(" (the fitted curve comes closest to the lab value at the parameter's bound {:.4g}, "
+                          "and reaches it only past the bound: the bound is taken)", *b);
+      return b;
+    }
+    return e;
+  }
   io::Deck probe = deck;
   try {
     set_parameter(probe, path, *e);
