@@ -102,8 +102,7 @@ SweepResult run_sweep(const io::Deck& deck, const TestSpec& spec, const SweepOpt
   for (std::size_t i = 0; i < measured.size(); ++i) {
     s.simulations += static_cast<int>(measured[i].repeats.size());
     SweepPoint p{options.values[i], std::move(measured[i]), false};
-    p.fitted = options.complete_points ? p.measurement.repeats_failed == 0 && p.measurement.repeats_ok > 0
-                                       : p.measurement.repeats_ok > 0;
+    p.fitted = p.measurement.repeats_ok > 0 && (!options.complete_points || p.measurement.repeats_failed == 0);
     s.points.push_back(std::move(p));
   }
 

@@ -1,8 +1,10 @@
 // The one-parameter stages: sweep (fit a curve, read it at the lab value), solve (direct inverse)
 // and pick-closer (two alternative measurements of one pair parameter, the closer result kept).
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -38,6 +40,14 @@ std::optional<double> estimate_of(const SweepResult& r, std::string* why) {
   return r.estimate_si;
 }
 
+/// The smallest and largest parameter values the fit used, SI ({inf, -inf} when none).
+std::pair<double, double> fitted_range(const SweepResult& r) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& p : r.points)
+    if (p.fitted) lo = std::min(lo, p.parameter), hi = std::max(hi, p.parameter);
+  return {lo, hi};
+}
+
 /// Whether the parameter refuses values just past `end` on the side of `beyond`: then `end` is
 /// its own bound (a surface energy of 0, a restitution of 1), not merely the sweep's last value.
 bool is_bound(const io::Deck& deck, const std::string& path, double end, double beyond) {
@@ -67,9 +77,7 @@ std::optional<double> bound_beyond_curve(const io::Deck& deck, const std::string
   const double pf = io::display_factor(r.parameter_unit, r.parameter_dimension);
   const double mf = io::display_factor(r.measurement_unit, r.measurement_dimension);
   const double target = *r.target_si / mf;
-  double lo = INFINITY, hi = -INFINITY;
-  for (const auto& p : r.points)
-    if (p.fitted) lo = std::min(lo, p.parameter), hi = std::max(hi, p.parameter);
+  const auto [lo, hi] = fitted_range(r);
   if (!(lo < hi)) return std::nullopt;
   // The curve on a fine grid of the swept range: its closest approach to the lab value.
   constexpr int kGrid = 200;
@@ -109,9 +117,7 @@ std::optional<double> usable_estimate(const io::Deck& deck, const std::string& p
   try {
     set_parameter(probe, path, *e);
   } catch (const std::exception& ex) {
-    double lo = INFINITY, hi = -INFINITY;
-    for (const auto& p : r.points)
-      if (p.fitted) lo = std::min(lo, p.parameter), hi = std::max(hi, p.parameter);
+    const auto [lo, hi] = fitted_range(r);
     const double end = *e < lo ? lo : hi;
     if ((*e < lo || *e > hi) && is_bound(deck, path, end, *e)) {
       *note = fmt::format(" (the fit reads {:.4g}, past the parameter's bound {:.4g}: the bound is taken)", *e, end);
