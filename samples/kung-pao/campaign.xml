@@ -427,21 +427,26 @@
        From about 1 J/m2 a peanut or scallion fill may stay in the funnel as a plug (a failed
        repeat: no pile). The piles of such an energy that did form are the least cohesive of its
        seeds, so the energy is shown but not fitted (points="complete"): with them the line read
-       0.37 J/m2 for the scallion, where the piles at 0 already stood at the lab's 35.9 deg. -->
+       0.37 J/m2 for the scallion, where the piles at 0 already stood at the lab's 35.9 deg.
+       Cohesion does not flatten a pile (trend="rising"): without the plugs the scallion means were
+       35.8, 40.0, 41.0, 36.0, 41.6, 40.5, 33.4 deg over 0 .. 1.2 J/m2, a line falling 1 deg per J/m2
+       that left the stage without an estimate and the deck at the paper's 1.66 J/m2 (a plug). Such
+       a line is not read; the monotone regression of the means is (35.8 deg at 0, 38.75 above),
+       which reaches the lab's 35.89 deg at 0.006 J/m2. -->
   <stage name="jkr-chicken" method="sweep" repeats="3" note="4.1, Figure 12: 0.88 J/m2 in EDEM">
     <parameter path="jkr:Chicken:Chicken:surface_energy" values="0:2.0:0.2 J/m2"/>
     <measurement kind="repose" particle="Chicken" surface="PMMA"/>
-    <fit model="linear" x="parameter" points="complete"/>
+    <fit model="linear" x="parameter" points="complete" trend="rising"/>
   </stage>
   <stage name="jkr-peanut" method="sweep" repeats="3" note="4.1, Figure 12: 0.39 J/m2 in EDEM">
     <parameter path="jkr:Peanut:Peanut:surface_energy" values="0:2.0:0.2 J/m2"/>
     <measurement kind="repose" particle="Peanut" surface="PMMA"/>
-    <fit model="linear" x="parameter" points="complete"/>
+    <fit model="linear" x="parameter" points="complete" trend="rising"/>
   </stage>
   <stage name="jkr-scallion" method="sweep" repeats="3" note="4.1, Figure 12: 1.66 J/m2 in EDEM">
     <parameter path="jkr:Scallion:Scallion:surface_energy" values="0:2.0:0.2 J/m2"/>
     <measurement kind="repose" particle="Scallion" surface="PMMA"/>
-    <fit model="linear" x="parameter" points="complete"/>
+    <fit model="linear" x="parameter" points="complete" trend="rising"/>
   </stage>
 
   <!-- ==== 4.2 Cross-pair surface energies X1..X3: steepest ascent on the mixture pile ==============

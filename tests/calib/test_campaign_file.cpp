@@ -251,6 +251,7 @@ TEST_CASE("each broken campaign gives one error, on its line", "[campaign]") {
       {"ambiguous-measurement",
        "8: measurement: found 4 measurements sliding Chicken in ../../../../samples/kung-pao/lab.xml (lines 45, 48, 51, 54), expected exactly one: add surface or funnel"},
       {"bad-fit-points", "9: fit@points: found 'successful', expected one of all, complete"},
+      {"bad-fit-trend", "9: fit@trend: found 'rising', expected a trend with x=\"parameter\" only (the response curve)"},
       {"bad-grid",
        "7: parameter@values: found '0.1:0.5:0.03', expected FROM:TO:STEP with FROM < TO and STEP > 0 dividing TO - FROM, e.g. '0.1:0.5:0.05'"},
       {"closed-form-rolling",

@@ -39,6 +39,16 @@ TEST_CASE("demcal sweep sliding: table, fit and the friction at the lab angle", 
   const auto text = run_demcal("sweep " + kSliding + " --values 0.2:0.4:0.1 --repeats 1 --fit linear --target 18.6deg");
   REQUIRE(text.exit_code == 0);
   CHECK(text.out.find("estimate interaction:Chicken:PMMA:static_friction = ") != std::string::npos);
+
+  // The sliding angle rises with friction: with that trend given, the rising line is read as is.
+  const auto rising = run_demcal("sweep " + kSliding +
+                                 " --values 0.2:0.4:0.1 --repeats 1 --fit linear --target 18.6deg --direction response"
+                                 " --trend rising --json");
+  INFO(rising.err);
+  REQUIRE(rising.exit_code == 0);
+  const auto jr = nlohmann::json::parse(rising.out);
+  CHECK(jr["monotone"].empty());
+  CHECK(jr["estimate"].get<double>() == Approx(kTan).margin(0.02));
 }
 
 TEST_CASE("demcal solve sliding: the direct inverse agrees with the sweep", "[cli][solve]") {
@@ -60,6 +70,9 @@ TEST_CASE("demcal sweep and solve: bad input is exit code 2 with the reason", "[
   const auto bad_values = run_demcal("sweep " + kSliding + " --values 0.1:0.5");
   CHECK(bad_values.exit_code == 2);
   CHECK(bad_values.err.find("FROM:TO:STEP") != std::string::npos);
+  const auto bad_trend = run_demcal("sweep " + kSliding + " --values 0.2:0.4:0.1 --trend rising");
+  CHECK(bad_trend.exit_code == 2);
+  CHECK(bad_trend.err.find("--trend needs --direction response") != std::string::npos);
   const auto bad_target = run_demcal("solve " + kSliding + " --bounds 0.1:0.6 --target 18.6mm");
   CHECK(bad_target.exit_code == 2);
   CHECK(bad_target.err.find("angle") != std::string::npos);

@@ -1,5 +1,6 @@
 // demcal sweep KIND --deck D --particle P --surface S --param PATH --values FROM:TO:STEP
 //   [--fit MODEL|auto] [--target VALUE] [--target-std VALUE] [--direction paper|response]
+//   [--trend rising|falling]
 //   [--repeats N] [--seed S] [--jobs N] [--json] [--plot FILE.svg] (+ the options of demcal test)
 #include <memory>
 #include <optional>
@@ -19,7 +20,7 @@ namespace demcal::cli {
 void add_sweep(CLI::App& app) {
   struct Args {
     TestArgs test;
-    std::string param, values, model = "auto", target, target_std, direction = "paper", plot;
+    std::string param, values, model = "auto", target, target_std, direction = "paper", trend = "none", plot;
   };
   auto a = std::make_shared<Args>();
   app.description(
@@ -40,6 +41,11 @@ void add_sweep(CLI::App& app) {
   app.add_option("--target-std", a->target_std, "Standard deviation of the lab value (carried into the estimate)");
   app.add_option("--direction", a->direction, "paper (parameter = f(measurement)) or response (measurement = f(parameter))")
       ->check(CLI::IsMember({"paper", "response"}));
+  app.add_option("--trend", a->trend,
+                 "rising or falling: what physics says of the measurement as the parameter grows (a pile's angle\n"
+                 "does not fall as cohesion rises). A fitted curve that runs the other way is not read: the\n"
+                 "estimate comes from the monotone regression of the means. Needs --direction response")
+      ->check(CLI::IsMember({"none", "rising", "falling"}));
   app.add_option("--plot", a->plot, "Write the sweep's plot to FILE.svg");
   app.callback([a] {
     const io::Deck deck = load_test_deck(a->test);
@@ -55,6 +61,10 @@ void add_sweep(CLI::App& app) {
     if (!a->target_std.empty()) o.target_std = parse_measurement(a->test.kind, a->target_std, "--target-std");
     o.direction = a->direction == "paper" ? calib::SweepOptions::Direction::parameter_of_measurement
                                           : calib::SweepOptions::Direction::measurement_of_parameter;
+    using T = calib::SweepOptions::Trend;
+    o.trend = a->trend == "rising" ? T::rising : a->trend == "falling" ? T::falling : T::none;
+    if (o.trend != T::none && o.direction != calib::SweepOptions::Direction::measurement_of_parameter)
+      throw UsageError("--trend needs --direction response (the measurement as a function of the parameter)");
     o.test = test_options(a->test);
     JobProgressBar bar(fmt::format("sweep {}", a->test.kind));
     o.test.progress = [&bar](const calib::JobProgress& p) { bar.update(p); };

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "demcal/calib/param_path.hpp"
+#include "calibrate/monotone_reading.hpp"
 #include "calibrate/parameter_cases.hpp"
 #include "json_number.hpp"
 
@@ -24,7 +26,29 @@ double parse_one(const std::string& text, io::Dimension d, const std::string& wh
   return *v.value;
 }
 
+/// Why the fitted response curve is not read, when it runs against the trend physics gives
+/// between the lowest and highest fitted parameter values; nullopt when it does not.
+std::optional<std::string> runs_against(const SweepResult& s, SweepOptions::Trend trend) {
+  if (trend == SweepOptions::Trend::none) return std::nullopt;
+  const double pf = io::display_factor(s.parameter_unit, s.parameter_dimension);
+  double lo = INFINITY, hi = -INFINITY;
+  for (const SweepPoint& p : s.points)
+    if (p.fitted) lo = std::min(lo, p.parameter / pf), hi = std::max(hi, p.parameter / pf);
+  if (!(lo < hi)) return std::nullopt;
+  const double change = s.fit.evaluate(hi) - s.fit.evaluate(lo);
+  const bool rising = trend == SweepOptions::Trend::rising;
+  if (rising ? change >= 0 : change <= 0) return std::nullopt;
+  return fmt::format("the fitted {} {} by {:.3g} {} from {:.4g} to {:.4g}, where the measurement is known to {} "
+                     "with the parameter",
+                     to_string(s.fit.model), change < 0 ? "falls" : "rises", std::abs(change), s.measurement_unit,
+                     lo, hi, rising ? "rise" : "fall");
+}
+
 }  // namespace
+
+double SweepResult::response(double x) const {
+  return monotone.empty() ? fit.evaluate(x) : evaluate_monotone(monotone, x);
+}
 
 std::vector<double> parse_value_range(const std::string& text, io::Dimension dimension) {
   std::vector<double> values;
@@ -73,6 +97,8 @@ bool SweepOptions::IsValid(std::string* error) const {
     e = "sweep values must be finite";
   else if (target && !std::isfinite(*target)) e = "the target must be finite";
   else if (!(target_std >= 0)) e = "the target's std must be >= 0";
+  else if (trend != Trend::none && direction != Direction::measurement_of_parameter)
+    e = "a trend needs the response curve (measurement as a function of the parameter)";
   else if (!test.IsValid(&e)) {
   } else fit.IsValid(&e);
   if (error) *error = e;
@@ -137,6 +163,17 @@ SweepResult run_sweep(const io::Deck& deck, const TestSpec& spec, const SweepOpt
       s.estimate_inside_range = pr.inside_data_range;
       s.estimate_message = pr.inside_data_range ? "the curve evaluated at the target"
                                                 : "the target lies outside the simulated measurements: extrapolated";
+    } else if (const auto against = runs_against(s, options.trend)) {
+      const MonotoneReading m = read_monotone(s.points, pf, mf, options.trend == SweepOptions::Trend::rising,
+                                              target, target_std, s.fit.confidence);
+      s.monotone = m.curve;
+      s.estimate_message = *against + ": " + m.message;
+      if (m.x) {
+        s.estimate_si = *m.x * pf;
+        s.estimate_std_error_si = m.std_error * pf;
+        s.estimate_interval_si = {m.interval.first * pf, m.interval.second * pf};
+        s.estimate_inside_range = true;
+      }
     } else {
       try {
         const Inversion inv = invert_curve(s.fit, target, target_std, s.fit.confidence);
@@ -190,6 +227,11 @@ std::string SweepResult::text() const {
                        estimate_std_error_si / pf, fit.confidence * 100, estimate_interval_si.first / pf,
                        estimate_interval_si.second / pf, estimate_inside_range ? "" : " EXTRAPOLATED");
     s += "  " + estimate_message + "\n";
+    if (!monotone.empty()) {
+      s += "monotone regression of the means:";
+      for (const auto& [x, y] : monotone) s += fmt::format(" ({:.4g}, {:.4g})", x, y);
+      s += "\n";
+    }
   }
   s += fmt::format("{} simulations, wall time {:.3g} s\n", simulations, wall_time);
   return s;
@@ -222,6 +264,8 @@ std::string SweepResult::json() const {
   j["estimate_interval_si"] = {finite_or_null(estimate_interval_si.first), finite_or_null(estimate_interval_si.second)};
   j["estimate_inside_range"] = estimate_inside_range;
   j["estimate_message"] = estimate_message;
+  j["monotone"] = ordered_json::array();
+  for (const auto& [x, y] : monotone) j["monotone"].push_back({finite_or_null(x), finite_or_null(y)});
   j["simulations"] = simulations;
   j["wall_time"] = wall_time;
   return j.dump(2) + "\n";
@@ -267,6 +311,11 @@ Plot SweepResult::plot() const {
       cy.push_back(fit.evaluate(v));
     }
     plot.add_line(to_string(fit.model) + " fit", cx, cy);
+  }
+  if (!monotone.empty()) {
+    std::vector<double> ix, iy;
+    for (const auto& [x, y] : monotone) ix.push_back(x), iy.push_back(y);
+    plot.add_line("monotone regression (estimate read here)", ix, iy);
   }
   if (target_si) {
     const double t = *target_si / mf;

@@ -497,7 +497,7 @@ class CampaignReader {
   }
 
   void read_fit(const XMLElement* e, CampaignStage& s) {
-    check_attributes(e, {"model", "x", "loss", "points"});
+    check_attributes(e, {"model", "x", "loss", "points", "trend"});
     if (auto m = text(e, "model", false); m && *m != "auto") {
       s.fit.model = curve_model_from_string(*m);
       if (!s.fit.model)
@@ -510,6 +510,11 @@ class CampaignReader {
     s.fit.loss = choice<L>(e, "loss", {{"none", L::none}, {"huber", L::huber}, {"cauchy", L::cauchy}})
                      .value_or(L::none);
     s.fit.complete_points = choice<bool>(e, "points", {{"all", false}, {"complete", true}}).value_or(false);
+    using T = SweepOptions::Trend;
+    s.fit.trend = choice<T>(e, "trend", {{"none", T::none}, {"rising", T::rising}, {"falling", T::falling}})
+                      .value_or(T::none);
+    if (s.fit.trend != T::none && s.fit.x != X::parameter)
+      error(e, "trend", quote(e->Attribute("trend")), "a trend with x=\"parameter\" only (the response curve)");
   }
 
   void read_parameter(const XMLElement* e, CampaignStage& s) {

@@ -23,6 +23,7 @@ SweepOptions sweep_options(const StageContext& c, const CampaignStage& s, const 
   o.model = s.fit.model;
   o.fit.loss = s.fit.loss;
   o.complete_points = s.fit.complete_points;
+  o.trend = s.fit.trend;
   o.direction = s.fit.x == FitSpec::Abscissa::measurement ? SweepOptions::Direction::parameter_of_measurement
                                                           : SweepOptions::Direction::measurement_of_parameter;
   o.target = lab.value;
@@ -66,13 +67,13 @@ bool is_bound(const io::Deck& deck, const std::string& path, double end, double 
   return false;
 }
 
-/// The response curve (x = parameter) misses the lab value over the swept range, on the side of
+/// The response curve (x = parameter; the monotone regression when the estimate is read there) misses the lab value over the swept range, on the side of
 /// a swept end that is the parameter's own bound, with the curve running away from the lab value
 /// into the range: the curve reaches the lab value only past the bound (or not at all), so the
 /// bound is the closest the parameter comes. nullopt otherwise.
 std::optional<double> bound_beyond_curve(const io::Deck& deck, const std::string& path, const SweepResult& r) {
   if (r.direction != SweepOptions::Direction::measurement_of_parameter || !r.target_si ||
-      r.fit.parameters.size() == 0 || !r.fit.converged)
+      (r.monotone.empty() && (r.fit.parameters.size() == 0 || !r.fit.converged)))
     return std::nullopt;
   const double pf = io::display_factor(r.parameter_unit, r.parameter_dimension);
   const double mf = io::display_factor(r.measurement_unit, r.measurement_dimension);
@@ -86,7 +87,7 @@ std::optional<double> bound_beyond_curve(const io::Deck& deck, const std::string
   double previous = NAN;
   for (int i = 0; i <= kGrid; ++i) {
     const double x = lo + (hi - lo) * i / kGrid;
-    const double d = r.fit.evaluate(x / pf) - target;
+    const double d = r.response(x / pf) - target;
     if (i > 0 && (d == 0 || (d > 0) != (previous > 0))) crosses = true;
     if (std::abs(d) < best) best = std::abs(d), at = x;
     previous = d;
@@ -107,8 +108,9 @@ std::optional<double> usable_estimate(const io::Deck& deck, const std::string& p
   const auto e = estimate_of(r, why);
   if (!e) {
     if (const auto b = bound_beyond_curve(deck, path, r)) {
-      *note = fmt::format(" (the fitted curve comes closest to the lab value at the parameter's bound {:.4g}, "
-                          "and reaches it only past the bound: the bound is taken)", *b);
+      *note = fmt::format(" (the {} comes closest to the lab value at the parameter's bound {:.4g}, "
+                          "and reaches it only past the bound: the bound is taken)",
+                          r.monotone.empty() ? "fitted curve" : "monotone regression", *b);
       return b;
     }
     return e;

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "demcal/calib/fit.hpp"
+#include "demcal/calib/sweep.hpp"
 #include "demcal/calib/virtual_test.hpp"
 #include "demcal/io/deck.hpp"
 #include "demcal/io/diagnostics.hpp"
@@ -133,6 +134,9 @@ struct FitSpec {
   /// Fit only the values where every repeat succeeded (`points="complete"`), as
   /// SweepOptions::complete_points.
   bool complete_points = false;
+  /// What physics says of the response (`trend="rising"`: a pile's angle does not fall as
+  /// cohesion rises), as SweepOptions::trend. Needs x = parameter.
+  SweepOptions::Trend trend = SweepOptions::Trend::none;
   bool operator==(const FitSpec&) const = default;
 };
 

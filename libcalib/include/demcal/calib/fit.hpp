@@ -203,6 +203,13 @@ struct Inversion {
 Inversion invert_curve(const FitResult& fit, double y_target, double y_target_std = 0.0,
                        double confidence = 0.95);
 
+/// The monotone sequence closest to y in weighted least squares: non-decreasing when `increasing`,
+/// else non-increasing (pool adjacent violators; runs that break the order become their weighted
+/// mean). For a response physics says is monotone but the repeats are too few to show: 35.8, 40.0,
+/// 41.0, 36.0 with equal weights gives 35.8, 39.0, 39.0, 39.0. Throws FitError when the sizes
+/// differ or a weight is not positive.
+std::vector<double> isotonic_regression(const std::vector<double>& y, const std::vector<double>& w, bool increasing);
+
 /// Two numeric columns of a CSV file, as read by read_xy_csv.
 struct XYData {
   std::vector<double> x, y;

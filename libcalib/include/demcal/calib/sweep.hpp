@@ -65,6 +65,14 @@ struct SweepOptions {
   /// over the least extreme of them: it is shown but not fitted. false: every value with at
   /// least one repeat is fitted.
   bool complete_points = false;
+  /// What physics says of the response, when it says anything: a pile's angle does not fall as
+  /// cohesion rises. With a trend, a fitted curve that runs the other way between the lowest and
+  /// the highest fitted value (repeats too few to resolve a weak effect over the pieces' scatter)
+  /// is not inverted: the estimate is read from the monotone (isotonic) regression of the fitted
+  /// means, weighted by their repeats and joined by straight lines (SweepResult::monotone). A fit
+  /// that runs the trend's way is used as without one. Only with measurement_of_parameter.
+  enum class Trend { none, rising, falling };
+  Trend trend = Trend::none;
   /// Lab value of the measurement, SI; nullopt = fit only.
   std::optional<double> target;
   /// Standard deviation of the lab value, SI (0 = exact); used by measurement_of_parameter.
@@ -99,9 +107,15 @@ struct SweepResult {
   std::pair<double, double> estimate_interval_si{0.0, 0.0};  ///< confidence interval (fit.confidence)
   bool estimate_inside_range = false;  ///< false = extrapolated beyond the swept values
   std::string estimate_message;
+  /// The monotone regression of the fitted means (display units: parameter, measurement) when the
+  /// estimate was read from it (SweepOptions::trend against the fit's way); empty otherwise.
+  std::vector<std::pair<double, double>> monotone;
   int simulations = 0;      ///< repeats simulated (cache hits included)
   double wall_time = 0.0;   ///< s
 
+  /// The response curve the estimate is read from, at parameter x (display units): the monotone
+  /// regression joined by straight lines (held flat past its ends) when there is one, else the fit.
+  double response(double x) const;
   /// Table of points (parameter, mean, std, repeats), the fit and the estimate.
   std::string text() const;
   std::string json() const;
