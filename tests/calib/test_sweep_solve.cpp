@@ -1,9 +1,10 @@
 // Sweep-fit-invert and the direct inverse against the closed form of a sphere's drop (h = e^2 H),
-// and the repeat cache that lets a campaign resume.
+// the repeat cache that lets a campaign resume, and a known trend read from the monotone regression.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 
 #include "demcal/calib/param_path.hpp"
 #include "demcal/calib/repeat_cache.hpp"
@@ -258,4 +259,96 @@ TEST_CASE("sweep: complete_points fits only the values where every repeat succee
   CHECK(complete.points[3].fitted);
   CHECK(complete.fit.n == 3);
   CHECK(complete.points[2].measurement.value == all.points[2].measurement.value);  // still shown
+}
+
+namespace {
+
+/// A store that answers every repeat from a table (key -> value): the sweep simulates nothing.
+class Scripted : public calib::RepeatCache {
+ public:
+  std::map<std::string, double> values;
+  std::optional<calib::RepeatResult> find(const std::string& key) override {
+    const auto it = values.find(key);
+    if (it == values.end()) return std::nullopt;
+    ++hits_;
+    calib::RepeatResult r;
+    r.ok = true;
+    r.result.value = it->second;
+    return r;
+  }
+  void store(const std::string&, const calib::RepeatResult&) override {}
+};
+
+/// A sweep of restitution 0.1 .. 0.7 whose rebounds come from `means` (mm, one per value): three
+/// repeats per value at the mean -1, 0 and +1 mm (a standard deviation of 1 mm).
+calib::SweepResult scripted_sweep(const std::vector<double>& means, calib::SweepOptions::Trend trend) {
+  calib::SweepOptions o;
+  o.parameter = kRestitution;
+  o.values = calib::parse_value_range("0.1:0.7:0.1", io::Dimension::fraction);
+  o.model = calib::CurveModel::linear;
+  o.direction = calib::SweepOptions::Direction::measurement_of_parameter;
+  o.trend = trend;
+  o.target = 35.89e-3;
+  o.test.repeats = 3;
+  o.test.jobs = 1;
+  auto store = std::make_shared<Scripted>();
+  for (std::size_t i = 0; i < o.values.size(); ++i) {
+    io::Deck at = ball_deck();
+    calib::set_parameter(at, kRestitution, o.values[i]);
+    for (unsigned long seed = 1; seed <= 3; ++seed)
+      store->values[calib::repeat_key(at, drop_spec(), seed)] = (means.at(i) + double(seed) - 2.0) * 1e-3;
+  }
+  o.test.cache = store;
+  calib::SweepResult r = calib::run_sweep(ball_deck(), drop_spec(), o);
+  REQUIRE(store->hits() == 21);  // nothing simulated
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("sweep: a fitted line against the known trend is read from the monotone regression", "[sweep]") {
+  // The Kung Pao scallion pile's means over surface energy 0 .. 1.2 J/m2 (session 7, 3 piles per
+  // value, lab 35.89 deg): the least-squares line falls, though a pile cannot flatten as cohesion
+  // grows. Pooled: 35.8 at the first value, 38.75 at every other (232.5 / 6).
+  const std::vector<double> scallion{35.8, 40.0, 41.0, 36.0, 41.6, 40.5, 33.4};
+  const calib::SweepResult r = scripted_sweep(scallion, calib::SweepOptions::Trend::rising);
+  REQUIRE(r.fit.parameters[1] < 0);  // the line falls
+  REQUIRE(r.monotone.size() == 7);
+  CHECK(r.monotone[0].second == Approx(35.8));
+  for (std::size_t i = 1; i < 7; ++i) CHECK(r.monotone[i].second == Approx(38.75));
+  REQUIRE(r.estimate_si);
+  const double t = (35.89 - 35.8) / (38.75 - 35.8);
+  CHECK(*r.estimate_si == Approx(0.1 + 0.1 * t).epsilon(1e-9));
+  // Pooled repeat variance 1 mm2; the segment's ends are means of 3 and of 18 repeats.
+  const double se = std::sqrt(std::pow(1 - t, 2) / 3 + t * t / 18) / ((38.75 - 35.8) / 0.1);
+  CHECK(r.estimate_std_error_si == Approx(se).epsilon(1e-9));
+  CHECK(r.estimate_message.find("the fitted linear falls") == 0);
+  CHECK(r.response(0.15) == Approx((35.8 + 38.75) / 2));  // straight between the values
+  CHECK(r.response(0.45) == Approx(38.75));
+  CHECK(r.json().find("\"monotone\"") != std::string::npos);
+
+  // Without the trend, the falling line is inverted where it reaches the lab value, far from it.
+  const calib::SweepResult plain = scripted_sweep(scallion, calib::SweepOptions::Trend::none);
+  CHECK(plain.monotone.empty());
+  if (plain.estimate_si) CHECK(std::abs(*plain.estimate_si - *r.estimate_si) > 0.3);
+
+  // A line that runs the trend's way is read as without a trend.
+  const std::vector<double> rising{34.0, 35.0, 35.5, 37.0, 37.2, 38.9, 40.0};
+  const calib::SweepResult with = scripted_sweep(rising, calib::SweepOptions::Trend::rising);
+  const calib::SweepResult without = scripted_sweep(rising, calib::SweepOptions::Trend::none);
+  CHECK(with.monotone.empty());
+  REQUIRE(with.estimate_si);
+  CHECK(*with.estimate_si == *without.estimate_si);
+}
+
+TEST_CASE("sweep: a trend needs the response curve", "[sweep]") {
+  calib::SweepOptions o;
+  o.parameter = kRestitution;
+  o.values = {0.2, 0.4};
+  o.trend = calib::SweepOptions::Trend::rising;
+  std::string why;
+  CHECK_FALSE(o.IsValid(&why));
+  CHECK(why == "a trend needs the response curve (measurement as a function of the parameter)");
+  o.direction = calib::SweepOptions::Direction::measurement_of_parameter;
+  CHECK(o.IsValid(&why));
 }
