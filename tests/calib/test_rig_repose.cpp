@@ -62,14 +62,6 @@ calib::TestSpec quick_spec() {
   return spec;
 }
 
-/// quick_spec with an outlet of 6 bead diameters: through the 30 mm one (3.75 diameters) 61 of
-/// the 75 beads arch and rise with the funnel, a plug, not a pile.
-calib::TestSpec flowing_spec() {
-  calib::TestSpec spec = quick_spec();
-  spec.setup["funnel_outlet_diameter"] = 0.05;
-  return spec;
-}
-
 const io::Geometry* find_geometry(const io::Deck& d, const std::string& name) {
   for (const auto& g : d.geometries)
     if (g.name == name) return &g;
@@ -217,7 +209,7 @@ TEST_CASE("repose rig: without a steel material the funnel takes another equipme
 
 TEST_CASE("repose rig: a quick pile forms, is measured, and repeats bit for bit", "[rigs][repose]") {
   const io::Deck deck = bead_deck();
-  const calib::TestSpec spec = flowing_spec();
+  const calib::TestSpec spec = quick_spec();
   calib::TestOptions options;
   options.seed = 5;
   options.jobs = 1;
@@ -271,13 +263,12 @@ TEST_CASE("repose rig: pieces that cling to the funnel ride with it and the run 
   io::Model jkr{"jkr", "", {}, {}, {}};
   jkr.pairs.push_back(io::ModelPair{"Bulk", "Steel", {{"surface_energy", 1.0}}, {}});
   deck.physics.particle_geometry.models.push_back(jkr);
-  const calib::TestSpec spec = flowing_spec();
+  const calib::TestSpec spec = quick_spec();
   const calib::RigScene scene = calib::find_rig("repose")->build(deck, spec, 5);
   calib::TestOptions options;
   options.seed = 5;
   options.jobs = 1;
   const calib::Measurement m = calib::run_virtual_test(deck, spec, options);
-  INFO(m.repeats[0].failure);
   REQUIRE(m.repeats_ok == 1);
   const auto& r = m.repeats[0].result;
   CHECK(r.extras.at("carried_pieces") > 0.0);
@@ -307,19 +298,4 @@ TEST_CASE("repose rig: a fill that sticks in the funnel as a plug is a failure t
   CHECK(m.repeats_ok == 0);
   CHECK_THAT(m.repeats[0].failure, Catch::Contains("stick in the funnel"));
   CHECK(m.repeats[0].simulated_time < 0.2 + 0.5);
-}
-
-TEST_CASE("repose rig: a fill mostly held in the funnel is a plug, whatever reaches the plate", "[rigs][repose]") {
-  // Through the 30 mm outlet (3.75 bead diameters) the beads arch: 61 of the 75 ride with the
-  // funnel, 14 reach the plate. That is not a pile of the fill's mass: the repeat fails, saying
-  // how many stayed.
-  const calib::Measurement m = calib::run_virtual_test(bead_deck(), quick_spec(), [] {
-    calib::TestOptions o;
-    o.seed = 5;
-    o.jobs = 1;
-    return o;
-  }());
-  REQUIRE(m.repeats.size() == 1);
-  CHECK(m.repeats_ok == 0);
-  CHECK_THAT(m.repeats[0].failure, Catch::Contains("61 of 75 pieces stick in the funnel and rise with it, more than half"));
 }

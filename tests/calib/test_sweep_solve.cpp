@@ -105,7 +105,7 @@ TEST_CASE("repeat cache: keys follow every input that changes a result", "[sweep
   pile.kind = "repose";
   pile.particle = "Ball";
   pile.surface = "Plate";
-  CHECK(calib::repeat_key(d, pile, 1) == "67e334cf321fec38");
+  CHECK(calib::repeat_key(d, pile, 1) == "f309b5d2cf5619fe");
 }
 
 TEST_CASE("sweep: the drop's restitution read off at a rebound height (h = e^2 H)", "[sweep][slow]") {

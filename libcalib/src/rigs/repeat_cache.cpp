@@ -44,9 +44,8 @@ std::string key_text(const io::Deck& deck, const TestSpec& spec, unsigned long s
   for (const auto& m : deck.materials)
     if (m.name == spec.surface && m.type != io::MaterialType::equipment) text += "board=lab-flat-equivalent-pitch\n";
   // A pile stops since this line once its pieces on the plate are at rest, leaving out those the
-  // funnel carries (repose.cpp), and fails as a plug once more than half the fill rides with the
-  // funnel: piles stored before must miss.
-  if (spec.kind == "repose") text += "repose=stop-without-carried-pieces;plug-at-half-carried\n";
+  // funnel carries (repose.cpp): piles stored before must miss.
+  if (spec.kind == "repose") text += "repose=stop-without-carried-pieces\n";
   return text;
 }
 

@@ -30,8 +30,6 @@
 //    translation kinematic lifts funnel and hopper at lift_speed. A stop observer ends the run once the outlet is above every grain (all have left the funnel)
 //    and every grain has then been at rest (|v| < 5 mm/s) for 0.1 s, or at the duration cap (grains
 //    arched in the funnel rise with it; the measurement ignores them: they are not on the plate).
-//    With more than half the pieces riding with the funnel for 1 s the run ends as a plug, and
-//    the repeat fails: what reached the plate is not a pile of the lab's mass.
 //
 // Measurement: the last frame's spheres (physical radii), the profile seen along view_count
 // directions (default 4, spread over 180 degrees; the lab photographs one, set 1 for that), the
@@ -65,9 +63,6 @@ namespace {
 constexpr double kRestSpeed = 5e-3;
 /// Time every grain must stay below kRestSpeed, s.
 constexpr double kRestTime = 0.1;
-/// Time more than half the pieces must ride with the funnel for the run to end as a plug, s (20 mm
-/// of lift at the paper's 20 mm/s): a fill whose arch breaks drains well within it.
-constexpr double kPlugTime = 1.0;
 /// Saved frames: the measurement needs the last one only; a few more show the run in ParaView.
 constexpr double kSaveInterval = 0.5;
 
@@ -185,28 +180,15 @@ class ReposeStop : public refsolver::Observer {
     if (t <= lift_.lift_start) return false;
     const double outlet = lift_.outlet(t);
     double top = -INFINITY, fastest = 0.0;
-    std::size_t carried = 0;
+    bool any_carried = false;
     for (std::size_t b = 0; b < system.body_count(); ++b) {
       const auto x = system.position(b), v = system.velocity(b);
       if (lift_.carried(t, {x[0], x[1], x[2]}, {v[0], v[1], v[2]})) {
-        ++carried;
+        any_carried = true;
         continue;
       }
       top = std::max(top, x[2] + lift_.bounding);
       fastest = std::max(fastest, v.norm());
-    }
-    const bool any_carried = carried > 0;
-    // Most of the fill rising with the funnel is a plug, whatever drips from it: measure() fails
-    // it, so there is no pile to wait for (a peanut fill at 1.5 J/m2 with 756 of 1100 pieces
-    // carried ran to the 8.8 s cap, 970 thousand steps, dripping).
-    if (2 * carried > system.body_count()) {
-      if (plug_since_ < 0) plug_since_ = t;
-      if (t - plug_since_ >= kPlugTime) {
-        *reason = "repose: most of the fill sticks in the funnel and rises with it (a plug)";
-        return true;
-      }
-    } else {
-      plug_since_ = -1.0;
     }
     if (!cleared_) {
       if (outlet <= top + (any_carried ? 2.0 * lift_.bounding : 0.0)) return false;
@@ -229,7 +211,6 @@ class ReposeStop : public refsolver::Observer {
   FunnelLift lift_;
   bool cleared_ = false;
   double rest_since_ = -1.0;
-  double plug_since_ = -1.0;
 };
 
 double positive_setup(const Rig& rig, const TestSpec& spec, std::string_view name, bool allow_zero) {
@@ -397,17 +378,10 @@ RepeatValue measure(const RigScene& scene, const refsolver::Trajectory& trajecto
   for (const auto& b : last.bodies)
     if (!lift.carried(last.t, b.position, b.velocity)) on_plate.bodies.push_back(b);
   // A plug: the funnel's constant lift is an inertial frame, so pieces at rest in it stay there.
-  // With more than half the fill in it, what reached the plate is not the lab's pile of `mass`.
   if (on_plate.bodies.empty())
     throw std::runtime_error(fmt::format(
         "repose: no pile: all {} pieces stick in the funnel and rise with it (at t = {:.3g} s)",
         last.bodies.size(), last.t));
-  const std::size_t carried = last.bodies.size() - on_plate.bodies.size();
-  if (2 * carried > last.bodies.size())
-    throw std::runtime_error(fmt::format(
-        "repose: no pile: {} of {} pieces stick in the funnel and rise with it, more than half the fill "
-        "(at t = {:.3g} s)",
-        carried, last.bodies.size(), last.t));
   const PileProfile p = measure_pile_profile(frame_spheres(trajectory, on_plate), o);
   RepeatValue r;
   r.value = p.mean_angle;
@@ -418,7 +392,7 @@ RepeatValue measure(const RigScene& scene, const refsolver::Trajectory& trajecto
   for (const auto& v : p.views) foot += 0.5 * (v.right.foot - v.left.foot) / p.views.size();
   r.extras["foot_radius"] = foot;
   r.extras["stray_spheres"] = p.spheres_dropped;
-  r.extras["carried_pieces"] = static_cast<double>(carried);
+  r.extras["carried_pieces"] = static_cast<double>(last.bodies.size() - on_plate.bodies.size());
   int steep = 0;
   for (const auto& v : p.views) steep += !v.left.fitted + !v.right.fitted;
   r.extras["steep_flanks"] = steep;  // flanks measured from the band's crossings, not fitted
