@@ -62,6 +62,14 @@ calib::TestSpec quick_spec() {
   return spec;
 }
 
+/// quick_spec with an outlet of 6 bead diameters: through the 30 mm one (3.75 diameters) 61 of
+/// the 75 beads arch and rise with the funnel, and only 14 reach the plate.
+calib::TestSpec flowing_spec() {
+  calib::TestSpec spec = quick_spec();
+  spec.setup["funnel_outlet_diameter"] = 0.05;
+  return spec;
+}
+
 const io::Geometry* find_geometry(const io::Deck& d, const std::string& name) {
   for (const auto& g : d.geometries)
     if (g.name == name) return &g;
@@ -209,7 +217,7 @@ TEST_CASE("repose rig: without a steel material the funnel takes another equipme
 
 TEST_CASE("repose rig: a quick pile forms, is measured, and repeats bit for bit", "[rigs][repose]") {
   const io::Deck deck = bead_deck();
-  const calib::TestSpec spec = quick_spec();
+  const calib::TestSpec spec = flowing_spec();
   calib::TestOptions options;
   options.seed = 5;
   options.jobs = 1;
@@ -227,6 +235,7 @@ TEST_CASE("repose rig: a quick pile forms, is measured, and repeats bit for bit"
   CHECK(r.extras.at("left_angle") < 60.0 * kPi / 180);
   CHECK(r.extras.at("right_angle") < 60.0 * kPi / 180);
   CHECK(r.value == Approx(0.5 * (r.extras.at("left_angle") + r.extras.at("right_angle"))));
+  CHECK(r.extras.at("carried_pieces") == 0.0);  // the whole fill left the funnel: a pile of the fill
   // The profile has both flanks and reaches the pile's height.
   const auto& pr = r.series.at("profile_r");
   const auto& ph = r.series.at("profile_h");
