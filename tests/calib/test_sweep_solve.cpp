@@ -281,14 +281,15 @@ class Scripted : public calib::RepeatCache {
 
 /// A sweep of restitution 0.1 .. 0.7 whose rebounds come from `means` (mm, one per value): three
 /// repeats per value at the mean -1, 0 and +1 mm (a standard deviation of 1 mm).
-calib::SweepResult scripted_sweep(const std::vector<double>& means, calib::SweepOptions::Trend trend) {
+calib::SweepResult scripted_sweep(const std::vector<double>& means, calib::SweepOptions::Trend trend,
+                                  double target = 35.89e-3) {
   calib::SweepOptions o;
   o.parameter = kRestitution;
   o.values = calib::parse_value_range("0.1:0.7:0.1", io::Dimension::fraction);
   o.model = calib::CurveModel::linear;
   o.direction = calib::SweepOptions::Direction::measurement_of_parameter;
   o.trend = trend;
-  o.target = 35.89e-3;
+  o.target = target;
   o.test.repeats = 3;
   o.test.jobs = 1;
   auto store = std::make_shared<Scripted>();
@@ -326,6 +327,12 @@ TEST_CASE("sweep: a fitted line against the known trend is read from the monoton
   CHECK(r.response(0.15) == Approx((35.8 + 38.75) / 2));  // straight between the values
   CHECK(r.response(0.45) == Approx(38.75));
   CHECK(r.json().find("\"monotone\"") != std::string::npos);
+
+  // A lab value below every pooled mean: no estimate, and the message says why once.
+  const calib::SweepResult below = scripted_sweep(scallion, calib::SweepOptions::Trend::rising, 30e-3);
+  CHECK_FALSE(below.estimate_si);
+  CHECK(below.estimate_message.find("no estimate: the fitted linear falls") == 0);
+  CHECK(below.estimate_message.find("runs from 35.8 to 38.75, not reaching the target 30") != std::string::npos);
 
   // Without the trend, the falling line is inverted where it reaches the lab value, far from it.
   const calib::SweepResult plain = scripted_sweep(scallion, calib::SweepOptions::Trend::none);

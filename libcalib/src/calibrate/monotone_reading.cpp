@@ -32,7 +32,7 @@ MonotoneReading read_monotone(const std::vector<SweepPoint>& points, double pf, 
             [](const SweepPoint* a, const SweepPoint* b) { return a->parameter < b->parameter; });
   MonotoneReading r;
   if (fitted.size() < 2) {
-    r.message = "no estimate: the monotone regression needs at least 2 fitted values";
+    r.message = "the monotone regression needs at least 2 fitted values";
     return r;
   }
   std::vector<double> y, w;
@@ -85,7 +85,7 @@ MonotoneReading read_monotone(const std::vector<SweepPoint>& points, double pf, 
     r.message = "read from the monotone regression of the means at its last value";
     return r;
   }
-  r.message = fmt::format("no estimate: the monotone regression of the means runs from {:.5g} to {:.5g}, "
+  r.message = fmt::format("the monotone regression of the means runs from {:.5g} to {:.5g}, "
                           "not reaching the target {:.5g}",
                           iso.front(), iso.back(), target);
   return r;

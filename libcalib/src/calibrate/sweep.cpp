@@ -167,7 +167,7 @@ SweepResult run_sweep(const io::Deck& deck, const TestSpec& spec, const SweepOpt
       const MonotoneReading m = read_monotone(s.points, pf, mf, options.trend == SweepOptions::Trend::rising,
                                               target, target_std, s.fit.confidence);
       s.monotone = m.curve;
-      s.estimate_message = *against + ": " + m.message;
+      s.estimate_message = (m.x ? "" : "no estimate: ") + *against + ": " + m.message;
       if (m.x) {
         s.estimate_si = *m.x * pf;
         s.estimate_std_error_si = m.std_error * pf;
