@@ -31,10 +31,9 @@ double parse_one(const std::string& text, io::Dimension d, const std::string& wh
 std::optional<std::string> runs_against(const SweepResult& s, SweepOptions::Trend trend) {
   if (trend == SweepOptions::Trend::none) return std::nullopt;
   const double pf = io::display_factor(s.parameter_unit, s.parameter_dimension);
-  double lo = INFINITY, hi = -INFINITY;
-  for (const SweepPoint& p : s.points)
-    if (p.fitted) lo = std::min(lo, p.parameter / pf), hi = std::max(hi, p.parameter / pf);
-  if (!(lo < hi)) return std::nullopt;
+  const auto [lo_si, hi_si] = s.fitted_range_si();
+  if (!(lo_si < hi_si)) return std::nullopt;
+  const double lo = lo_si / pf, hi = hi_si / pf;
   const double change = s.fit.evaluate(hi) - s.fit.evaluate(lo);
   const bool rising = trend == SweepOptions::Trend::rising;
   if (rising ? change >= 0 : change <= 0) return std::nullopt;
@@ -45,6 +44,13 @@ std::optional<std::string> runs_against(const SweepResult& s, SweepOptions::Tren
 }
 
 }  // namespace
+
+std::pair<double, double> SweepResult::fitted_range_si() const {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const SweepPoint& p : points)
+    if (p.fitted) lo = std::min(lo, p.parameter), hi = std::max(hi, p.parameter);
+  return {lo, hi};
+}
 
 double SweepResult::response(double x) const {
   return monotone.empty() ? fit.evaluate(x) : evaluate_monotone(monotone, x);

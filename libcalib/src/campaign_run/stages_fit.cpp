@@ -41,14 +41,6 @@ std::optional<double> estimate_of(const SweepResult& r, std::string* why) {
   return r.estimate_si;
 }
 
-/// The smallest and largest parameter values the fit used, SI ({inf, -inf} when none).
-std::pair<double, double> fitted_range(const SweepResult& r) {
-  double lo = INFINITY, hi = -INFINITY;
-  for (const auto& p : r.points)
-    if (p.fitted) lo = std::min(lo, p.parameter), hi = std::max(hi, p.parameter);
-  return {lo, hi};
-}
-
 /// Whether the parameter refuses values just past `end` on the side of `beyond`: then `end` is
 /// its own bound (a surface energy of 0, a restitution of 1), not merely the sweep's last value.
 bool is_bound(const io::Deck& deck, const std::string& path, double end, double beyond) {
@@ -67,10 +59,11 @@ bool is_bound(const io::Deck& deck, const std::string& path, double end, double 
   return false;
 }
 
-/// The response curve (x = parameter; the monotone regression when the estimate is read there) misses the lab value over the swept range, on the side of
-/// a swept end that is the parameter's own bound, with the curve running away from the lab value
-/// into the range: the curve reaches the lab value only past the bound (or not at all), so the
-/// bound is the closest the parameter comes. nullopt otherwise.
+/// The response curve (x = parameter; the monotone regression when the estimate is read there)
+/// misses the lab value over the swept range, on the side of a swept end that is the parameter's
+/// own bound, with the curve running away from the lab value into the range: the curve reaches
+/// the lab value only past the bound (or not at all), so the bound is the closest the parameter
+/// comes. nullopt otherwise.
 std::optional<double> bound_beyond_curve(const io::Deck& deck, const std::string& path, const SweepResult& r) {
   if (r.direction != SweepOptions::Direction::measurement_of_parameter || !r.target_si ||
       (r.monotone.empty() && (r.fit.parameters.size() == 0 || !r.fit.converged)))
@@ -78,7 +71,7 @@ std::optional<double> bound_beyond_curve(const io::Deck& deck, const std::string
   const double pf = io::display_factor(r.parameter_unit, r.parameter_dimension);
   const double mf = io::display_factor(r.measurement_unit, r.measurement_dimension);
   const double target = *r.target_si / mf;
-  const auto [lo, hi] = fitted_range(r);
+  const auto [lo, hi] = r.fitted_range_si();
   if (!(lo < hi)) return std::nullopt;
   // The curve on a fine grid of the swept range: its closest approach to the lab value.
   constexpr int kGrid = 200;
@@ -119,7 +112,7 @@ std::optional<double> usable_estimate(const io::Deck& deck, const std::string& p
   try {
     set_parameter(probe, path, *e);
   } catch (const std::exception& ex) {
-    const auto [lo, hi] = fitted_range(r);
+    const auto [lo, hi] = r.fitted_range_si();
     const double end = *e < lo ? lo : hi;
     if ((*e < lo || *e > hi) && is_bound(deck, path, end, *e)) {
       *note = fmt::format(" (the fit reads {:.4g}, past the parameter's bound {:.4g}: the bound is taken)", *e, end);

@@ -24,6 +24,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "demcal/calib/fit.hpp"
@@ -113,6 +114,8 @@ struct SweepResult {
   int simulations = 0;      ///< repeats simulated (cache hits included)
   double wall_time = 0.0;   ///< s
 
+  /// The smallest and largest parameter values the fit used, SI ({inf, -inf} when none).
+  std::pair<double, double> fitted_range_si() const;
   /// The response curve the estimate is read from, at parameter x (display units): the monotone
   /// regression joined by straight lines (held flat past its ends) when there is one, else the fit.
   double response(double x) const;
