@@ -245,13 +245,13 @@ TEST_CASE("repose rig: a quick pile forms, is measured, and repeats bit for bit"
   CHECK(pr.back() > 0.0);
   CHECK(*std::max_element(ph.begin(), ph.end()) == Approx(r.extras.at("height")));
   CHECK(r.extras.at("height") > 0.008);  // more than one bead layer
-  // Every view's profile (view_count 4 by default): the first is profile_r/h, the others _2 .. _4.
-  for (int view = 2; view <= 4; ++view) {
+  // Every view's profile (view_count 16 by default): the first is profile_r/h, the others _2 .. _16.
+  for (int view = 2; view <= 16; ++view) {
     const auto& hv = r.series.at("profile_h_" + std::to_string(view));
     CHECK(hv.size() == r.series.at("profile_r_" + std::to_string(view)).size());
     CHECK(*std::max_element(hv.begin(), hv.end()) <= r.extras.at("height") + 0.008);
   }
-  CHECK(r.series.count("profile_h_5") == 0);
+  CHECK(r.series.count("profile_h_17") == 0);
   // The funnel was lifted and cleared the pile before the run stopped.
   CHECK(r.extras.at("settled_time") > 0.2);
   CHECK(m.repeats[0].simulated_time < m.spec.setup.at("settle_time") + 10.0);

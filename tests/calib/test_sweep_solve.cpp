@@ -99,13 +99,17 @@ TEST_CASE("repeat cache: keys follow every input that changes a result", "[sweep
   io::Deck d2 = d;
   d2.interactions[0].restitution = 0.51;
   CHECK(calib::repeat_key(d2, s, 1) != k);
-  // A pile's key carries the repose stop rule (piles stored under an earlier rule miss); pinned,
-  // so a change of the key text is a decision, not an accident.
+  // A pile's key carries the repose stop rule and the default view count (piles stored under an
+  // earlier rule miss); pinned, so a change of the key text is a decision, not an accident.
   calib::TestSpec pile;
   pile.kind = "repose";
   pile.particle = "Ball";
   pile.surface = "Plate";
-  CHECK(calib::repeat_key(d, pile, 1) == "f309b5d2cf5619fe");
+  CHECK(calib::repeat_key(d, pile, 1) == "d7bbdecad821e1cb");
+  // A view count given explicitly is in the key as a set-up value already.
+  calib::TestSpec four = pile;
+  four.setup["view_count"] = 4;
+  CHECK(calib::repeat_key(d, four, 1) != calib::repeat_key(d, pile, 1));
 }
 
 TEST_CASE("sweep: the drop's restitution read off at a rebound height (h = e^2 H)", "[sweep][slow]") {

@@ -235,8 +235,8 @@ Prediction predict_repose(const Observations& obs, const io::Deck& deck, const T
   Prediction p;
   p.y.assign(obs.x.size(), 0.0);
   const int repeats = std::max(1, obs.repeats);
-  // Each pile is photographed from every view the rig takes (4 by default, over 180 degrees):
-  // four photographs of one pile, averaged with the other piles' into the prediction.
+  // Each pile is photographed from every view the rig takes (16 by default, over 180 degrees):
+  // that many photographs of one pile, averaged with the other piles' into the prediction.
   std::vector<std::vector<double>> profiles;
   for (int k = 0; k < repeats; ++k) {
     const RepeatValue v = run_measured(deck, spec, seed + static_cast<unsigned long>(k), p.steps);

@@ -46,6 +46,9 @@ std::string key_text(const io::Deck& deck, const TestSpec& spec, unsigned long s
   // A pile stops since this line once its pieces on the plate are at rest, leaving out those the
   // funnel carries (repose.cpp): piles stored before must miss.
   if (spec.kind == "repose") text += "repose=stop-without-carried-pieces\n";
+  // Piles are seen from 16 directions by default since this line (4 before): the angle of a stored
+  // pile was averaged over fewer views, so it must miss.
+  if (spec.kind == "repose" && !spec.setup.count("view_count")) text += "repose=views-16\n";
   return text;
 }
 

@@ -32,7 +32,7 @@
 //    arched in the funnel rise with it; the measurement ignores them: they are not on the plate).
 //
 // Measurement: the last frame's spheres (physical radii), the profile seen along view_count
-// directions (default 4, spread over 180 degrees; the lab photographs one, set 1 for that), the
+// directions (default 16, spread over 180 degrees; the lab photographs one, set 1 for that), the
 // band 20 % .. 80 % of the pile's height (pile_profile.hpp gives the reasons). value = mean angle;
 // extras left_angle, right_angle, height, foot radius; series profile_r, profile_h (first view),
 // profile_r_K, profile_h_K (view K = 2 .. view_count).
@@ -428,8 +428,9 @@ const Rig& repose_rig() {
        {"outlet_gap", io::Dimension::length, 0.0,
         "height of the funnel's outlet above the plate while filled (0: standing on the plate)"},
        {"settle_time", io::Dimension::time, 0.5, "time the fill settles in the funnel before the lift"},
-       {"view_count", io::Dimension::dimensionless, 4,
-        "directions the silhouette is seen from, over 180 deg (the lab photographs 1)"},
+       {"view_count", io::Dimension::dimensionless, 16,
+        "directions the silhouette is seen from, over 180 deg (the lab photographs 1; 16 halve the "
+        "spread between piles that 1 leaves, see docs/virtual-tests.md)"},
        {"funnel_top_diameter", io::Dimension::length, 0.15, "funnel's top opening (paper: not given)"},
        {"funnel_outlet_diameter", io::Dimension::length, 0.09, "funnel's outlet (paper: not given)"},
        {"funnel_spout_length", io::Dimension::length, 0.01, "cylindrical spout below the cone"},
