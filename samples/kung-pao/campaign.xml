@@ -555,7 +555,11 @@
     <measurement kind="drop" particle="Chicken" surface="Scallion"/>
     <measurement kind="drop" particle="Peanut" surface="Scallion"/>
   </stage>
-  <stage name="validation" method="validate" repeats="10" tolerance="1 deg" note="4.3.2, Figure 14">
+  <!-- Fresh seeds (101-110): the optimum stage kept the candidate whose 10 confirmation piles (seeds
+       1-10) came closest to the lab, so those same piles would flatter it. A mixture pile scatters by
+       7 deg between seeds (five seeds at the ascent's second step, 16 views each), so a mean of 10
+       is known to about 2.3 deg. -->
+  <stage name="validation" method="validate" repeats="10" seed="101" tolerance="1 deg" note="4.3.2, Figure 14">
     <measurement kind="repose" blend="Chicken Peanut Scallion" surface="PMMA"/>
     <measurement kind="repose" particle="Chicken" surface="PMMA"/>
     <measurement kind="repose" particle="Peanut" surface="PMMA"/>

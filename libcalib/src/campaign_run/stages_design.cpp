@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -55,6 +56,16 @@ std::vector<DesignRun> simulate_runs(StageContext& c, const CampaignStage& s, co
     runs.push_back(std::move(r));
   }
   return runs;
+}
+
+/// Design-Expert's warning, when the model F could come from the runs' scatter alone (p >= 0.05):
+/// the surface then ranks settings on noise, and only its optimum's confirmation runs can tell.
+std::optional<std::string> not_significant(const RsmFit& surface) {
+  const double p = surface.anova.model.p;
+  if (!(p >= 0.05)) return std::nullopt;
+  return fmt::format("the model is not significant (p = {:.3g}: an F this large arises from the runs' scatter alone "
+                     "{:.0f} % of the time), so its optimum is a guess",
+                     p, 100 * p);
 }
 
 std::string unit_label(const io::Deck& deck, const std::string& path) {
@@ -180,6 +191,7 @@ void run_design_stage(StageContext& c, StageOutcome& out) {
   out.message = fmt::format("{}; {} of {} runs fitted, R^2 {:.4f}, adj. R^2 {:.4f}, model p = {:.3g} ({})",
                             out.design->description, ok.size(), out.runs.size(), out.surface->r_squared,
                             out.surface->adjusted_r_squared, out.surface->anova.model.p, names);
+  if (const auto note = not_significant(*out.surface)) out.message += "; " + *note;
 }
 
 void run_optimize_stage(StageContext& c, StageOutcome& out) {
@@ -240,6 +252,8 @@ void run_optimize_stage(StageContext& c, StageOutcome& out) {
   out.message = fmt::format("candidate {} of {} kept: simulated {:.4g} {} against the lab's {:.4g} (relative error {:.3g} %)",
                             best + 1, out.confirmations.size(), display(row.simulated, row.simulated.value),
                             row.simulated.display_unit, display(row.simulated, lab.value), 100 * row.relative_error);
+  if (const auto note = not_significant(*design->surface))
+    out.message += fmt::format("; stage '{}': {}", s.surface_stage, *note);
   out.comparisons.push_back(std::move(row));
 }
 
