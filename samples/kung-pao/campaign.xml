@@ -467,7 +467,11 @@
        Tables 6-7: levels -1 / 0 / +1 = the steps either side of the best one (0.4 / 0.6 / 0.8,
        0.9 / 1.2 / 1.5, 0.6 / 1.0 / 1.4 in the paper); 12 edge runs + 5 centre runs = 17; one pile per
        run (the centre replicates give the pure error of Table 8). Response: the relative error, as
-       Table 8's ANOVA (NOTES.md). -->
+       Table 8's ANOVA (NOTES.md). Our mixture piles scatter by about 7 deg between seeds (five seeds
+       at the ascent's second step: 27.4, 33.3, 26.0, 37.1, 43.4 deg), about as much as the paper's
+       Table 7 spans, so one pile per run may not resolve the surface: the stage's ANOVA says so
+       (model not significant) rather than hide it. Three piles per run would cost 34 more piles,
+       about 2 hours on 2 cores. -->
   <stage name="bbd" method="box-behnken" repeats="1" centre-points="5" model="quadratic" response="relative-error"
          note="4.3, Tables 6-8">
     <factor path="jkr:Chicken:Peanut:surface_energy" from="ascent"/>
