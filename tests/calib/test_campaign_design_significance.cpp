@@ -51,38 +51,31 @@ calib::CampaignResult run_design(const std::string& factors) {
 
 TEST_CASE("campaign: a surface of pure scatter is called not significant, a driven one is not",
           "[campaign][design]") {
-  SECTION("factors the chicken-on-PMMA drop never touches") {
-    // The 12 edge runs share seed 1 and parameters that play no part in the drop, so they are one
-    // drop 12 times; the 4 extra centre points draw seeds 2-5. All the model can fit is the centre
-    // mean against the edges', which is scatter: expected F about 0.5.
-    const calib::CampaignResult r = run_design(R"(
-    <factor path="interaction:Chicken:Chicken:restitution" low="0.2" high="0.6"/>
+  // First factor: none the chicken-on-PMMA drop touches, or the chicken's own restitution on PMMA.
+  const bool driven = GENERATE(false, true);
+  const std::string first = driven ? "interaction:Chicken:PMMA:restitution\" low=\"0.2\" high=\"0.8"
+                                   : "interaction:Chicken:Chicken:restitution\" low=\"0.2\" high=\"0.6";
+  const calib::CampaignResult r = run_design("    <factor path=\"" + first + R"("/>
     <factor path="interaction:Peanut:PMMA:restitution" low="0.2" high="0.6"/>
     <factor path="interaction:Scallion:PMMA:restitution" low="0.2" high="0.6"/>
 )");
-    REQUIRE(r.stages.size() == 2);
-    const auto& bbd = r.stages[0];
-    INFO(bbd.message);
-    REQUIRE(bbd.ok);
-    REQUIRE(bbd.surface);
-    CHECK(bbd.surface->anova.model.p >= 0.05);
-    CHECK_THAT(bbd.message, Catch::Contains("the model is not significant (p = "));
-    INFO(r.stages[1].message);
-    CHECK_THAT(r.stages[1].message, Catch::Contains("stage 'bbd': the model is not significant"));
-  }
-  SECTION("the chicken's own restitution on PMMA") {
+  REQUIRE(r.stages.size() == 2);
+  const auto& bbd = r.stages[0];
+  INFO(bbd.message);
+  INFO(r.stages[1].message);
+  REQUIRE(bbd.ok);
+  REQUIRE(bbd.surface);
+  if (driven) {
     // The rebound height goes as e^2: the model explains the runs, p far below 0.05.
-    const calib::CampaignResult r = run_design(R"(
-    <factor path="interaction:Chicken:PMMA:restitution" low="0.2" high="0.8"/>
-    <factor path="interaction:Peanut:PMMA:restitution" low="0.2" high="0.6"/>
-    <factor path="interaction:Scallion:PMMA:restitution" low="0.2" high="0.6"/>
-)");
-    REQUIRE(r.stages.size() == 2);
-    const auto& bbd = r.stages[0];
-    INFO(bbd.message);
-    REQUIRE(bbd.ok);
     CHECK(bbd.surface->anova.model.p < 0.05);
     CHECK_THAT(bbd.message, !Catch::Contains("not significant"));
     CHECK_THAT(r.stages[1].message, !Catch::Contains("not significant"));
+  } else {
+    // The 12 edge runs share seed 1 and parameters that play no part in the drop, so they are one
+    // drop 12 times; the 4 extra centre points draw seeds 2-5. All the model can fit is the centre
+    // mean against the edges', which is scatter: expected F about 0.5.
+    CHECK(bbd.surface->anova.model.p >= 0.05);
+    CHECK_THAT(bbd.message, Catch::Contains("the model is not significant (p = "));
+    CHECK_THAT(r.stages[1].message, Catch::Contains("stage 'bbd': the model is not significant"));
   }
 }
