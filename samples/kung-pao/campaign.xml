@@ -438,8 +438,11 @@
     <measurement kind="repose" particle="Chicken" surface="PMMA"/>
     <fit model="linear" x="parameter" points="complete" trend="rising"/>
   </stage>
+  <!-- The peanut's sweep stops at 1.0 J/m2, by 0.1 (the paper's 0.39 lies inside): above it a
+       peanut fill plugs the funnel and drips (at 1.5 J/m2, 756 of 1100 pieces stayed in it), and
+       such a run goes on to the duration cap, 23 minutes a pile on one core. -->
   <stage name="jkr-peanut" method="sweep" repeats="3" note="4.1, Figure 12: 0.39 J/m2 in EDEM">
-    <parameter path="jkr:Peanut:Peanut:surface_energy" values="0:2.0:0.2 J/m2"/>
+    <parameter path="jkr:Peanut:Peanut:surface_energy" values="0:1.0:0.1 J/m2"/>
     <measurement kind="repose" particle="Peanut" surface="PMMA"/>
     <fit model="linear" x="parameter" points="complete" trend="rising"/>
   </stage>

@@ -96,8 +96,13 @@ TEST_CASE("the sample's stages are the paper's procedure", "[campaign]") {
   CHECK(stage(c, "rf-peanut-scallion").closer == calib::CloserRule::cross_check);
   CHECK(*stage(c, "rf-chicken-pmma").fit.model == calib::CurveModel::exponential);
 
-  // 4.1: surface energy 0 .. 2.0 J/m2 by 0.2 (11 values, SI = J/m2), 3 piles per point.
-  const auto& jkr = stage(c, "jkr-peanut");
+  // 4.1: surface energy 0 .. 2.0 J/m2 by 0.2 (11 values, SI = J/m2), 3 piles per point; the
+  // peanut's 0 .. 1.0 by 0.1 (above it a peanut fill plugs the funnel).
+  const auto& peanut = stage(c, "jkr-peanut");
+  REQUIRE(peanut.parameter->values.size() == 11);
+  CHECK(peanut.parameter->values[1] == Approx(0.1));
+  CHECK(peanut.parameter->values.back() == Approx(1.0));
+  const auto& jkr = stage(c, "jkr-chicken");
   CHECK(jkr.repeats == 3);
   REQUIRE(jkr.fit.model);  // a line: the piles scatter too much for more
   CHECK(*jkr.fit.model == calib::CurveModel::linear);
