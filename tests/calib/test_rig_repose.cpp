@@ -289,6 +289,30 @@ TEST_CASE("repose rig: pieces that cling to the funnel ride with it and the run 
   CHECK(m.display_value() < 60.0);
 }
 
+TEST_CASE("repose rig: a plug above a pile that never rests is measured 1 s after it cleared the pile",
+          "[rigs][repose]") {
+  // Through the 30 mm outlet 61 of the 75 beads arch and rise with the funnel (quick_spec). With no
+  // rolling friction on the plate the beads that reached it roll on and the pile is never at rest,
+  // as under a plug that drips: without the plug rule the run waits for the duration cap.
+  io::Deck deck = bead_deck();
+  for (auto& in : deck.interactions)
+    if ((in.a == "PMMA") != (in.b == "PMMA")) in.rolling_friction = 0.0;
+  const calib::TestSpec spec = quick_spec();
+  const calib::RigScene scene = calib::find_rig("repose")->build(deck, spec, 5);
+  calib::TestOptions options;
+  options.seed = 5;
+  options.jobs = 1;
+  const calib::Measurement m = calib::run_virtual_test(deck, spec, options);
+  REQUIRE(m.repeats.size() == 1);
+  const auto& rep = m.repeats[0];
+  INFO(rep.failure << " at t = " << rep.simulated_time << " s, cap " << scene.options.duration << " s");
+  REQUIRE(rep.ok);
+  CHECK(rep.result.extras.at("carried_pieces") > 0.5 * static_cast<double>(scene.deck.particles.size()));
+  // The run ends 1 s after the arch cleared the beads at rest (1.72 s), well before the cap
+  // (3.33 s), which it reaches without the rule.
+  CHECK(rep.simulated_time < scene.options.duration - 1.0);
+}
+
 TEST_CASE("repose rig: a fill that sticks in the funnel as a plug is a failure that says so", "[rigs][repose]") {
   // 5 J/m2 between the beads and with the funnel: the whole fill rises with the funnel. The lift
   // is at constant speed, so at rest in the funnel the plug stays there; the run stops soon after

@@ -99,13 +99,13 @@ TEST_CASE("repeat cache: keys follow every input that changes a result", "[sweep
   io::Deck d2 = d;
   d2.interactions[0].restitution = 0.51;
   CHECK(calib::repeat_key(d2, s, 1) != k);
-  // A pile's key carries the repose stop rule and the default view count (piles stored under an
+  // A pile's key carries the repose stop rules and the default view count (piles stored under an
   // earlier rule miss); pinned, so a change of the key text is a decision, not an accident.
   calib::TestSpec pile;
   pile.kind = "repose";
   pile.particle = "Ball";
   pile.surface = "Plate";
-  CHECK(calib::repeat_key(d, pile, 1) == "d7bbdecad821e1cb");
+  CHECK(calib::repeat_key(d, pile, 1) == "3fafdfabd55847c2");
   // A view count given explicitly is in the key as a set-up value already.
   calib::TestSpec four = pile;
   four.setup["view_count"] = 4;

@@ -49,6 +49,8 @@ std::string key_text(const io::Deck& deck, const TestSpec& spec, unsigned long s
   // Piles are seen from 16 directions by default since this line (4 before): the angle of a stored
   // pile was averaged over fewer views, so it must miss.
   if (spec.kind == "repose" && !spec.setup.count("view_count")) text += "repose=views-16\n";
+  // A plug that drips ends 1 s after it cleared the resting pile since this line (at the cap before).
+  if (spec.kind == "repose") text += "repose=plug-stop-1s\n";
   return text;
 }
 

@@ -63,6 +63,9 @@ namespace {
 constexpr double kRestSpeed = 5e-3;
 /// Time every grain must stay below kRestSpeed, s.
 constexpr double kRestTime = 0.1;
+/// How long a plug (more than half the fill riding in the funnel, clear of the pile at rest below
+/// it) may drip before the pile is measured as it stands, s.
+constexpr double kPlugWait = 1.0;
 /// Saved frames: the measurement needs the last one only; a few more show the run in ParaView.
 constexpr double kSaveInterval = 0.5;
 
@@ -179,16 +182,31 @@ class ReposeStop : public refsolver::Observer {
   bool on_check(double t, const refsolver::System& system, const char** reason) override {
     if (t <= lift_.lift_start) return false;
     const double outlet = lift_.outlet(t);
-    double top = -INFINITY, fastest = 0.0;
-    bool any_carried = false;
+    double top = -INFINITY, resting_top = -INFINITY, fastest = 0.0;
+    std::size_t carried = 0;
     for (std::size_t b = 0; b < system.body_count(); ++b) {
       const auto x = system.position(b), v = system.velocity(b);
       if (lift_.carried(t, {x[0], x[1], x[2]}, {v[0], v[1], v[2]})) {
-        any_carried = true;
+        ++carried;
         continue;
       }
       top = std::max(top, x[2] + lift_.bounding);
       fastest = std::max(fastest, v.norm());
+      if (v.norm() < kRestSpeed) resting_top = std::max(resting_top, x[2] + lift_.bounding);
+    }
+    const bool any_carried = carried > 0;
+    // A plug that drips: the pieces it lets fall keep the pile from ever being at rest, and the
+    // run would go on to the duration cap (a peanut fill at 1.5 J/m2, 756 of its 1100 pieces in the
+    // funnel: 8.8 s, 23 minutes). Once more than half the fill has ridden in the funnel, clear of
+    // the resting pile by a piece, for kPlugWait, the pile is measured as it stands.
+    if (2 * carried > system.body_count() && outlet > resting_top + 2.0 * lift_.bounding) {
+      if (plug_since_ < 0) plug_since_ = t;
+      if (t - plug_since_ >= kPlugWait) {
+        *reason = "repose: more than half the fill rides in the funnel, clear of the pile (a plug), for 1 s";
+        return true;
+      }
+    } else {
+      plug_since_ = -1.0;
     }
     if (!cleared_) {
       if (outlet <= top + (any_carried ? 2.0 * lift_.bounding : 0.0)) return false;
@@ -211,6 +229,7 @@ class ReposeStop : public refsolver::Observer {
   FunnelLift lift_;
   bool cleared_ = false;
   double rest_since_ = -1.0;
+  double plug_since_ = -1.0;
 };
 
 double positive_setup(const Rig& rig, const TestSpec& spec, std::string_view name, bool allow_zero) {
