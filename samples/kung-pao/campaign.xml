@@ -410,6 +410,83 @@
     <parameter path="interaction:Peanut:Scallion:rolling_friction" min="0" max="0.38"/>
     <measurement kind="rolling" particle="Scallion" surface="Peanut"/>
   </stage>
+  <!-- ==== Validation of the board tests =========================================================
+       As soon as their stages are done: the piles change only the food pairs' surface energies,
+       which play no part on PMMA (the deck has no JKR with it) and which the cluster-board
+       validations set to 0, as their stages did. So these check the final deck's board values,
+       and a run stopped during the piles has them already. -->
+  <!-- The board tests on PMMA with the calibrated deck: does each stage's value still hold once the
+       others have changed (rolling friction after static friction, restitution after both)? -->
+  <stage name="validation-sliding" method="validate" repeats="10" tolerance="1 deg"
+         note="as the sliding stages measured: a body that does not roll">
+    <set path="interaction:Chicken:PMMA:rolling_friction" value="2"/>
+    <set path="interaction:Peanut:PMMA:rolling_friction" value="2"/>
+    <set path="interaction:Scallion:PMMA:rolling_friction" value="2"/>
+    <measurement kind="sliding" particle="Chicken" surface="PMMA"/>
+    <measurement kind="sliding" particle="Peanut" surface="PMMA"/>
+    <measurement kind="sliding" particle="Scallion" surface="PMMA"/>
+  </stage>
+  <stage name="validation-pmma" method="validate" repeats="400" tolerance="5 %">
+    <measurement kind="rolling" particle="Chicken" surface="PMMA"/>
+    <measurement kind="rolling" particle="Peanut" surface="PMMA"/>
+    <measurement kind="rolling" particle="Scallion" surface="PMMA"/>
+    <measurement kind="drop" particle="Chicken" surface="PMMA"/>
+    <measurement kind="drop" particle="Peanut" surface="PMMA"/>
+    <measurement kind="drop" particle="Scallion" surface="PMMA"/>
+  </stage>
+  <!-- The cluster-board tests, measured as their stages did (no cohesion; sliding without rolling).
+       For a cross pair one coefficient serves both ways, so the way pick-closer did not keep need
+       not reproduce its lab value: the paper's Tables 2-3 show the same. -->
+  <stage name="validation-boards-sliding" method="validate" repeats="10" tolerance="1 deg"
+         note="as the sliding stages measured">
+    <set path="interaction:Chicken:Chicken:rolling_friction" value="2"/>
+    <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
+    <set path="interaction:Peanut:Peanut:rolling_friction" value="2"/>
+    <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
+    <set path="interaction:Scallion:Scallion:rolling_friction" value="2"/>
+    <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
+    <set path="interaction:Chicken:Peanut:rolling_friction" value="2"/>
+    <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
+    <set path="interaction:Chicken:Scallion:rolling_friction" value="2"/>
+    <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
+    <set path="interaction:Peanut:Scallion:rolling_friction" value="2"/>
+    <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
+    <measurement kind="sliding" particle="Chicken" surface="Chicken"/>
+    <measurement kind="sliding" particle="Chicken" surface="Peanut"/>
+    <measurement kind="sliding" particle="Chicken" surface="Scallion"/>
+    <measurement kind="sliding" particle="Peanut" surface="Chicken"/>
+    <measurement kind="sliding" particle="Peanut" surface="Peanut"/>
+    <measurement kind="sliding" particle="Peanut" surface="Scallion"/>
+    <measurement kind="sliding" particle="Scallion" surface="Chicken"/>
+    <measurement kind="sliding" particle="Scallion" surface="Peanut"/>
+    <measurement kind="sliding" particle="Scallion" surface="Scallion"/>
+  </stage>
+  <!-- 200 repeats, as the rolling solves ran (seeds 1-200, the campaign's common random numbers):
+       a board roll-out's standard error is still 3-5 % of its mean with them. -->
+  <stage name="validation-boards" method="validate" repeats="200" tolerance="5 %"
+         note="as the rolling and restitution stages measured">
+    <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
+    <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
+    <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
+    <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
+    <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
+    <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
+    <measurement kind="rolling" particle="Chicken" surface="Chicken"/>
+    <measurement kind="rolling" particle="Chicken" surface="Peanut"/>
+    <measurement kind="rolling" particle="Chicken" surface="Scallion"/>
+    <measurement kind="rolling" particle="Peanut" surface="Chicken"/>
+    <measurement kind="rolling" particle="Peanut" surface="Peanut"/>
+    <measurement kind="rolling" particle="Peanut" surface="Scallion"/>
+    <measurement kind="rolling" particle="Scallion" surface="Chicken"/>
+    <measurement kind="rolling" particle="Scallion" surface="Peanut"/>
+    <measurement kind="rolling" particle="Scallion" surface="Scallion"/>
+    <measurement kind="drop" particle="Chicken" surface="Chicken"/>
+    <measurement kind="drop" particle="Peanut" surface="Peanut"/>
+    <measurement kind="drop" particle="Scallion" surface="Scallion"/>
+    <measurement kind="drop" particle="Chicken" surface="Peanut"/>
+    <measurement kind="drop" particle="Chicken" surface="Scallion"/>
+    <measurement kind="drop" particle="Peanut" surface="Scallion"/>
+  </stage>
   <!-- ==== 4.1 Same-material surface energy: single-material piles on PMMA ========================
        "Contact energies ... approximately within 2 J/m2, tested at intervals of 0.2 J/m2", in EDEM:
        0 .. 2.0 here, 11 points (0 added: no cohesion at all). Where the angle follows the energy
@@ -490,78 +567,6 @@
   <!-- ==== Validation: the final deck against every pile of the lab ================================
        The mixture was the paper's only validation (0.05 %); the single-material piles check that the
        cross-pair energies did not undo the same-material ones. -->
-  <!-- The board tests on PMMA with the calibrated deck: does each stage's value still hold once the
-       others have changed (rolling friction after static friction, restitution after both)? -->
-  <stage name="validation-sliding" method="validate" repeats="10" tolerance="1 deg"
-         note="as the sliding stages measured: a body that does not roll">
-    <set path="interaction:Chicken:PMMA:rolling_friction" value="2"/>
-    <set path="interaction:Peanut:PMMA:rolling_friction" value="2"/>
-    <set path="interaction:Scallion:PMMA:rolling_friction" value="2"/>
-    <measurement kind="sliding" particle="Chicken" surface="PMMA"/>
-    <measurement kind="sliding" particle="Peanut" surface="PMMA"/>
-    <measurement kind="sliding" particle="Scallion" surface="PMMA"/>
-  </stage>
-  <stage name="validation-pmma" method="validate" repeats="400" tolerance="5 %">
-    <measurement kind="rolling" particle="Chicken" surface="PMMA"/>
-    <measurement kind="rolling" particle="Peanut" surface="PMMA"/>
-    <measurement kind="rolling" particle="Scallion" surface="PMMA"/>
-    <measurement kind="drop" particle="Chicken" surface="PMMA"/>
-    <measurement kind="drop" particle="Peanut" surface="PMMA"/>
-    <measurement kind="drop" particle="Scallion" surface="PMMA"/>
-  </stage>
-  <!-- The cluster-board tests, measured as their stages did (no cohesion; sliding without rolling).
-       For a cross pair one coefficient serves both ways, so the way pick-closer did not keep need
-       not reproduce its lab value: the paper's Tables 2-3 show the same. -->
-  <stage name="validation-boards-sliding" method="validate" repeats="10" tolerance="1 deg"
-         note="as the sliding stages measured">
-    <set path="interaction:Chicken:Chicken:rolling_friction" value="2"/>
-    <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
-    <set path="interaction:Peanut:Peanut:rolling_friction" value="2"/>
-    <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
-    <set path="interaction:Scallion:Scallion:rolling_friction" value="2"/>
-    <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
-    <set path="interaction:Chicken:Peanut:rolling_friction" value="2"/>
-    <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
-    <set path="interaction:Chicken:Scallion:rolling_friction" value="2"/>
-    <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
-    <set path="interaction:Peanut:Scallion:rolling_friction" value="2"/>
-    <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
-    <measurement kind="sliding" particle="Chicken" surface="Chicken"/>
-    <measurement kind="sliding" particle="Chicken" surface="Peanut"/>
-    <measurement kind="sliding" particle="Chicken" surface="Scallion"/>
-    <measurement kind="sliding" particle="Peanut" surface="Chicken"/>
-    <measurement kind="sliding" particle="Peanut" surface="Peanut"/>
-    <measurement kind="sliding" particle="Peanut" surface="Scallion"/>
-    <measurement kind="sliding" particle="Scallion" surface="Chicken"/>
-    <measurement kind="sliding" particle="Scallion" surface="Peanut"/>
-    <measurement kind="sliding" particle="Scallion" surface="Scallion"/>
-  </stage>
-  <!-- 200 repeats, as the rolling solves ran (seeds 1-200, the campaign's common random numbers):
-       a board roll-out's standard error is still 3-5 % of its mean with them. -->
-  <stage name="validation-boards" method="validate" repeats="200" tolerance="5 %"
-         note="as the rolling and restitution stages measured">
-    <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
-    <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
-    <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
-    <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
-    <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
-    <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
-    <measurement kind="rolling" particle="Chicken" surface="Chicken"/>
-    <measurement kind="rolling" particle="Chicken" surface="Peanut"/>
-    <measurement kind="rolling" particle="Chicken" surface="Scallion"/>
-    <measurement kind="rolling" particle="Peanut" surface="Chicken"/>
-    <measurement kind="rolling" particle="Peanut" surface="Peanut"/>
-    <measurement kind="rolling" particle="Peanut" surface="Scallion"/>
-    <measurement kind="rolling" particle="Scallion" surface="Chicken"/>
-    <measurement kind="rolling" particle="Scallion" surface="Peanut"/>
-    <measurement kind="rolling" particle="Scallion" surface="Scallion"/>
-    <measurement kind="drop" particle="Chicken" surface="Chicken"/>
-    <measurement kind="drop" particle="Peanut" surface="Peanut"/>
-    <measurement kind="drop" particle="Scallion" surface="Scallion"/>
-    <measurement kind="drop" particle="Chicken" surface="Peanut"/>
-    <measurement kind="drop" particle="Chicken" surface="Scallion"/>
-    <measurement kind="drop" particle="Peanut" surface="Scallion"/>
-  </stage>
   <!-- Fresh seeds (101-110): the optimum stage kept the candidate whose 10 confirmation piles (seeds
        1-10) came closest to the lab, so those same piles would flatter it. A mixture pile scatters by
        7 deg between seeds (five seeds at the ascent's second step, 16 views each), so a mean of 10
