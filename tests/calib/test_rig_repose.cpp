@@ -78,6 +78,21 @@ const io::Geometry* find_geometry(const io::Deck& d, const std::string& name) {
 
 double bead_mass(double r, double scale) { return 1000.0 * 4.0 / 3.0 * kPi * std::pow(r * scale, 3); }
 
+/// One pile of seed 5, with the scene's duration cap and piece count.
+struct PileRun {
+  calib::Measurement m;
+  double cap = 0.0;
+  double pieces = 0.0;
+};
+PileRun run_pile(const io::Deck& deck, const calib::TestSpec& spec) {
+  const calib::RigScene scene = calib::find_rig("repose")->build(deck, spec, 5);
+  calib::TestOptions options;
+  options.seed = 5;
+  options.jobs = 1;
+  return {calib::run_virtual_test(deck, spec, options), scene.options.duration,
+          static_cast<double>(scene.deck.particles.size())};
+}
+
 }  // namespace
 
 TEST_CASE("repose rig: plate, funnel on the plate, fill inside the funnel, lift", "[rigs][repose]") {
@@ -273,16 +288,13 @@ TEST_CASE("repose rig: pieces that cling to the funnel ride with it and the run 
   jkr.pairs.push_back(io::ModelPair{"Bulk", "Steel", {{"surface_energy", 1.0}}, {}});
   deck.physics.particle_geometry.models.push_back(jkr);
   const calib::TestSpec spec = quick_spec();
-  const calib::RigScene scene = calib::find_rig("repose")->build(deck, spec, 5);
-  calib::TestOptions options;
-  options.seed = 5;
-  options.jobs = 1;
-  const calib::Measurement m = calib::run_virtual_test(deck, spec, options);
+  const PileRun run = run_pile(deck, spec);
+  const calib::Measurement& m = run.m;
   REQUIRE(m.repeats_ok == 1);
   const auto& r = m.repeats[0].result;
   CHECK(r.extras.at("carried_pieces") > 0.0);
-  CHECK(r.extras.at("carried_pieces") < static_cast<double>(scene.deck.particles.size()));
-  CHECK(m.repeats[0].simulated_time < scene.options.duration - 1.0);
+  CHECK(r.extras.at("carried_pieces") < run.pieces);
+  CHECK(m.repeats[0].simulated_time < run.cap - 1.0);
   // The pieces left on the plate make a pile that is measured as any other.
   CHECK(r.extras.at("height") > 0.004);
   CHECK(m.display_value() > 5.0);
@@ -298,19 +310,16 @@ TEST_CASE("repose rig: a plug above a pile that never rests is measured 1 s afte
   for (auto& in : deck.interactions)
     if ((in.a == "PMMA") != (in.b == "PMMA")) in.rolling_friction = 0.0;
   const calib::TestSpec spec = quick_spec();
-  const calib::RigScene scene = calib::find_rig("repose")->build(deck, spec, 5);
-  calib::TestOptions options;
-  options.seed = 5;
-  options.jobs = 1;
-  const calib::Measurement m = calib::run_virtual_test(deck, spec, options);
+  const PileRun run = run_pile(deck, spec);
+  const calib::Measurement& m = run.m;
   REQUIRE(m.repeats.size() == 1);
   const auto& rep = m.repeats[0];
-  INFO(rep.failure << " at t = " << rep.simulated_time << " s, cap " << scene.options.duration << " s");
+  INFO(rep.failure << " at t = " << rep.simulated_time << " s, cap " << run.cap << " s");
   REQUIRE(rep.ok);
-  CHECK(rep.result.extras.at("carried_pieces") > 0.5 * static_cast<double>(scene.deck.particles.size()));
+  CHECK(rep.result.extras.at("carried_pieces") > 0.5 * run.pieces);
   // The run ends 1 s after the arch cleared the beads at rest (1.72 s), well before the cap
   // (3.33 s), which it reaches without the rule.
-  CHECK(rep.simulated_time < scene.options.duration - 1.0);
+  CHECK(rep.simulated_time < run.cap - 1.0);
 }
 
 TEST_CASE("repose rig: a fill that sticks in the funnel as a plug is a failure that says so", "[rigs][repose]") {
