@@ -190,9 +190,10 @@ class ReposeStop : public refsolver::Observer {
         ++carried;
         continue;
       }
+      const double speed = v.norm();
       top = std::max(top, x[2] + lift_.bounding);
-      fastest = std::max(fastest, v.norm());
-      if (v.norm() < kRestSpeed) resting_top = std::max(resting_top, x[2] + lift_.bounding);
+      fastest = std::max(fastest, speed);
+      if (speed < kRestSpeed) resting_top = std::max(resting_top, x[2] + lift_.bounding);
     }
     const bool any_carried = carried > 0;
     // A plug that drips: the pieces it lets fall keep the pile from ever being at rest, and the
