@@ -1,7 +1,15 @@
 // What the campaign-driver tests share: a deck and a lab whose drop has a closed form.
 #pragma once
 
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
 #include "deck_builders.hpp"
+#include "demcal/calib/campaign.hpp"
 #include "demcal/io/deck.hpp"
 #include "demcal/io/lab.hpp"
 
@@ -37,6 +45,24 @@ inline io::LabData ball_drop_lab(double rebound) {
   m.setup["drop_height"] = 0.3;
   lab.measurements.push_back(m);
   return lab;
+}
+
+/// Read `text` as a campaign file and run it on one job in a fresh temporary folder named after
+/// `tag` and this process, removed afterwards.
+inline calib::CampaignResult run_campaign_text(const std::string& text, const io::Deck& deck, const io::LabData& lab,
+                                               const std::string& tag) {
+  const auto read = calib::read_campaign_string(text, "camp.xml");
+  INFO(read.diagnostics.format());
+  REQUIRE(read.campaign);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("demcal-" + tag + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  calib::CampaignOptions o;
+  o.output_dir = dir.string();
+  o.jobs = 1;
+  calib::CampaignResult r = calib::run_campaign(*read.campaign, deck, lab, o);
+  std::filesystem::remove_all(dir);
+  return r;
 }
 
 }  // namespace demcal::test

@@ -3,17 +3,14 @@
 // stage repeats it next to the candidate it kept; a surface the factors do drive says nothing.
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
-
-#include <filesystem>
 #include <string>
 
+#include "campaign_test_support.hpp"
 #include "demcal/calib/campaign.hpp"
 #include "demcal/io/deck_xml.hpp"
 #include "demcal/io/lab.hpp"
 
 using namespace demcal;
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -32,19 +29,9 @@ calib::CampaignResult run_design(const std::string& factors) {
   <stage name="best" method="optimize" surface="bbd" solutions="1" repeats="2"/>
 </campaign>
 )";
-  const auto read = calib::read_campaign_string(text, "camp.xml");
-  INFO(read.diagnostics.format());
-  REQUIRE(read.campaign);
-  const fs::path dir = fs::temp_directory_path() / ("demcal-significance-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  calib::CampaignOptions o;
-  o.output_dir = dir.string();
-  o.jobs = 1;
   const io::LabReadResult lab = io::read_lab(kSample + "lab.xml");
   REQUIRE(lab.lab);
-  calib::CampaignResult r = calib::run_campaign(*read.campaign, io::read_deck_or_throw(kSample + "deck.xml"), *lab.lab, o);
-  fs::remove_all(dir);
-  return r;
+  return test::run_campaign_text(text, io::read_deck_or_throw(kSample + "deck.xml"), *lab.lab, "significance");
 }
 
 }  // namespace

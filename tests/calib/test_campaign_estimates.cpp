@@ -5,16 +5,12 @@
 // the lab, and the stage takes it.
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
-
-#include <filesystem>
 #include <string>
 
 #include "campaign_test_support.hpp"
 #include "demcal/calib/campaign.hpp"
 
 using namespace demcal;
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -33,18 +29,7 @@ calib::CampaignResult run_drop_campaign(const std::string& values, double lab_re
   </stage>
 </campaign>
 )";
-  const auto read = calib::read_campaign_string(text, "camp.xml");
-  INFO(read.diagnostics.format());
-  REQUIRE(read.campaign);
-  const fs::path dir = fs::temp_directory_path() / ("demcal-estimates-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  calib::CampaignOptions o;
-  o.output_dir = dir.string();
-  o.jobs = 1;
-  calib::CampaignResult r =
-      calib::run_campaign(*read.campaign, test::campaign_ball_deck(), test::ball_drop_lab(lab_rebound), o);
-  fs::remove_all(dir);
-  return r;
+  return test::run_campaign_text(text, test::campaign_ball_deck(), test::ball_drop_lab(lab_rebound), "estimates");
 }
 
 }  // namespace
