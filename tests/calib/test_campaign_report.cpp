@@ -266,6 +266,13 @@ void build(Fixture& fx) {
   a.relative_error = std::abs(a.simulated.value - lab_slide->value) / lab_slide->value;
   a.tolerance = 0.5 * deg;
   a.within_tolerance = true;
+  a.verdict = ComparisonRow::Verdict::pass;
+  // The same measurement from two repeats 4 deg apart: the mean 19.0 deg is known to +- 3.9 deg,
+  // wider than the 0.5 deg tolerance.
+  ComparisonRow c = a;
+  c.simulated = measured("sliding", "sliding angle", io::Dimension::angle, "deg", {17.0 * deg, 21.0 * deg});
+  c.uncertainty = 1.959963984540054 * c.simulated.std_error;
+  c.verdict = judge_comparison(std::abs(c.simulated.value - lab_slide->value), c.uncertainty, *c.tolerance);
   ComparisonRow b = a;
   b.ref = st[4].measurements[1];
   b.lab = lab_drop;
@@ -273,7 +280,8 @@ void build(Fixture& fx) {
   b.relative_error = std::abs(45.0e-3 - 50.5e-3) / 50.5e-3;
   b.tolerance = 1e-3;
   b.within_tolerance = false;
-  o4.comparisons = {a, b};
+  b.verdict = ComparisonRow::Verdict::fail;
+  o4.comparisons = {a, b, c};
   r.stages.push_back(o4);
   r.simulations = 61;
 }
@@ -457,6 +465,9 @@ TEST_CASE("campaign report: numbers of every stage, escaped text, balanced and s
     CHECK(f.find("<tr class=\"failed\"><td>check</td><td>drop Chicken on PMMA</td><td class=\"num\">50.5 mm +- 2</td>") !=
           std::string::npos);
     CHECK(f.find("<td>FAIL</td>") != std::string::npos);
+    CHECK(f.find("<td>undecided: mean known to +- 3.92 deg</td>") != std::string::npos);
+    CHECK(fx.result.text().find("undecided: mean known to +- 3.9, tolerance 0.5") != std::string::npos);
+    CHECK(fx.result.json().find("\"verdict\": \"undecided\"") != std::string::npos);
     CHECK(f.find("10.89 %") != std::string::npos);  // |45 - 50.5| / 50.5
     const auto changes = fx.result.changes();
     REQUIRE(changes.size() == 4);

@@ -42,6 +42,8 @@ ordered_json comparison_json(const ComparisonRow& r) {
   j["relative_error"] = number(r.relative_error);
   j["tolerance_si"] = r.tolerance ? number(*r.tolerance) : ordered_json(nullptr);
   j["within_tolerance"] = r.within_tolerance;
+  j["uncertainty_si"] = r.tolerance ? number(r.uncertainty) : ordered_json(nullptr);
+  j["verdict"] = r.verdict_name();
   j["repeats_ok"] = r.simulated.repeats_ok;
   j["repeats_failed"] = r.simulated.repeats_failed;
   return j;
@@ -93,9 +95,14 @@ std::string CampaignResult::text() const {
       if (!header) s += "validation (lab, simulated +- standard error, relative error):\n";
       header = true;
       const double f = 1.0 / io::display_factor(r.simulated.display_unit, r.simulated.dimension);
+      std::string verdict;
+      if (r.verdict == ComparisonRow::Verdict::pass) verdict = "  ok";
+      if (r.verdict == ComparisonRow::Verdict::fail) verdict = "  OUT OF TOLERANCE";
+      if (r.verdict == ComparisonRow::Verdict::undecided)
+        verdict = fmt::format("  undecided: mean known to +- {:.2g}, tolerance {:.2g}", r.uncertainty * f, *r.tolerance * f);
       s += fmt::format("  {:<40} {:>9.4g} {:>9.4g} +- {:<8.2g} {} {:>6.2f} %{}\n", r.ref.text(), r.lab->value * f,
                        r.simulated.value * f, r.simulated.std_error * f, r.simulated.display_unit, 100 * r.relative_error,
-                       r.tolerance ? (r.within_tolerance ? "  ok" : "  OUT OF TOLERANCE") : "");
+                       verdict);
     }
   s += fmt::format("{} simulations ({} reused from the store), wall time {:.1f} s; outputs in {}\n", simulations, reused,
                    wall_time, output_dir);

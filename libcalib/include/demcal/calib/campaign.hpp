@@ -72,8 +72,26 @@ struct ComparisonRow {
   Measurement simulated;
   double relative_error = 0.0;  ///< |simulated - lab| / |lab|
   std::optional<double> tolerance;  ///< SI absolute, resolved; nullopt = report only
+  /// |simulated mean - lab| <= tolerance (with at least one repeat measured).
   bool within_tolerance = true;
+  /// The half-width of the simulated mean's 95 % interval, 1.96 standard errors (SI; 0 with one
+  /// repeat or a rig that repeats itself exactly).
+  double uncertainty = 0.0;
+  /// What the comparison shows, given how well the repeats pin the mean down:
+  ///  - pass / fail: the mean is known to within the tolerance (uncertainty <= tolerance), and it
+  ///    lies inside or outside it;
+  ///  - fail also when the mean misses by more than tolerance + uncertainty (however noisy);
+  ///  - undecided: the mean is known only to +- uncertainty, wider than the tolerance, and the
+  ///    interval reaches the tolerance band: more repeats would decide it.
+  enum class Verdict { report_only, pass, fail, undecided };
+  Verdict verdict = Verdict::report_only;
+  /// "pass", "fail", "undecided" or "report only".
+  const char* verdict_name() const;
 };
+
+/// The verdict of a comparison (ComparisonRow::Verdict): `miss` = |simulated mean - lab| (NaN when
+/// nothing was measured: fail), `uncertainty` = the mean's 95 % half-width, all in one unit.
+ComparisonRow::Verdict judge_comparison(double miss, double uncertainty, double tolerance);
 
 /// One run of a steepest-ascent path or of a design.
 struct DesignRun {
