@@ -465,8 +465,11 @@ TEST_CASE("campaign report: numbers of every stage, escaped text, balanced and s
     CHECK(f.find("<tr class=\"failed\"><td>check</td><td>drop Chicken on PMMA</td><td class=\"num\">50.5 mm +- 2</td>") !=
           std::string::npos);
     CHECK(f.find("<td>FAIL</td>") != std::string::npos);
-    CHECK(f.find("<td>undecided: mean known to +- 3.92 deg</td>") != std::string::npos);
-    CHECK(fx.result.text().find("undecided: mean known to +- 3.9, tolerance 0.5") != std::string::npos);
+    // Two repeats known to +- 3.92 deg; 2 (3.92 / 0.5)^2 = 122.9 repeats for +- 0.5 deg.
+    CHECK(f.find("<td>undecided: mean known to +- 3.92 deg (about 123 repeats would know it to the tolerance)</td>") !=
+          std::string::npos);
+    CHECK(fx.result.text().find("undecided: mean known to +- 3.9, tolerance 0.5 (about 123 repeats)") !=
+          std::string::npos);
     CHECK(fx.result.json().find("\"verdict\": \"undecided\"") != std::string::npos);
     CHECK(f.find("10.89 %") != std::string::npos);  // |45 - 50.5| / 50.5
     const auto changes = fx.result.changes();

@@ -99,7 +99,8 @@ std::string comparisons_html(const std::vector<const ComparisonRow*>& rows, bool
       case ComparisonRow::Verdict::pass: row.push_back("pass"); break;
       case ComparisonRow::Verdict::fail: row.push_back("FAIL"); break;
       case ComparisonRow::Verdict::undecided:
-        row.push_back("undecided: mean known to +- " + reading(c.uncertainty, c.simulated.dimension));
+        row.push_back("undecided: mean known to +- " + reading(c.uncertainty, c.simulated.dimension) + " (about " +
+                      std::to_string(c.repeats_for_tolerance()) + " repeats would know it to the tolerance)");
         break;
     }
     if (c.verdict == ComparisonRow::Verdict::fail) t.failed.push_back(static_cast<int>(i));

@@ -44,6 +44,7 @@ ordered_json comparison_json(const ComparisonRow& r) {
   j["within_tolerance"] = r.within_tolerance;
   j["uncertainty_si"] = r.tolerance ? number(r.uncertainty) : ordered_json(nullptr);
   j["verdict"] = r.verdict_name();
+  j["repeats_for_tolerance"] = r.repeats_for_tolerance();
   j["repeats_ok"] = r.simulated.repeats_ok;
   j["repeats_failed"] = r.simulated.repeats_failed;
   return j;
@@ -99,7 +100,8 @@ std::string CampaignResult::text() const {
       if (r.verdict == ComparisonRow::Verdict::pass) verdict = "  ok";
       if (r.verdict == ComparisonRow::Verdict::fail) verdict = "  OUT OF TOLERANCE";
       if (r.verdict == ComparisonRow::Verdict::undecided)
-        verdict = fmt::format("  undecided: mean known to +- {:.2g}, tolerance {:.2g}", r.uncertainty * f, *r.tolerance * f);
+        verdict = fmt::format("  undecided: mean known to +- {:.2g}, tolerance {:.2g} (about {} repeats)",
+                              r.uncertainty * f, *r.tolerance * f, r.repeats_for_tolerance());
       s += fmt::format("  {:<40} {:>9.4g} {:>9.4g} +- {:<8.2g} {} {:>6.2f} %{}\n", r.ref.text(), r.lab->value * f,
                        r.simulated.value * f, r.simulated.std_error * f, r.simulated.display_unit, 100 * r.relative_error,
                        verdict);

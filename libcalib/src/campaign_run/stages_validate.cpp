@@ -65,6 +65,12 @@ ComparisonRow::Verdict judge_comparison(double miss, double uncertainty, double 
   return miss > tolerance + uncertainty ? V::fail : V::undecided;
 }
 
+int ComparisonRow::repeats_for_tolerance() const {
+  if (verdict != Verdict::undecided || !tolerance || !(*tolerance > 0)) return 0;
+  const double r = uncertainty / *tolerance;
+  return static_cast<int>(std::ceil(simulated.repeats_ok * r * r));
+}
+
 const char* ComparisonRow::verdict_name() const {
   switch (verdict) {
     case Verdict::pass: return "pass";

@@ -87,6 +87,9 @@ struct ComparisonRow {
   Verdict verdict = Verdict::report_only;
   /// "pass", "fail", "undecided" or "report only".
   const char* verdict_name() const;
+  /// Undecided: the repeats that would know the mean to the tolerance, n (uncertainty /
+  /// tolerance)^2 rounded up (the spread taken as measured); 0 otherwise.
+  int repeats_for_tolerance() const;
 };
 
 /// The verdict of a comparison (ComparisonRow::Verdict): `miss` = |simulated mean - lab| (NaN when
