@@ -12,7 +12,7 @@
   Cost (simulations = points x repeats): static friction 12 sweeps x 9 x 10 = 1080 sliding runs;
   rolling friction 3 x 10 x 400 = 12000 cheap runs on PMMA, 9 x 10 x 100 = 9000 on cluster boards
   and 3 x 2 x 100 = 600 cross-checks; restitution 3 x 9 x 200 = 5400 drops on PMMA, 6 x 9 x 100 =
-  5400 on boards; their second pass on PMMA, root searches of 4-9 x 400 and 4-9 x 200 runs, and on
+  5400 on boards; their second pass on PMMA, root searches of 4-9 x 400 and 4-9 x 1000 runs, and on
   the cluster boards, of 4-9 x 200, and a third pass of the boards' rolling, 4-8 x 200 each;
   surface energy 3 x 11 x 3 = 99 single-material piles, then up to 5 x 3 + 17 + 5 x 10 = 82
   mixture piles, and 4 x 10 validation piles. The piles dominate. The preset "quick" runs 2 repeats, 5 points
@@ -281,7 +281,11 @@
        pass found (Gauss-Seidel), before anything builds on them. The second pass solves on the
        simulation itself (a bracketing root search on the mean of the repeats, to 1 % of the lab
        value) rather than reading a curve again: with the first-look's 5 sweep points the exponential
-       curve misreads a rolling distance by up to 5 %, and the quadratic a 5.1 mm rebound by 9 %. -->
+       curve misreads a rolling distance by up to 5 %, and the quadratic a 5.1 mm rebound by 9 %.
+       The restitution solves run 1000 drops per value (2-10 ms each): a peanut's rebound scatters
+       by 11 mm about its 21 mm mean, so 200 drops know the mean only to +- 1.6 mm (1.96 standard
+       errors), wider than the validation's 5 % (1.06 mm); solved on 200, the deck rebounded
+       22.4 +- 0.9 mm over 600 drops (5.5 % off). 1000 know it to +- 0.7 mm. -->
   <stage name="rf-chicken-pmma-2" method="solve" repeats="400" tolerance="1 %" note="second pass">
     <parameter path="interaction:Chicken:PMMA:rolling_friction" min="0.02" max="0.38"/>
     <measurement kind="rolling" particle="Chicken" surface="PMMA"/>
@@ -294,15 +298,15 @@
     <parameter path="interaction:Scallion:PMMA:rolling_friction" min="0.02" max="0.38"/>
     <measurement kind="rolling" particle="Scallion" surface="PMMA"/>
   </stage>
-  <stage name="e-chicken-pmma-2" method="solve" repeats="200" tolerance="1 %" note="second pass">
+  <stage name="e-chicken-pmma-2" method="solve" repeats="1000" tolerance="1 %" note="second pass">
     <parameter path="interaction:Chicken:PMMA:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Chicken" surface="PMMA"/>
   </stage>
-  <stage name="e-peanut-pmma-2" method="solve" repeats="200" tolerance="1 %" note="second pass">
+  <stage name="e-peanut-pmma-2" method="solve" repeats="1000" tolerance="1 %" note="second pass">
     <parameter path="interaction:Peanut:PMMA:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Peanut" surface="PMMA"/>
   </stage>
-  <stage name="e-scallion-pmma-2" method="solve" repeats="200" tolerance="1 %" note="second pass">
+  <stage name="e-scallion-pmma-2" method="solve" repeats="1000" tolerance="1 %" note="second pass">
     <parameter path="interaction:Scallion:PMMA:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Scallion" surface="PMMA"/>
   </stage>
@@ -426,7 +430,10 @@
     <measurement kind="sliding" particle="Peanut" surface="PMMA"/>
     <measurement kind="sliding" particle="Scallion" surface="PMMA"/>
   </stage>
-  <stage name="validation-pmma" method="validate" repeats="400" tolerance="5 %">
+  <!-- 1000 repeats, as the restitution solves ran (seeds 1-1000; the rolling solves ran 1-400): a
+       validation row is undecided while its mean is known to worse than the tolerance (1.96
+       standard errors), and 400 drops of a peanut know it only to +- 1.08 mm against 1.06 mm. -->
+  <stage name="validation-pmma" method="validate" repeats="1000" tolerance="5 %">
     <measurement kind="rolling" particle="Chicken" surface="PMMA"/>
     <measurement kind="rolling" particle="Peanut" surface="PMMA"/>
     <measurement kind="rolling" particle="Scallion" surface="PMMA"/>

@@ -449,8 +449,8 @@ TEST_CASE("a preset may run a subset of the stages, never one without what it bu
   CHECK(stage(first, "rf-chicken-pmma").repeats == 400);
   CHECK(stage(first, "rf-chicken-pmma").fit.x == calib::FitSpec::Abscissa::parameter);
   CHECK(stage(first, "rf-chicken-pmma-2").method == StageMethod::solve);
-  CHECK(stage(first, "e-scallion-pmma-2").repeats == 200);
-  CHECK(stage(first, "validation-pmma").repeats == 400);
+  CHECK(stage(first, "e-scallion-pmma-2").repeats == 1000);
+  CHECK(stage(first, "validation-pmma").repeats == 1000);
   // Every board test of every pair with its validations, no pile.
   const CampaignFile boards = calib::apply_preset(c, "boards");
   CHECK(boards.stages.size() == 55);
