@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
@@ -34,6 +35,10 @@ TEST_CASE("demcal test drop: text and JSON agree, set-up values take units", "[c
   const auto js = run_demcal(spec + " --setup drop_height=20cm --json");
   REQUIRE(js.exit_code == 0);
   const auto j = nlohmann::json::parse(js.out);
+  // The text names the spread and the standard error (SD / sqrt 3) the JSON gives.
+  CHECK(text.out.find(fmt::format(", SD {:.2g}, standard error {:.2g} (3 repeats)", j["std_dev"].get<double>(),
+                                  j["std_error"].get<double>())) != std::string::npos);
+  CHECK(j["std_error"].get<double>() == Approx(j["std_dev"].get<double>() / std::sqrt(3.0)));
   CHECK(j["kind"] == "drop");
   CHECK(j["unit"] == "mm");
   CHECK(j["spec"]["setup"]["drop_height"].get<double>() == Approx(0.2));

@@ -166,8 +166,10 @@ double Measurement::display_value() const { return value / io::display_factor(di
 std::string Measurement::text() const {
   const double f = io::display_factor(display_unit, dimension);
   const std::string unit = display_unit.empty() ? "" : " " + display_unit;
-  std::string s = fmt::format("{} {:.4g}{} +- {:.2g} ({} repeat{}", quantity, value / f, unit,
-                              std_dev / f, repeats_ok, repeats_ok == 1 ? "" : "s");
+  // The spread of one repeat and how well the mean is known, named: a bare "+-" reads as either.
+  std::string s = fmt::format("{} {:.4g}{}", quantity, value / f, unit);
+  if (repeats_ok > 1) s += fmt::format(", SD {:.2g}, standard error {:.2g}", std_dev / f, std_error / f);
+  s += fmt::format(" ({} repeat{}", repeats_ok, repeats_ok == 1 ? "" : "s");
   s += repeats_failed > 0 ? fmt::format(", {} failed)\n", repeats_failed) : ")\n";
   for (const auto& [name, v] : extras) s += fmt::format("  {} {:.4g}\n", name, v);
   for (const auto& r : repeats)
