@@ -577,7 +577,9 @@
   <!-- Fresh seeds (101-110): the optimum stage kept the candidate whose 10 confirmation piles (seeds
        1-10) came closest to the lab, so those same piles would flatter it. A mixture pile scatters by
        7 deg between seeds (five seeds at the ascent's second step, 16 views each), so a mean of 10
-       is known to about 2.3 deg. -->
+       has a standard error of about 2.3 deg: the row is undecided against 1 deg (its 95 % half-width
+       is 4.5 deg) unless it misses by more than 5.5 deg, and says how many piles would decide it
+       (about 200). -->
   <stage name="validation" method="validate" repeats="10" seed="101" tolerance="1 deg" note="4.3.2, Figure 14">
     <measurement kind="repose" blend="Chicken Peanut Scallion" surface="PMMA"/>
     <measurement kind="repose" particle="Chicken" surface="PMMA"/>
