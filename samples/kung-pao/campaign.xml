@@ -314,8 +314,9 @@
        friction at the deck's start restitutions (0.12-0.35); the restitution stages then raised the
        board restitutions to 0.37-0.57, and the pieces bounced and rolled 18-51 % farther than the
        lab (100 repeats each, standard errors 5-9 mm). A roll-out on a board scatters by two thirds
-       of its mean: 200 repeats for the rolling (a standard error near 5 %) and for the drops (the
-       validation's seeds), and a 2 % tolerance (finer would chase the repeats' own scatter). The
+       of its mean: 200 repeats for the rolling (a standard error near 5 %) and for the drops
+       (seeds 1-200 of the validation's 1000), and a 2 % tolerance (finer would chase the repeats'
+       own scatter). The
        lower bound is 0: four of the nine first-pass fits read a negative rolling friction. -->
   <stage name="rf-chicken-chicken-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
@@ -468,9 +469,12 @@
     <measurement kind="sliding" particle="Scallion" surface="Peanut"/>
     <measurement kind="sliding" particle="Scallion" surface="Scallion"/>
   </stage>
-  <!-- 200 repeats, as the rolling solves ran (seeds 1-200, the campaign's common random numbers):
-       a board roll-out's standard error is still 3-5 % of its mean with them. -->
-  <stage name="validation-boards" method="validate" repeats="200" tolerance="5 %"
+  <!-- 1000 repeats (seeds 1-1000; the solves ran 1-200, the campaign's common random numbers). A
+       board roll-out's standard error is still 3-5 % of its mean over 200, so those knew each mean
+       only to 6-10 % (1.96 standard errors) against the 5 % tolerance, and every rolling row and
+       most drop rows would be undecided. 1000 know them to 3-4.5 %; about 30 more minutes on 2
+       cores (board runs cost 0.05-1.4 s). -->
+  <stage name="validation-boards" method="validate" repeats="1000" tolerance="5 %"
          note="as the rolling and restitution stages measured">
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
     <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>

@@ -457,7 +457,7 @@ TEST_CASE("a preset may run a subset of the stages, never one without what it bu
   // The second pass on the cluster boards: a root search on the simulation, 200 rolling repeats.
   CHECK(stage(boards, "rf-peanut-scallion-2").method == StageMethod::solve);
   CHECK(stage(boards, "rf-peanut-scallion-2").repeats == 200);
-  CHECK(stage(boards, "validation-boards").repeats == 200);
+  CHECK(stage(boards, "validation-boards").repeats == 1000);
   // The third pass solves the boards' rolling again, after the second pass's restitutions.
   CHECK(stage(boards, "rf-scallion-scallion-3").method == StageMethod::solve);
   CHECK(stage_index(boards, "rf-scallion-scallion-3") > stage_index(boards, "e-scallion-scallion-2"));
