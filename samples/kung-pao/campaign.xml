@@ -445,7 +445,10 @@
   <!-- The cluster-board tests, measured as their stages did (no cohesion; sliding without rolling).
        For a cross pair one coefficient serves both ways, so the way pick-closer did not keep need
        not reproduce its lab value: the paper's Tables 2-3 show the same. -->
-  <stage name="validation-boards-sliding" method="validate" repeats="10" tolerance="1 deg"
+  <!-- A piece's sliding angle on a cluster board scatters by 3-16 deg, so 10 repeats know a mean
+       only to 2-10 deg against 1 deg: max-repeats runs an undecided row with the repeats its spread
+       asks for, up to 100 (a board sliding run costs 1-8 s); a row that needs more stays undecided. -->
+  <stage name="validation-boards-sliding" method="validate" repeats="10" max-repeats="100" tolerance="1 deg"
          note="as the sliding stages measured">
     <set path="interaction:Chicken:Chicken:rolling_friction" value="2"/>
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>

@@ -458,6 +458,9 @@ TEST_CASE("a preset may run a subset of the stages, never one without what it bu
   CHECK(stage(boards, "rf-peanut-scallion-2").method == StageMethod::solve);
   CHECK(stage(boards, "rf-peanut-scallion-2").repeats == 200);
   CHECK(stage(boards, "validation-boards").repeats == 1000);
+  CHECK(stage(boards, "validation-boards-sliding").max_repeats == 100);
+  // The quick preset's 2 repeats cap the extension too.
+  CHECK(stage(calib::apply_preset(c, "quick"), "validation-boards-sliding").max_repeats == 2);
   // The third pass solves the boards' rolling again, after the second pass's restitutions.
   CHECK(stage(boards, "rf-scallion-scallion-3").method == StageMethod::solve);
   CHECK(stage_index(boards, "rf-scallion-scallion-3") > stage_index(boards, "e-scallion-scallion-2"));

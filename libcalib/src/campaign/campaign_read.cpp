@@ -41,13 +41,13 @@ std::vector<std::string> method_attributes(StageMethod m) {
     case StageMethod::box_behnken: return {"response", "centre-points", "model"};
     case StageMethod::ccd: return {"response", "centre-points", "model", "alpha"};
     case StageMethod::optimize: return {"surface", "solutions"};
-    case StageMethod::validate: return {"tolerance"};
+    case StageMethod::validate: return {"tolerance", "max-repeats"};
   }
   return {};
 }
 const std::vector<std::string> kAllMethodAttributes = {
     "tolerance", "max-evaluations", "rule", "response", "steps", "stop", "centre-points", "model",
-    "alpha", "surface", "solutions"};
+    "alpha", "surface", "solutions", "max-repeats"};
 
 /// Child elements each method takes (besides <set>, which every running method takes).
 std::vector<std::string> method_children(StageMethod m) {
@@ -671,6 +671,10 @@ class CampaignReader {
         s.solutions = integer(e, "solutions", 1).value_or(s.solutions);
         break;
       case StageMethod::validate:
+        s.max_repeats = integer(e, "max-repeats", 1).value_or(0);
+        if (s.max_repeats > 0 && s.max_repeats < s.repeats)
+          error(e, "max-repeats", quote(e->Attribute("max-repeats")),
+                "at least the stage's repeats (" + std::to_string(s.repeats) + ")");
         if (kind) s.tolerance = tolerance(e, "tolerance", campaign_detail::reading_dimension(*kind));
         if (kind && s.tolerance && !s.tolerance->relative && s.measurements.size() > 1)
           for (const auto& m : s.measurements)

@@ -13,34 +13,74 @@ constexpr double kZ95 = 1.959963984540054;  // two-sided 95 % point of the norma
 
 namespace campaign_run {
 
+namespace {
+
+/// One row judged from its measurement (the tolerance resolved against its lab value).
+ComparisonRow judged_row(const CampaignStage& s, std::size_t i, const io::LabMeasurement& lab, const Measurement& m) {
+  ComparisonRow row;
+  row.stage = s.name;
+  row.ref = s.measurements[i];
+  row.lab = &lab;
+  row.simulated = m;
+  row.relative_error = relative_error(m, lab);
+  const std::optional<Tolerance> tol = row.ref.tolerance ? row.ref.tolerance : s.tolerance;
+  if (!tol) return row;
+  row.tolerance = tol->relative ? tol->value * std::abs(lab.value) : tol->value;
+  // One repeat gives no spread: its reading is taken at its word.
+  row.uncertainty = m.repeats_ok > 1 && std::isfinite(m.std_error) ? kZ95 * m.std_error : 0.0;
+  const double miss = m.repeats_ok > 0 ? std::abs(m.value - lab.value) : NAN;
+  row.verdict = judge_comparison(miss, row.uncertainty, *row.tolerance);
+  row.within_tolerance = miss <= *row.tolerance;
+  return row;
+}
+
+/// The repeats an undecided row asks for next: what would know its mean to the tolerance, plus a
+/// fifth (the spread is itself estimated), within max_repeats; 0 when it cannot use more.
+int repeats_wanted(const ComparisonRow& row, int max_repeats) {
+  if (row.verdict != ComparisonRow::Verdict::undecided) return 0;
+  const int have = static_cast<int>(row.simulated.repeats.size());
+  const double want = std::ceil(1.2 * row.repeats_for_tolerance());
+  const int n = static_cast<int>(std::min<double>(max_repeats, want));
+  return n > have ? n : 0;
+}
+
+}  // namespace
+
 void run_validate_stage(StageContext& c, StageOutcome& out) {
   const CampaignStage& s = *out.stage;
   const io::Deck deck = c.stage_deck(s);
   std::vector<TestCase> cases;
-  for (const MeasurementRef& ref : s.measurements) cases.push_back({deck, test_spec(c.lab_of(ref))});
-  const std::vector<Measurement> ms = run_virtual_tests(cases, c.options(s));
-  int passed = 0, undecided = 0, judged = 0;
-  for (std::size_t i = 0; i < ms.size(); ++i) {
-    ComparisonRow row;
-    row.stage = s.name;
-    row.ref = s.measurements[i];
-    row.lab = &c.lab_of(row.ref);
-    row.simulated = ms[i];
-    out.simulations += static_cast<int>(ms[i].repeats.size());
-    row.relative_error = relative_error(ms[i], *row.lab);
-    const std::optional<Tolerance> tol = row.ref.tolerance ? row.ref.tolerance : s.tolerance;
-    if (tol) {
-      row.tolerance = tol->relative ? tol->value * std::abs(row.lab->value) : tol->value;
-      // One repeat gives no spread: its reading is taken at its word.
-      row.uncertainty = ms[i].repeats_ok > 1 && std::isfinite(ms[i].std_error) ? kZ95 * ms[i].std_error : 0.0;
-      const double miss = ms[i].repeats_ok > 0 ? std::abs(ms[i].value - row.lab->value) : NAN;
-      row.verdict = judge_comparison(miss, row.uncertainty, *row.tolerance);
-      row.within_tolerance = miss <= *row.tolerance;
-      ++judged;
-      passed += row.verdict == ComparisonRow::Verdict::pass ? 1 : 0;
-      undecided += row.verdict == ComparisonRow::Verdict::undecided ? 1 : 0;
+  std::vector<const io::LabMeasurement*> labs;
+  for (const MeasurementRef& ref : s.measurements) {
+    labs.push_back(&c.lab_of(ref));
+    cases.push_back({deck, test_spec(*labs.back())});
+  }
+  std::vector<Measurement> ms = run_virtual_tests(cases, c.options(s));
+  for (const Measurement& m : ms) out.simulations += static_cast<int>(m.repeats.size());
+  for (std::size_t i = 0; i < ms.size(); ++i) out.comparisons.push_back(judged_row(s, i, *labs[i], ms[i]));
+  // max-repeats: undecided rows run again with the repeats their spread asks for (seeds 1..n: the
+  // first ones come from the store), at most three times, since each round re-estimates the spread.
+  for (int round = 0; round < 3 && s.max_repeats > 0; ++round) {
+    bool any = false;
+    for (std::size_t i = 0; i < ms.size(); ++i) {
+      const int n = repeats_wanted(out.comparisons[i], s.max_repeats);
+      if (n == 0) continue;
+      TestOptions o = c.options(s);
+      const int before = static_cast<int>(ms[i].repeats.size());
+      o.repeats = n;
+      ms[i] = run_virtual_tests({cases[i]}, o).front();
+      out.simulations += n - before;
+      out.comparisons[i] = judged_row(s, i, *labs[i], ms[i]);
+      any = true;
     }
-    out.comparisons.push_back(std::move(row));
+    if (!any) break;
+  }
+  int passed = 0, undecided = 0, judged = 0;
+  for (const ComparisonRow& row : out.comparisons) {
+    if (!row.tolerance) continue;
+    ++judged;
+    passed += row.verdict == ComparisonRow::Verdict::pass ? 1 : 0;
+    undecided += row.verdict == ComparisonRow::Verdict::undecided ? 1 : 0;
   }
   out.ok = true;
   double worst = 0;

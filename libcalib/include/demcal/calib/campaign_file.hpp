@@ -198,6 +198,9 @@ struct CampaignStage {
   /// solve.hpp's); validate: the acceptance of measurements without their own (nullopt = report only).
   std::optional<Tolerance> tolerance;
   int max_evaluations = 24;  ///< solve: simulated parameter values at most (solve.hpp's default)
+  /// validate: a row left undecided by `repeats` (ComparisonRow::Verdict) is run again with the
+  /// repeats that would know its mean to the tolerance (plus a fifth), up to this many; 0 = never.
+  int max_repeats = 0;
   std::vector<StageFactor> factors;  ///< steepest-ascent, box-behnken, ccd
   Response response = Response::relative_error;  ///< steepest-ascent, box-behnken, ccd
   int steps = 5;                                 ///< steepest ascent: path length at most
