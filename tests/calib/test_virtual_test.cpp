@@ -68,6 +68,7 @@ TEST_CASE("Measurement prints the same numbers as text and JSON", "[virtual_test
   m.display_unit = "deg";
   m.value = 18.4 * M_PI / 180;
   m.std_dev = 0.6 * M_PI / 180;
+  m.std_error = m.std_dev / std::sqrt(10.0);  // 0.19 deg
   m.repeats_ok = 10;
   m.repeats_failed = 1;
   m.extras["threshold"] = 0.001;
@@ -77,7 +78,7 @@ TEST_CASE("Measurement prints the same numbers as text and JSON", "[virtual_test
   m.repeats = {bad};
   CHECK(m.display_value() == Approx(18.4));
   const std::string t = m.text();
-  CHECK(t.rfind("sliding angle 18.4 deg +- 0.6 (10 repeats, 1 failed)", 0) == 0);
+  CHECK(t.rfind("sliding angle 18.4 deg, SD 0.6, standard error 0.19 (10 repeats, 1 failed)", 0) == 0);
   CHECK(t.find("seed 7 failed: no sliding") != std::string::npos);
   const auto j = nlohmann::json::parse(m.json());
   CHECK(j["value"].get<double>() == Approx(18.4));
