@@ -466,10 +466,10 @@ TEST_CASE("campaign report: numbers of every stage, escaped text, balanced and s
           std::string::npos);
     CHECK(f.find("<td>FAIL</td>") != std::string::npos);
     // Two repeats known to +- 3.92 deg; 2 (3.92 / 0.5)^2 = 122.9 repeats for +- 0.5 deg.
-    CHECK(f.find("<td>undecided: mean known to +- 3.92 deg (about 123 repeats would know it to the tolerance)</td>") !=
-          std::string::npos);
-    CHECK(fx.result.text().find("undecided: mean known to +- 3.9, tolerance 0.5 (about 123 repeats)") !=
-          std::string::npos);
+    const std::string undecided =
+        "undecided: mean known to +- 3.92 deg, tolerance 0.5 deg (about 123 repeats would know it to the tolerance)";
+    CHECK(f.find("<td>" + undecided + "</td>") != std::string::npos);
+    CHECK(fx.result.text().find(undecided) != std::string::npos);
     CHECK(fx.result.json().find("\"verdict\": \"undecided\"") != std::string::npos);
     CHECK(f.find("10.89 %") != std::string::npos);  // |45 - 50.5| / 50.5
     const auto changes = fx.result.changes();

@@ -94,15 +94,7 @@ std::string comparisons_html(const std::vector<const ComparisonRow*>& rows, bool
     row.push_back(measurement_text(c.simulated));
     row.push_back(percent(c.relative_error));
     row.push_back(c.tolerance ? "+- " + reading(*c.tolerance, c.simulated.dimension) : "report only");
-    switch (c.verdict) {
-      case ComparisonRow::Verdict::report_only: row.push_back("-"); break;
-      case ComparisonRow::Verdict::pass: row.push_back("pass"); break;
-      case ComparisonRow::Verdict::fail: row.push_back("FAIL"); break;
-      case ComparisonRow::Verdict::undecided:
-        row.push_back("undecided: mean known to +- " + reading(c.uncertainty, c.simulated.dimension) + " (about " +
-                      std::to_string(c.repeats_for_tolerance()) + " repeats would know it to the tolerance)");
-        break;
-    }
+    row.push_back(c.verdict == ComparisonRow::Verdict::report_only ? "-" : c.verdict_text());
     if (c.verdict == ComparisonRow::Verdict::fail) t.failed.push_back(static_cast<int>(i));
     t.rows.push_back(row);
   }

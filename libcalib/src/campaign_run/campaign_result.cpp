@@ -96,12 +96,7 @@ std::string CampaignResult::text() const {
       if (!header) s += "validation (lab, simulated +- standard error, relative error):\n";
       header = true;
       const double f = 1.0 / io::display_factor(r.simulated.display_unit, r.simulated.dimension);
-      std::string verdict;
-      if (r.verdict == ComparisonRow::Verdict::pass) verdict = "  ok";
-      if (r.verdict == ComparisonRow::Verdict::fail) verdict = "  OUT OF TOLERANCE";
-      if (r.verdict == ComparisonRow::Verdict::undecided)
-        verdict = fmt::format("  undecided: mean known to +- {:.2g}, tolerance {:.2g} (about {} repeats)",
-                              r.uncertainty * f, *r.tolerance * f, r.repeats_for_tolerance());
+      const std::string verdict = r.verdict == ComparisonRow::Verdict::report_only ? "" : "  " + r.verdict_text();
       s += fmt::format("  {:<40} {:>9.4g} {:>9.4g} +- {:<8.2g} {} {:>6.2f} %{}\n", r.ref.text(), r.lab->value * f,
                        r.simulated.value * f, r.simulated.std_error * f, r.simulated.display_unit, 100 * r.relative_error,
                        verdict);

@@ -121,4 +121,18 @@ const char* ComparisonRow::verdict_name() const {
   return "report only";
 }
 
+std::string ComparisonRow::verdict_text() const {
+  switch (verdict) {
+    case Verdict::pass: return "pass";
+    case Verdict::fail: return "FAIL";
+    case Verdict::report_only: return "report only";
+    case Verdict::undecided: break;
+  }
+  const double f = io::display_factor(simulated.display_unit, simulated.dimension);
+  const std::string unit = simulated.display_unit.empty() ? "" : " " + simulated.display_unit;
+  return fmt::format("undecided: mean known to +- {:.3g}{}, tolerance {:.3g}{} (about {} repeats would know it to the "
+                     "tolerance)",
+                     uncertainty / f, unit, tolerance.value_or(0.0) / f, unit, repeats_for_tolerance());
+}
+
 }  // namespace demcal::calib

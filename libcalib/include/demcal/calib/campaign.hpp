@@ -85,8 +85,12 @@ struct ComparisonRow {
   ///    interval reaches the tolerance band: more repeats would decide it.
   enum class Verdict { report_only, pass, fail, undecided };
   Verdict verdict = Verdict::report_only;
-  /// "pass", "fail", "undecided" or "report only".
+  /// "pass", "fail", "undecided" or "report only" (results.json).
   const char* verdict_name() const;
+  /// The verdict for a reader, in the measurement's display unit: "pass", "FAIL", "report only" or
+  /// "undecided: mean known to +- 3.92 deg, tolerance 0.5 deg (about 123 repeats would know it to
+  /// the tolerance)". The report's table and the console summary both print it.
+  std::string verdict_text() const;
   /// Undecided: the repeats that would know the mean to the tolerance, n (uncertainty /
   /// tolerance)^2 rounded up (the spread taken as measured); 0 otherwise.
   int repeats_for_tolerance() const;
