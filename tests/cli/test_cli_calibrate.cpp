@@ -7,6 +7,10 @@
 #include <filesystem>
 #include <string>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
@@ -116,4 +120,25 @@ TEST_CASE("demcal calibrate: a bad campaign is exit code 2 with file and line", 
   CHECK(broken.exit_code == 2);
   CHECK(broken.err.find(".xml:") != std::string::npos);
   CHECK(!fs::exists(dir + "/out/results.json"));
+}
+
+TEST_CASE("demcal calibrate: a folder another run is writing into is refused, naming its pid", "[cli][calibrate]") {
+  const std::string dir = demcal::test::fresh_temp_dir("locked") + "/out";
+  fs::create_directories(dir);
+  // Hold the folder's lock as a running campaign would (the documented file, flock(2)).
+  const int fd = open((dir + "/.demcal.lock").c_str(), O_RDWR | O_CREAT, 0644);
+  REQUIRE(fd >= 0);
+  REQUIRE(flock(fd, LOCK_EX | LOCK_NB) == 0);
+  const std::string pid = "pid " + std::to_string(getpid()) + "\n";
+  REQUIRE(write(fd, pid.data(), pid.size()) == static_cast<ssize_t>(pid.size()));
+  const auto refused = run_demcal("calibrate " + kCampaign + " -o " + dir + " --resume");
+  CHECK(refused.exit_code == 2);
+  CHECK(refused.err.find("in use by another demcal calibrate (pid " + std::to_string(getpid()) + ")") !=
+        std::string::npos);
+  CHECK(!fs::exists(dir + "/simulations"));
+  CHECK(!fs::exists(dir + "/results.json"));
+  // Released (as when the first run ends, or is killed), the same command runs.
+  close(fd);
+  CHECK(run_demcal("calibrate " + kCampaign + " -o " + dir + " --resume").exit_code == 0);
+  CHECK(fs::exists(dir + "/results.json"));
 }

@@ -12,6 +12,7 @@
 #include "demcal/calib/repeat_cache.hpp"
 #include "demcal/io/atomic_file.hpp"
 #include "demcal/io/deck_xml.hpp"
+#include "output_lock.hpp"
 #include "stage_context.hpp"
 
 namespace demcal::calib {
@@ -114,6 +115,7 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
   result.output_dir = options.output_dir;
   result.liggghts_executable = check_engines(result.campaign, options);  // before anything is written
   const fs::path out_dir(options.output_dir), store_dir = out_dir / "simulations";
+  const campaign_run::OutputFolderLock lock(options.output_dir);  // held until the outputs are written
   if (has_entries(store_dir) && !options.resume)
     throw std::invalid_argument(fmt::format(
         "{} holds simulations of an earlier run: add --resume to continue it (finished simulations are reused), "
