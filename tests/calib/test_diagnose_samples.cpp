@@ -58,7 +58,12 @@ TEST_CASE("diagnosis of the samples: every hidden effect named, every null consi
     spec.kind = ex.kind == "drop-series" ? "drop" : ex.kind;
     spec.particle = ex.particle;
     spec.surface = ex.surface;
-    if (ex.kind == "repose") spec.setup = ex.setup;  // the recorded funnel and mass
+    if (ex.kind == "repose") {
+      spec.setup = ex.setup;  // the recorded funnel and mass
+      // As the diagnosis ran it: the sauced lentils leave the 25 mm outlet as a plug, most of it
+      // riding up in the funnel, which by default would be a failed repeat.
+      spec.setup["plug_fraction"] = 1.0;
+    }
     calib::TestOptions to;
     to.repeats = 1;
     const calib::Measurement m = calib::run_virtual_test(d.deck, spec, to);

@@ -287,13 +287,13 @@ TEST_CASE("repose rig: pieces that cling to the funnel ride with it and the run 
   io::Model jkr{"jkr", "", {}, {}, {}};
   jkr.pairs.push_back(io::ModelPair{"Bulk", "Steel", {{"surface_energy", 1.0}}, {}});
   deck.physics.particle_geometry.models.push_back(jkr);
-  const calib::TestSpec spec = quick_spec();
+  const calib::TestSpec spec = flowing_spec();  // the 50 mm outlet: no arch, only the clinging beads stay
   const PileRun run = run_pile(deck, spec);
   const calib::Measurement& m = run.m;
   REQUIRE(m.repeats_ok == 1);
   const auto& r = m.repeats[0].result;
   CHECK(r.extras.at("carried_pieces") > 0.0);
-  CHECK(r.extras.at("carried_pieces") < run.pieces);
+  CHECK(r.extras.at("carried_pieces") < 0.5 * run.pieces);  // more would be a plug (a failure)
   CHECK(m.repeats[0].simulated_time < run.cap - 1.0);
   // The pieces left on the plate make a pile that is measured as any other.
   CHECK(r.extras.at("height") > 0.004);
@@ -301,7 +301,7 @@ TEST_CASE("repose rig: pieces that cling to the funnel ride with it and the run 
   CHECK(m.display_value() < 60.0);
 }
 
-TEST_CASE("repose rig: a plug above a pile that never rests is measured 1 s after it cleared the pile",
+TEST_CASE("repose rig: a plug above a pile that never rests ends 1 s after it cleared the pile, a failure",
           "[rigs][repose]") {
   // Through the 30 mm outlet 61 of the 75 beads arch and rise with the funnel (quick_spec). With no
   // rolling friction on the plate the beads that reached it roll on and the pile is never at rest,
@@ -315,8 +315,9 @@ TEST_CASE("repose rig: a plug above a pile that never rests is measured 1 s afte
   REQUIRE(m.repeats.size() == 1);
   const auto& rep = m.repeats[0];
   INFO(rep.failure << " at t = " << rep.simulated_time << " s, cap " << run.cap << " s");
-  REQUIRE(rep.ok);
-  CHECK(rep.result.extras.at("carried_pieces") > 0.5 * run.pieces);
+  // More than half the fill in the funnel: the 14 beads on the plate are not the fill's pile.
+  CHECK(!rep.ok);
+  CHECK_THAT(rep.failure, Catch::Contains("a plug: 61 of the 75 pieces stay in the funnel"));
   // The run ends 1 s after the arch cleared the beads at rest (1.72 s), well before the cap
   // (3.33 s), which it reaches without the rule.
   CHECK(rep.simulated_time < run.cap - 1.0);

@@ -105,7 +105,7 @@ TEST_CASE("repeat cache: keys follow every input that changes a result", "[sweep
   pile.kind = "repose";
   pile.particle = "Ball";
   pile.surface = "Plate";
-  CHECK(calib::repeat_key(d, pile, 1) == "3fafdfabd55847c2");
+  CHECK(calib::repeat_key(d, pile, 1) == "8935466fbc718db1");
   // A view count given explicitly is in the key as a set-up value already.
   calib::TestSpec four = pile;
   four.setup["view_count"] = 4;

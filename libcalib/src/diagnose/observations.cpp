@@ -43,6 +43,10 @@ TestSpec test_spec(const io::Experiment& e) {
   for (const auto& [name, value] : e.setup) spec.setup[name] = value;
   // A recording's t = 0 is the moment the board stands at start_angle: tilting starts there.
   if (spec.kind == "sliding" && !spec.setup.count("settle_time")) spec.setup["settle_time"] = 0.0;
+  // A recording's profile is compared with whatever a candidate's run leaves on the plate: a fill
+  // that plugs the funnel is a poor fit (a small heap against the recorded pile), which the fit
+  // needs to see, not a lost run.
+  if (spec.kind == "repose" && !spec.setup.count("plug_fraction")) spec.setup["plug_fraction"] = 1.0;
   return spec;
 }
 

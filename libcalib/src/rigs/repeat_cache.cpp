@@ -51,6 +51,8 @@ std::string key_text(const io::Deck& deck, const TestSpec& spec, unsigned long s
   if (spec.kind == "repose" && !spec.setup.count("view_count")) text += "repose=views-16\n";
   // A plug that drips ends 1 s after it cleared the resting pile since this line (at the cap before).
   if (spec.kind == "repose") text += "repose=plug-stop-1s\n";
+  // A pile with more than half the fill still in the funnel fails since this line (it was measured).
+  if (spec.kind == "repose") text += "repose=plug-half-fails\n";
   return text;
 }
 

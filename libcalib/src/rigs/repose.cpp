@@ -27,9 +27,14 @@
 //    to a third of the volume is solid), so the fill shrinks to about half its height while settling.
 //  - timeline: settle for settle_time (default 0.5 s: the loose fill shrinks by about half its
 //    height, a fall of ~0.1 m taking 0.15 s; the rest lets the packing come to rest); then a
-//    translation kinematic lifts funnel and hopper at lift_speed. A stop observer ends the run once the outlet is above every grain (all have left the funnel)
-//    and every grain has then been at rest (|v| < 5 mm/s) for 0.1 s, or at the duration cap (grains
-//    arched in the funnel rise with it; the measurement ignores them: they are not on the plate).
+//    translation kinematic lifts funnel and hopper at lift_speed. A stop observer ends the run
+//    once the outlet is above every grain (all have left the funnel) and every grain has then been
+//    at rest (|v| < 5 mm/s) for 0.1 s, or at the duration cap (grains arched in the funnel rise
+//    with it; the measurement ignores them: they are not on the plate).
+//  - a plug: when more than plug_fraction (default half) of the fill rides up in the funnel, the
+//    repeat fails with that reason rather than measuring the heap of the pieces that fell first (a
+//    lab would not photograph it either); a few pieces clinging to the funnel are left out and the
+//    pile measured.
 //
 // Measurement: the last frame's spheres (physical radii), the profile seen along view_count
 // directions (default 16, spread over 180 degrees; the lab photographs one, set 1 for that), the
@@ -64,7 +69,7 @@ constexpr double kRestSpeed = 5e-3;
 /// Time every grain must stay below kRestSpeed, s.
 constexpr double kRestTime = 0.1;
 /// How long a plug (more than half the fill riding in the funnel, clear of the pile at rest below
-/// it) may drip before the pile is measured as it stands, s.
+/// it) may drip before the run ends, s.
 constexpr double kPlugWait = 1.0;
 /// Saved frames: the measurement needs the last one only; a few more show the run in ParaView.
 constexpr double kSaveInterval = 0.5;
@@ -199,7 +204,7 @@ class ReposeStop : public refsolver::Observer {
     // A plug that drips: the pieces it lets fall keep the pile from ever being at rest, and the
     // run would go on to the duration cap (a peanut fill at 1.5 J/m2, 756 of its 1100 pieces in the
     // funnel: 8.8 s, 23 minutes). Once more than half the fill has ridden in the funnel, clear of
-    // the resting pile by a piece, for kPlugWait, the pile is measured as it stands.
+    // the resting pile by a piece, for kPlugWait, the run ends (and the repeat fails: a plug).
     if (2 * carried > system.body_count() && outlet > resting_top + 2.0 * lift_.bounding) {
       if (plug_since_ < 0) plug_since_ = t;
       if (t - plug_since_ >= kPlugWait) {
@@ -247,6 +252,8 @@ RigScene build(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
   const double gap = positive_setup(rig, spec, "outlet_gap", true);
   const double settle = positive_setup(rig, spec, "settle_time", true);
   const double views = positive_setup(rig, spec, "view_count", false);
+  const double plug_fraction = positive_setup(rig, spec, "plug_fraction", true);
+  if (plug_fraction > 1.0) throw std::invalid_argument(fmt::format("plug_fraction must be <= 1, got {}", plug_fraction));
   refsolver::FunnelShape funnel;
   funnel.top_diameter = positive_setup(rig, spec, "funnel_top_diameter", false);
   funnel.outlet_diameter = positive_setup(rig, spec, "funnel_outlet_diameter", false);
@@ -380,6 +387,7 @@ RigScene build(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
   scene.context["hopper_height"] = hopper;
   scene.context["pitch"] = pitch;
   scene.context["view_count"] = std::round(views);
+  scene.context["plug_fraction"] = plug_fraction;
   for (const auto& c : comps) scene.context["mass:" + c.type->name] = c.placed;
   return scene;
 }
@@ -402,6 +410,17 @@ RepeatValue measure(const RigScene& scene, const refsolver::Trajectory& trajecto
     throw std::runtime_error(fmt::format(
         "repose: no pile: all {} pieces stick in the funnel and rise with it (at t = {:.3g} s)",
         last.bodies.size(), last.t));
+  // More than plug_fraction (default half) of the fill still in the funnel: what lies on the plate
+  // is a heap of the pieces that fell first, not the fill's pile, and a lab would not photograph
+  // it. Measured, such heaps read low (Kung Pao chicken dice at 0.88 J/m2: 3 of 20 seeds kept 38-55
+  // of 68 pieces in the funnel and read 6.7-28 deg, pulling the mean of the 20 from 37.1 down to
+  // 34.6 deg).
+  const std::size_t carried = last.bodies.size() - on_plate.bodies.size();
+  if (static_cast<double>(carried) > scene.context.at("plug_fraction") * static_cast<double>(last.bodies.size()))
+    throw std::runtime_error(fmt::format(
+        "repose: a plug: {} of the {} pieces stay in the funnel and rise with it (at t = {:.3g} s); the {} on "
+        "the plate are not the fill's pile",
+        carried, last.bodies.size(), last.t, on_plate.bodies.size()));
   const PileProfile p = measure_pile_profile(frame_spheres(trajectory, on_plate), o);
   RepeatValue r;
   r.value = p.mean_angle;
@@ -412,7 +431,7 @@ RepeatValue measure(const RigScene& scene, const refsolver::Trajectory& trajecto
   for (const auto& v : p.views) foot += 0.5 * (v.right.foot - v.left.foot) / p.views.size();
   r.extras["foot_radius"] = foot;
   r.extras["stray_spheres"] = p.spheres_dropped;
-  r.extras["carried_pieces"] = static_cast<double>(last.bodies.size() - on_plate.bodies.size());
+  r.extras["carried_pieces"] = static_cast<double>(carried);
   int steep = 0;
   for (const auto& v : p.views) steep += !v.left.fitted + !v.right.fitted;
   r.extras["steep_flanks"] = steep;  // flanks measured from the band's crossings, not fitted
@@ -448,6 +467,9 @@ const Rig& repose_rig() {
        {"outlet_gap", io::Dimension::length, 0.0,
         "height of the funnel's outlet above the plate while filled (0: standing on the plate)"},
        {"settle_time", io::Dimension::time, 0.5, "time the fill settles in the funnel before the lift"},
+       {"plug_fraction", io::Dimension::fraction, 0.5,
+        "a repeat fails as a plug when more than this share of the fill's pieces rides up in the funnel "
+        "(1: measure whatever reached the plate)"},
        {"view_count", io::Dimension::dimensionless, 16,
         "directions the silhouette is seen from, over 180 deg (the lab photographs 1; 16 halve the "
         "spread between piles that 1 leaves, see docs/virtual-tests.md)"},
