@@ -63,7 +63,7 @@ const Row kCatalogue[] = {
      {"drop", "drop-series", "rolling"},
      [](const std::string&) {
        return std::vector<FreeParameter>{
-           {"physics:body-forces:air-drag:fluid_density", "kg/m3", 0.01, 100.0, true, {0.3, 1.2, 5.0}}};
+           {"physics:body-forces:air-drag:fluid_density", "kg/m3", 0.01, 100.0, true, {0.3, 1.2, 5.0}, {}}};
      }},
     {"liquid-bridge",
      {"drop", "drop-series", "sliding", "rolling"},
@@ -75,33 +75,33 @@ const Row kCatalogue[] = {
        // pull, and every sticky piece would be called sauced.
        const std::string chain = "physics:particle-geometry:squeeze-film:";
        return std::vector<FreeParameter>{
-           {"squeeze-film:" + pair + ":viscosity", "Pa s", 1e-4, 1e3, true, {0.003, 0.03, 0.3, 3.0}},
-           {chain + "min_gap", "m", 1e-6, 2e-3, true, {3e-5, 1e-4, 3e-4, 1e-3}},
-           {"squeeze-film:" + pair + ":film_thickness", "m", 2e-5, 1e-2, true, {3e-4, 2e-3}}};
+           {"squeeze-film:" + pair + ":viscosity", "Pa s", 1e-4, 1e3, true, {0.003, 0.03, 0.3, 3.0}, {}},
+           {chain + "min_gap", "m", 1e-6, 2e-3, true, {3e-5, 1e-4, 3e-4, 1e-3}, {}},
+           {"squeeze-film:" + pair + ":film_thickness", "m", 2e-5, 1e-2, true, {3e-4, 2e-3}, {}}};
      }},
     {"velocity-dependent-restitution",
      {"drop", "drop-series"},
      [](const std::string& pair) {
        return std::vector<FreeParameter>{
-           {"viscoelastic-damping:" + pair + ":time", "s", 1e-8, 1e-2, true, {1e-7, 1e-6, 1e-5, 1e-4, 1e-3}}};
+           {"viscoelastic-damping:" + pair + ":time", "s", 1e-8, 1e-2, true, {1e-7, 1e-6, 1e-5, 1e-4, 1e-3}, {}}};
      }},
     {"adhesion",
      {"drop", "drop-series", "sliding", "rolling", "repose"},
      [](const std::string& pair) {
        return std::vector<FreeParameter>{
-           {"jkr:" + pair + ":surface_energy", "J/m2", 1e-3, 50.0, true, {0.02, 0.1, 0.5, 2.0}}};
+           {"jkr:" + pair + ":surface_energy", "J/m2", 1e-3, 50.0, true, {0.02, 0.1, 0.5, 2.0}, {}}};
      }},
     {"viscous-rolling-resistance",
      {"rolling", "repose"},
      [](const std::string& pair) {
        return std::vector<FreeParameter>{
-           {"viscous-rolling:" + pair + ":time", "s", 1e-6, 1.0, true, {1e-5, 1e-4, 1e-3, 1e-2}}};
+           {"viscous-rolling:" + pair + ":time", "s", 1e-6, 1.0, true, {1e-5, 1e-4, 1e-3, 1e-2}, {}}};
      }},
     {"kinetic-friction",
      {"sliding", "repose"},
      [](const std::string& pair) {
        return std::vector<FreeParameter>{
-           {"kinetic-friction:" + pair + ":reduction", "", 0.0, 0.95, false, {0.1, 0.3, 0.6}}};
+           {"kinetic-friction:" + pair + ":reduction", "", 0.0, 0.95, false, {0.1, 0.3, 0.6}, {}}};
      }},
 };
 
@@ -116,14 +116,14 @@ std::vector<std::string> effect_names() {
 std::vector<FreeParameter> base_parameters(const io::Experiment& e) {
   const std::string pair = pair_of(e);
   if (e.kind == "drop" || e.kind == "drop-series")
-    return {{"interaction:" + pair + ":restitution", "", 0.02, 1.0, false, {}}};
-  if (e.kind == "sliding") return {{"interaction:" + pair + ":static_friction", "", 0.01, 3.0, false, {}}};
-  if (e.kind == "rolling") return {{"interaction:" + pair + ":rolling_friction", "", 0.0, 1.0, false, {}}};
+    return {{"interaction:" + pair + ":restitution", "", 0.02, 1.0, false, {}, {}}};
+  if (e.kind == "sliding") return {{"interaction:" + pair + ":static_friction", "", 0.01, 3.0, false, {}, {}}};
+  if (e.kind == "rolling") return {{"interaction:" + pair + ":rolling_friction", "", 0.0, 1.0, false, {}, {}}};
   // A pile is fitted on a grid (sim_fit.hpp): these are its values, spanning what food piles take.
   const std::string m = particle_material(e);
   if (deck_has_jkr_row(e, m, m))
-    return {{"jkr:" + pair + ":surface_energy", "J/m2", 0.0, 20.0, false, {0.05, 0.2, 0.5, 1.0, 2.0, 5.0}}};
-  return {{"interaction:" + pair + ":rolling_friction", "", 0.0, 1.0, false, {0.02, 0.05, 0.1, 0.2, 0.4, 0.8}}};
+    return {{"jkr:" + pair + ":surface_energy", "J/m2", 0.0, 20.0, false, {0.05, 0.2, 0.5, 1.0, 2.0, 5.0}, {}}};
+  return {{"interaction:" + pair + ":rolling_friction", "", 0.0, 1.0, false, {0.02, 0.05, 0.1, 0.2, 0.4, 0.8}, {}}};
 }
 
 std::vector<Effect> applicable_effects(const io::Experiment& e, const std::vector<std::string>& only) {
