@@ -14,8 +14,9 @@
   and 3 x 2 x 100 = 600 cross-checks; restitution 3 x 9 x 200 = 5400 drops on PMMA, 6 x 9 x 100 =
   5400 on boards; their second pass on PMMA, root searches of 4-9 x 400 and 4-9 x 1000 runs, and on
   the cluster boards, of 4-9 x 200, and a third pass of the boards' rolling, 4-8 x 200 each;
-  surface energy 3 x 11 x 3 = 99 single-material piles, then up to 5 x 3 + 17 + 5 x 10 = 82
-  mixture piles, and 4 x 10 validation piles. The piles dominate. The preset "quick" runs 2 repeats, 5 points
+  surface energy 11 x 20 chicken piles (2 s each) and 2 x 11 x 3 = 66 peanut and scallion piles,
+  then up to 5 x 3 + 17 + 5 x 10 = 82 mixture piles, 20-500 chicken validation piles and 3 x 10
+  others. The peanut and mixture piles dominate (about 7 minutes each on one core). The preset "quick" runs 2 repeats, 5 points
   per sweep, 2 centre points and 2 candidate optima instead: about a tenth of the simulations.
 -->
 <campaign format="demcal-campaign" version="1" name="kung pao chicken (Song et al. 2025)">
@@ -524,10 +525,18 @@
        that left the stage without an estimate and the deck at the paper's 1.66 J/m2 (a plug). Such
        a line is not read; the monotone regression of the means is (35.8 deg at 0, 38.75 above),
        which reaches the lab's 35.89 deg at 0.006 J/m2. -->
-  <stage name="jkr-chicken" method="sweep" repeats="3" note="4.1, Figure 12: 0.88 J/m2 in EDEM">
+  <!-- A chicken pile is 74 dice and costs 2 s, so its sweep runs 20 piles per value (220 piles,
+       about 4 minutes on 2 cores): one pile scatters by 6.5-9 deg, a mean of 20 by 1.5 deg. A
+       fill of dice arches over the 90 mm outlet now and then, cohesive or not (a plug, a failed
+       repeat: on the deck's start values 1 of 20 seeds at 0 J/m2, 0-3 up to 1.2 J/m2, 8 at 2.0),
+       so every value has some and all are fitted (points="all"): where the lab's 33.0 deg is read,
+       at 0-0.4 J/m2, at most 1 seed of 20 plugs. On the deck's start values the line read
+       0.195 +- 0.11 J/m2, and 200 fresh piles (seeds 101-309) stood at 33.36 deg, 95 % half-width
+       0.89 deg: within the 1 deg, decided. -->
+  <stage name="jkr-chicken" method="sweep" repeats="20" note="4.1, Figure 12: 0.88 J/m2 in EDEM">
     <parameter path="jkr:Chicken:Chicken:surface_energy" values="0:2.0:0.2 J/m2"/>
     <measurement kind="repose" particle="Chicken" surface="PMMA"/>
-    <fit model="linear" x="parameter" points="complete" trend="rising"/>
+    <fit model="linear" x="parameter" points="all" trend="rising"/>
   </stage>
   <!-- The peanut's sweep stops at 1.0 J/m2, by 0.1 (the paper's 0.39 lies inside): above it a
        peanut fill plugs the funnel and drips (at 1.5 J/m2, 756 of 1100 pieces stayed in it), and
@@ -589,8 +598,13 @@
        (about 200). -->
   <stage name="validation" method="validate" repeats="10" seed="101" tolerance="1 deg" note="4.3.2, Figure 14">
     <measurement kind="repose" blend="Chicken Peanut Scallion" surface="PMMA"/>
-    <measurement kind="repose" particle="Chicken" surface="PMMA"/>
     <measurement kind="repose" particle="Peanut" surface="PMMA"/>
     <measurement kind="repose" particle="Scallion" surface="PMMA"/>
+  </stage>
+  <!-- A chicken pile costs 2 s: its validation runs as many fresh piles as its spread asks to know
+       the mean to 1 deg (one pile scatters by about 9 deg: about 200 to 320 piles). -->
+  <stage name="validation-chicken-pile" method="validate" repeats="20" max-repeats="500" seed="101"
+         tolerance="1 deg" note="4.1">
+    <measurement kind="repose" particle="Chicken" surface="PMMA"/>
   </stage>
 </campaign>

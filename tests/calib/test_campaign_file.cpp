@@ -55,8 +55,8 @@ TEST_CASE("the Kung Pao campaign loads and validates against its deck and lab", 
   // optimum, a second pass of rolling friction and restitution on PMMA and on the six pairs'
   // cluster boards, a third pass of the cluster boards' rolling, the board validations
   // (PMMA sliding, PMMA rolling and drop, cluster-board sliding, cluster-board rolling and drop)
-  // and the pile validation.
-  CHECK(c.stages.size() == 62);
+  // and the pile validations (the chicken's apart: its cheap piles run until they decide).
+  CHECK(c.stages.size() == 63);
   CHECK(stage(c, "validation-boards-sliding").measurements.size() == 9);
   CHECK(stage(c, "validation-boards").measurements.size() == 15);
   CHECK(c.defaults.repeats == 10);
@@ -103,10 +103,13 @@ TEST_CASE("the sample's stages are the paper's procedure", "[campaign]") {
   CHECK(peanut.parameter->values[1] == Approx(0.1));
   CHECK(peanut.parameter->values.back() == Approx(1.0));
   const auto& jkr = stage(c, "jkr-chicken");
-  CHECK(jkr.repeats == 3);
+  CHECK(jkr.repeats == 20);  // 2 s a chicken pile: 20 piles know a value's mean to about 1.5 deg
   REQUIRE(jkr.fit.model);  // a line: the piles scatter too much for more
   CHECK(*jkr.fit.model == calib::CurveModel::linear);
-  CHECK(jkr.fit.complete_points);  // a value with a plug among its piles is not fitted
+  // Dice arch over the outlet at every energy now and then: every value has a plug or two.
+  CHECK(!jkr.fit.complete_points);
+  CHECK(stage(c, "jkr-scallion").fit.complete_points);  // there plugs come with the cohesion
+  CHECK(stage(c, "validation-chicken-pile").max_repeats == 500);
   REQUIRE(jkr.parameter->values.size() == 11);
   CHECK(jkr.parameter->values.front() == 0.0);
   CHECK(jkr.parameter->values[1] == Approx(0.2));
@@ -151,7 +154,7 @@ TEST_CASE("the sample's stages are the paper's procedure", "[campaign]") {
   CHECK(spec.setup.at("lift_speed") == Approx(0.02));
 
   const auto& v = stage(c, "validation");
-  CHECK(v.measurements.size() == 4);
+  CHECK(v.measurements.size() == 3);  // the mixture, peanut and scallion piles; chicken's apart
   REQUIRE(v.tolerance);
   CHECK_FALSE(v.tolerance->relative);  // the issue's 1 deg on every angle of repose
   CHECK(v.tolerance->value == Approx(1.0 * std::numbers::pi / 180.0));
@@ -162,7 +165,7 @@ TEST_CASE("the quick preset caps repeats and thins sweeps, keeping both ends", "
   const CampaignFile q = calib::apply_preset(c, "quick");
   REQUIRE(q.stages.size() == c.stages.size());
   CHECK(stage(q, "sf-chicken-pmma").repeats == 2);
-  CHECK(stage(q, "jkr-chicken").repeats == 2);  // min(3, 2)
+  CHECK(stage(q, "jkr-chicken").repeats == 2);  // min(20, 2)
   CHECK(stage(q, "bbd").repeats == 1);          // min(1, 2): a cap never raises
   CHECK(stage(q, "bbd").centre_points == 2);
   CHECK(stage(q, "optimum").solutions == 2);
