@@ -15,8 +15,8 @@
   5400 on boards; their second pass on PMMA, root searches of 4-9 x 400 and 4-9 x 1000 runs, and on
   the cluster boards, of 4-9 x 200, and a third pass of the boards' rolling, 4-8 x 200 each;
   surface energy 11 x 20 chicken piles (2 s each) and 2 x 11 x 3 = 66 peanut and scallion piles,
-  then up to 5 x 3 + 17 + 5 x 10 = 82 mixture piles, 20-500 chicken validation piles and 3 x 10
-  others. The peanut and mixture piles dominate (about 7 minutes each on one core). The preset "quick" runs 2 repeats, 5 points
+  then up to 5 x 3 + 17 + 5 x 10 = 82 mixture piles, 20-500 chicken and 10-80 scallion
+  validation piles and 2 x 10 others. The peanut and mixture piles dominate (about 7 minutes each on one core). The preset "quick" runs 2 repeats, 5 points
   per sweep, 2 centre points and 2 candidate optima instead: about a tenth of the simulations.
 -->
 <campaign format="demcal-campaign" version="1" name="kung pao chicken (Song et al. 2025)">
@@ -599,6 +599,14 @@
   <stage name="validation" method="validate" repeats="10" seed="101" tolerance="1 deg" note="4.3.2, Figure 14">
     <measurement kind="repose" blend="Chicken Peanut Scallion" surface="PMMA"/>
     <measurement kind="repose" particle="Peanut" surface="PMMA"/>
+  </stage>
+  <!-- The single-material piles that are cheap enough to run until they decide: a scallion pile
+       costs about 45 s and scatters by about 3 deg (four seeds at 0.2 J/m2 on the start values:
+       33.0, 35.4, 38.6, 31.8 deg), so about 35 piles know its mean to 1 deg; up to 80 here (an
+       hour on one core). A peanut pile (3-7 minutes, about 5 deg between seeds: 40.1-50.7 deg at
+       0.39 J/m2 on the start values) would need about 100, and stays with the mixture above. -->
+  <stage name="validation-scallion-pile" method="validate" repeats="10" max-repeats="80" seed="101"
+         tolerance="1 deg" note="4.1">
     <measurement kind="repose" particle="Scallion" surface="PMMA"/>
   </stage>
   <!-- A chicken pile costs 2 s: its validation runs as many fresh piles as its spread asks to know

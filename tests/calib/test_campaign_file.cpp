@@ -55,8 +55,9 @@ TEST_CASE("the Kung Pao campaign loads and validates against its deck and lab", 
   // optimum, a second pass of rolling friction and restitution on PMMA and on the six pairs'
   // cluster boards, a third pass of the cluster boards' rolling, the board validations
   // (PMMA sliding, PMMA rolling and drop, cluster-board sliding, cluster-board rolling and drop)
-  // and the pile validations (the chicken's apart: its cheap piles run until they decide).
-  CHECK(c.stages.size() == 63);
+  // and the pile validations (the chicken's and scallion's apart: their cheaper piles run until
+  // they decide).
+  CHECK(c.stages.size() == 64);
   CHECK(stage(c, "validation-boards-sliding").measurements.size() == 9);
   CHECK(stage(c, "validation-boards").measurements.size() == 15);
   CHECK(c.defaults.repeats == 10);
@@ -154,7 +155,8 @@ TEST_CASE("the sample's stages are the paper's procedure", "[campaign]") {
   CHECK(spec.setup.at("lift_speed") == Approx(0.02));
 
   const auto& v = stage(c, "validation");
-  CHECK(v.measurements.size() == 3);  // the mixture, peanut and scallion piles; chicken's apart
+  CHECK(v.measurements.size() == 2);  // the mixture and peanut piles; chicken's and scallion's apart
+  CHECK(stage(c, "validation-scallion-pile").max_repeats == 80);
   REQUIRE(v.tolerance);
   CHECK_FALSE(v.tolerance->relative);  // the 1 deg on every angle of repose
   CHECK(v.tolerance->value == Approx(1.0 * std::numbers::pi / 180.0));
