@@ -29,7 +29,8 @@ void add_calibrate(CLI::App& app) {
       "kill, the same command with --resume simulates only what is missing and gives the same\n"
       "results. A failed simulation or stage is recorded and the campaign goes on; the exit code is\n"
       "1 when a stage failed, 2 for a bad campaign, deck or lab file. A validation outside its\n"
-      "tolerance is reported (FAIL), not a failure: the stages ran as written.");
+      "tolerance is reported (FAIL), not a failure: the stages ran as written. One run per folder:\n"
+      "a second run into DIR while the first is running exits 2 naming the first one's pid.");
   app.add_option("campaign", a->campaign, "Campaign file (XML)")->required();
   app.add_option("-o,--output", a->out, "Output folder")->required();
   app.add_option("--preset", a->preset, "A preset of the campaign file, e.g. quick (fewer repeats and points)");
