@@ -601,9 +601,9 @@
     <measurement kind="repose" particle="Peanut" surface="PMMA"/>
   </stage>
   <!-- The single-material piles that are cheap enough to run until they decide: a scallion pile
-       costs about 45 s and scatters by about 3 deg (four seeds at 0.2 J/m2 on the start values:
-       33.0, 35.4, 38.6, 31.8 deg), so about 35 piles know its mean to 1 deg; up to 80 here (an
-       hour on one core). A peanut pile (3-7 minutes, about 5 deg between seeds: 40.1-50.7 deg at
+       costs about 45 s and scatters by about 3 deg (20 seeds at 0.2 J/m2 on the start values:
+       mean 34.4 deg, SD 3.0, 28.9 to 40.7, no plug), so about 35 piles know its mean to 1 deg; up
+       to 80 here (an hour on one core). A peanut pile (3-7 minutes, about 5 deg between seeds: 40.1-50.7 deg at
        0.39 J/m2 on the start values) would need about 100, and stays with the mixture above. -->
   <stage name="validation-scallion-pile" method="validate" repeats="10" max-repeats="80" seed="101"
          tolerance="1 deg" note="4.1">
