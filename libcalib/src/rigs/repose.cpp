@@ -412,9 +412,9 @@ RepeatValue measure(const RigScene& scene, const refsolver::Trajectory& trajecto
         last.bodies.size(), last.t));
   // More than plug_fraction (default half) of the fill still in the funnel: what lies on the plate
   // is a heap of the pieces that fell first, not the fill's pile, and a lab would not photograph
-  // it. Measured, such heaps read low (Kung Pao chicken dice at 0.88 J/m2: 3 of 20 seeds kept 38-55
-  // of 68 pieces in the funnel and read 6.7-28 deg, pulling the mean of the 20 from 37.1 down to
-  // 34.6 deg).
+  // it. Measured, such heaps read low (Kung Pao chicken dice at 0.88 J/m2: 3 of 20 seeds kept
+  // 38-55 of their 74-76 pieces in the funnel and read 6.7-28 deg, pulling the mean of the 20 from
+  // 37.1 down to 34.6 deg).
   const std::size_t carried = last.bodies.size() - on_plate.bodies.size();
   if (static_cast<double>(carried) > scene.context.at("plug_fraction") * static_cast<double>(last.bodies.size()))
     throw std::runtime_error(fmt::format(
