@@ -43,6 +43,11 @@ std::string key_text(const io::Deck& deck, const TestSpec& spec, unsigned long s
   // everything on plates keeps its key (and a finished campaign its PMMA runs).
   for (const auto& m : deck.materials)
     if (m.name == spec.surface && m.type != io::MaterialType::equipment) text += "board=lab-flat-equivalent-pitch\n";
+  // A sliding rig's cluster board reaches one piece radius past the piece since this line (three
+  // before; the same pose and board seed): slides stored on the larger boards must miss.
+  if (spec.kind == "sliding")
+    for (const auto& m : deck.materials)
+      if (m.name == spec.surface && m.type != io::MaterialType::equipment) text += "sliding=board-2-reach\n";
   // A pile stops since this line once its pieces on the plate are at rest, leaving out those the
   // funnel carries (repose.cpp): piles stored before must miss.
   if (spec.kind == "repose") text += "repose=stop-without-carried-pieces\n";
