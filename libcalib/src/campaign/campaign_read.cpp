@@ -35,7 +35,7 @@ const std::vector<std::string> kCommonStageAttributes = {"name", "method", "repe
 std::vector<std::string> method_attributes(StageMethod m) {
   switch (m) {
     case StageMethod::sweep: return {};
-    case StageMethod::solve: return {"tolerance", "max-evaluations"};
+    case StageMethod::solve: return {"tolerance", "max-evaluations", "way-of"};
     case StageMethod::pick_closer: return {"rule"};
     case StageMethod::steepest_ascent: return {"response", "steps", "stop"};
     case StageMethod::box_behnken: return {"response", "centre-points", "model"};
@@ -46,7 +46,7 @@ std::vector<std::string> method_attributes(StageMethod m) {
   return {};
 }
 const std::vector<std::string> kAllMethodAttributes = {
-    "tolerance", "max-evaluations", "rule", "response", "steps", "stop", "centre-points", "model",
+    "tolerance", "max-evaluations", "way-of", "rule", "response", "steps", "stop", "centre-points", "model",
     "alpha", "surface", "solutions", "max-repeats"};
 
 /// Child elements each method takes (besides <set>, which every running method takes).
@@ -358,6 +358,7 @@ class CampaignReader {
       if (!kept(s.name)) continue;
       std::vector<std::string> refs;
       if (!s.surface_stage.empty()) refs.push_back(s.surface_stage);
+      if (!s.way_of.empty()) refs.push_back(s.way_of);
       for (const StageFactor& f : s.factors)
         if (!f.from_stage.empty()) refs.push_back(f.from_stage);
       for (const std::string& r : refs)
@@ -399,6 +400,7 @@ class CampaignReader {
     s.method = *method;
     check_stage_attributes(e, s.method);
     read_stage_children(e, s);
+    if (s.method == StageMethod::solve) read_way_of(e, s);
     read_method_attributes(e, s);
     check_requirements(e, s);
     c_.stages.push_back(std::move(s));
@@ -701,6 +703,27 @@ class CampaignReader {
                   .value_or(CcdAlpha::rotatable);
   }
 
+  /// way-of: the solve takes the measurements of an earlier pick-closer stage (both, in its order;
+  /// the run uses the one that stage kept), so it has none of its own.
+  void read_way_of(const XMLElement* e, CampaignStage& s) {
+    const auto name = text(e, "way-of", false);
+    if (!name) return;
+    s.way_of = *name;
+    const CampaignStage* src = c_.stage(*name);
+    if (!src || src->method != StageMethod::pick_closer) {
+      error(e, "way-of",
+            quote(*name) + (src ? " (a " + std::string(stage_method_name(src->method)) + " stage)" : ""),
+            "the name of an earlier pick-closer stage");
+      return;
+    }
+    if (!s.measurements.empty()) {
+      error(e, "way-of", "a solve stage with way-of and its own <measurement>",
+            "no <measurement>: the solve measures the way " + quote(*name) + " kept");
+      return;
+    }
+    s.measurements = src->measurements;
+  }
+
   void read_surface(const XMLElement* e, CampaignStage& s) {
     const auto name = text(e, "surface", true);
     if (!name) return;
@@ -724,7 +747,10 @@ class CampaignReader {
       case StageMethod::sweep:
       case StageMethod::solve:
         need(s.parameter.has_value(), "a " + method + " stage without <parameter>", "one <parameter>");
-        need(n == 1, "a " + method + " stage with " + std::to_string(n) + " <measurement>", "one <measurement>");
+        if (!s.way_of.empty()) break;  // the pick-closer's two (read_way_of); an error there said why
+        need(n == 1, "a " + method + " stage with " + std::to_string(n) + " <measurement>",
+             s.method == StageMethod::solve ? "one <measurement>, or way-of=\"PICK-CLOSER STAGE\""
+                                            : "one <measurement>");
         break;
       case StageMethod::pick_closer:
         need(s.parameter.has_value(), "a pick-closer stage without <parameter>", "one <parameter>");

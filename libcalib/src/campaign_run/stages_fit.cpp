@@ -159,7 +159,19 @@ void run_sweep_stage(StageContext& c, StageOutcome& out) {
 
 void run_solve_stage(StageContext& c, StageOutcome& out) {
   const CampaignStage& s = *out.stage;
-  const io::LabMeasurement& lab = c.lab_of(s.measurements.at(0));
+  std::size_t way = 0;
+  std::string way_note;
+  if (!s.way_of.empty()) {
+    // The way an earlier pick-closer kept: known only once it ran, on this deck.
+    const StageOutcome* pick = c.outcome(s.way_of);
+    if (!pick || !pick->chosen) {
+      out.message = fmt::format("stage '{}' kept no way to solve on (see that stage)", s.way_of);
+      return;
+    }
+    way = static_cast<std::size_t>(*pick->chosen);
+    way_note = fmt::format(" (on {}, the way '{}' kept)", s.measurements.at(way).text(), s.way_of);
+  }
+  const io::LabMeasurement& lab = c.lab_of(s.measurements.at(way));
   SolveOptions o;
   o.parameter = s.parameter->path;
   o.lower = s.parameter->min->value;
@@ -176,8 +188,8 @@ void run_solve_stage(StageContext& c, StageOutcome& out) {
   }
   set_result(c, out, s.parameter->path, out.solve->estimate);
   out.ok = true;
-  out.message = fmt::format("{} = {:.4g} after {} simulations: {}", s.parameter->path, out.solve->estimate,
-                            out.solve->simulations, out.solve->message);
+  out.message = fmt::format("{} = {:.4g} after {} simulations{}: {}", s.parameter->path, out.solve->estimate,
+                            out.solve->simulations, way_note, out.solve->message);
 }
 
 void run_pick_closer_stage(StageContext& c, StageOutcome& out) {

@@ -198,6 +198,9 @@ struct CampaignStage {
   /// solve.hpp's); validate: the acceptance of measurements without their own (nullopt = report only).
   std::optional<Tolerance> tolerance;
   int max_evaluations = 24;  ///< solve: simulated parameter values at most (solve.hpp's default)
+  /// solve: an earlier pick-closer stage (`way-of`). The solve then takes that stage's two
+  /// measurements and solves on the one it kept, whichever that turns out to be on this deck.
+  std::string way_of;
   /// validate: a row left undecided by `repeats` (ComparisonRow::Verdict) is run again with the
   /// repeats that would know its mean to the tolerance (plus a fifth), up to this many; 0 = never.
   int max_repeats = 0;

@@ -1,0 +1,106 @@
+// A solve stage with way-of solves on the measurement an earlier pick-closer kept, whichever of
+// its two that was on this deck (the sample's board second passes: a cross pair's static friction
+// solved again in the way its first pass kept).
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "campaign_test_support.hpp"
+#include "demcal/calib/campaign.hpp"
+
+using namespace demcal;
+
+namespace {
+
+const char* const kStages = R"(
+  <stage name="pick" method="pick-closer" rule="closed-form">
+    <parameter path="interaction:Body:Plate:restitution" values="0.3:0.9:0.2"/>
+    <measurement kind="drop" particle="Ball2" surface="Plate"/>
+    <measurement kind="drop" particle="Ball" surface="Plate"/>
+    <fit model="linear" x="parameter"/>
+  </stage>
+  <stage name="pick-2" method="solve" way-of="pick" tolerance="0.5 %">
+    <parameter path="interaction:Body:Plate:restitution" min="0.3" max="0.9"/>
+  </stage>
+)";
+
+std::string campaign_text(const std::string& stages) {
+  return R"(<campaign format="demcal-campaign" version="1" name="way of">
+  <deck href="deck.xml"/>
+  <lab href="lab.xml"/>
+  <defaults repeats="1" seed="1"/>)" +
+         stages + "</campaign>\n";
+}
+
+}  // namespace
+
+TEST_CASE("campaign: a solve with way-of takes the pick-closer's two measurements", "[campaign][way-of]") {
+  const auto r = calib::read_campaign_string(campaign_text(kStages), "w.xml");
+  INFO(r.diagnostics.format());
+  REQUIRE(r.campaign);
+  CHECK(r.diagnostics.items.empty());
+  const calib::CampaignStage& s = r.campaign->stages.at(1);
+  CHECK(s.way_of == "pick");
+  REQUIRE(s.measurements.size() == 2);
+  CHECK(s.measurements[0].text() == "drop Ball2 on Plate");
+  CHECK(s.measurements[1].text() == "drop Ball on Plate");
+
+  // Its own measurement besides way-of is a contradiction, said on the stage's line.
+  const std::string both = R"(
+  <stage name="pick" method="pick-closer">
+    <parameter path="interaction:Body:Plate:restitution" values="0.3:0.9:0.2"/>
+    <measurement kind="drop" particle="Ball2" surface="Plate"/>
+    <measurement kind="drop" particle="Ball" surface="Plate"/>
+    <fit model="linear" x="parameter"/>
+  </stage>
+  <stage name="pick-2" method="solve" way-of="pick">
+    <parameter path="interaction:Body:Plate:restitution" min="0.3" max="0.9"/>
+    <measurement kind="drop" particle="Ball" surface="Plate"/>
+  </stage>
+)";
+  const auto bad = calib::read_campaign_string(campaign_text(both), "w.xml");
+  CHECK_FALSE(bad.campaign);
+  REQUIRE(bad.diagnostics.error_count() == 1);
+  CHECK(bad.diagnostics.items.back().format() ==
+        "w.xml:11: stage@way-of: found a solve stage with way-of and its own <measurement>, expected no "
+        "<measurement>: the solve measures the way 'pick' kept");
+}
+
+TEST_CASE("campaign: a preset cannot keep a way-of solve without its pick-closer", "[campaign][way-of]") {
+  const auto r = calib::read_campaign_string(
+      campaign_text("\n  <preset name=\"p\" stages=\"pick-2\"/>" + std::string(kStages)), "w.xml");
+  CHECK_FALSE(r.campaign);
+  CHECK_THAT(r.diagnostics.format(),
+             Catch::Contains("w.xml:5: preset@stages: found 'pick-2' without 'pick', expected every stage that "
+                             "'pick-2' builds on (add 'pick')"));
+}
+
+TEST_CASE("campaign: a solve with way-of solves on the way the pick-closer kept", "[campaign][way-of]") {
+  // Two balls dropped from 0.3 m rebound e^2 H. The lab's Ball rebounds 75 mm (e = 0.5); its Ball2
+  // 400 mm, more than any restitution gives (the line reads e = 1.35: no estimate). So the pick
+  // keeps its second measurement, the Ball, and the solve must solve on that one: e = 0.5. Solved
+  // on the first (Ball2) it would find no bracket in [0.3, 0.9].
+  io::Deck deck = test::campaign_ball_deck();
+  deck.particle_types.push_back(test::sphere_type("Ball2", "Body", 4e-3));
+  io::LabData lab = test::ball_drop_lab(0.075);
+  io::LabMeasurement ball2 = lab.measurements.at(0);
+  ball2.particle = "Ball2";
+  ball2.value = 0.4;
+  lab.measurements.push_back(ball2);
+
+  const calib::CampaignResult r = test::run_campaign_text(campaign_text(kStages), deck, lab, "way-of");
+  REQUIRE(r.stages.size() == 2);
+  const auto& pick = r.stages[0];
+  INFO(pick.message);
+  REQUIRE(pick.chosen);
+  CHECK(*pick.chosen == 1);
+  const auto& solve = r.stages[1];
+  INFO(solve.message);
+  REQUIRE(solve.ok);
+  CHECK_THAT(solve.message, Catch::Contains("(on drop Ball on Plate, the way 'pick' kept)"));
+  REQUIRE(solve.solve);
+  CHECK(solve.solve->target == 0.075);
+  // 0.5 % of 75 mm in the rebound is 0.25 % in e (h ~ e^2).
+  CHECK(solve.solve->estimate == Approx(0.5).epsilon(0.003));
+  CHECK(r.final_deck.interactions[0].restitution == Approx(0.5).epsilon(0.003));
+}
