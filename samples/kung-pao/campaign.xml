@@ -9,11 +9,11 @@
   according to the calibration results" of the earlier sections). The deck's start values are the
   paper's EDEM results; our solver need not land on them, it must land on the lab values.
 
-  Cost (simulations = points x repeats): static friction 12 sweeps x 9 x 10 = 1080 sliding runs;
-  rolling friction 3 x 10 x 400 = 12000 cheap runs on PMMA, 9 x 10 x 100 = 9000 on cluster boards
+  Cost (simulations = points x repeats): static friction 12 sweeps x 9 x 10 = 1080 sliding runs,
+  then on the cluster boards root searches of 4-10 x 300-500 slides (0.2-2.5 s each); rolling friction 3 x 10 x 400 = 12000 cheap runs on PMMA, 9 x 10 x 100 = 9000 on cluster boards
   and 3 x 2 x 100 = 600 cross-checks; restitution 3 x 9 x 200 = 5400 drops on PMMA, 6 x 9 x 100 =
   5400 on boards; their second pass on PMMA, root searches of 4-9 x 400 and 4-9 x 1000 runs, and on
-  the cluster boards, of 4-9 x 200, and a third pass of the boards' rolling, 4-8 x 200 each;
+  the cluster boards, of 4-9 x 200 (rolling) and 4-9 x 1000-1500 (drops), and a third pass of the boards' rolling, 4-8 x 200 each;
   surface energy 11 x 20 chicken piles (2 s each) and 2 x 11 x 3 = 66 peanut and scallion piles,
   then up to 5 x 3 + 17 + 5 x 10 = 82 mixture piles, 20-500 chicken and 10-80 scallion
   validation piles and 2 x 10 others. The peanut and mixture piles dominate (about 7 minutes each on one core). The preset "quick" runs 2 repeats, 5 points
@@ -40,7 +40,9 @@
        cluster boards) with their validations, without the piles. -->
   <preset name="boards"
           stages="sf-chicken-pmma sf-peanut-pmma sf-scallion-pmma sf-chicken-chicken sf-peanut-peanut
-                  sf-scallion-scallion sf-chicken-peanut sf-chicken-scallion sf-peanut-scallion rf-chicken-pmma
+                  sf-scallion-scallion sf-chicken-peanut sf-chicken-scallion sf-peanut-scallion
+                  sf-chicken-chicken-2 sf-peanut-peanut-2 sf-scallion-scallion-2 sf-chicken-peanut-2
+                  sf-chicken-scallion-2 sf-peanut-scallion-2 rf-chicken-pmma
                   rf-peanut-pmma rf-scallion-pmma rf-chicken-chicken rf-peanut-peanut rf-scallion-scallion
                   rf-chicken-peanut rf-chicken-scallion rf-peanut-scallion e-chicken-pmma e-peanut-pmma
                   e-scallion-pmma e-chicken-chicken e-peanut-peanut e-scallion-scallion e-chicken-peanut
@@ -135,6 +137,50 @@
     <measurement kind="sliding" particle="Peanut" surface="Scallion"/>
     <measurement kind="sliding" particle="Scallion" surface="Peanut"/>
     <fit model="quadratic" x="parameter"/>
+  </stage>
+
+  <!-- Second pass on the cluster boards: the mean of the first pass's 10 slides per value is known
+       only to +- 2-10 deg (1.96 standard errors: one slide on a board scatters by 4-17 deg), so the
+       sweeps above read each coefficient to about +- 0.05; validated over 100 slides, chicken on
+       chicken read 54.7 deg against the lab's 51.0 and scallion on peanut 38.4 against 41.8. Each
+       value is solved again on the mean of 300-500 slides (seeds 1-300 or 1-500: the validation's), to
+       0.3 deg: 500 where one slide scatters by 8-9 deg (chicken on chicken, scallion on scallion,
+       scallion on peanut), so that the validation's 1 deg is decided (1.96 x 8.9 / sqrt(500) =
+       0.78 deg). A cross pair is solved in the way its pick-closer kept (way-of), whichever that
+       was. The brackets hold the first pass's readings with room: 0.4 .. 0.8 gave 42-60 deg for
+       chicken on chicken (lab 51.0), 0.2 .. 0.6 every other kept way's lab value. -->
+  <stage name="sf-chicken-chicken-2" method="solve" repeats="500" tolerance="0.3 deg" max-evaluations="10" note="second pass">
+    <set path="interaction:Chicken:Chicken:rolling_friction" value="2"/>
+    <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
+    <parameter path="interaction:Chicken:Chicken:static_friction" min="0.4" max="0.8"/>
+    <measurement kind="sliding" particle="Chicken" surface="Chicken"/>
+  </stage>
+  <stage name="sf-peanut-peanut-2" method="solve" repeats="300" tolerance="0.3 deg" max-evaluations="10" note="second pass">
+    <set path="interaction:Peanut:Peanut:rolling_friction" value="2"/>
+    <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
+    <parameter path="interaction:Peanut:Peanut:static_friction" min="0.2" max="0.6"/>
+    <measurement kind="sliding" particle="Peanut" surface="Peanut"/>
+  </stage>
+  <stage name="sf-scallion-scallion-2" method="solve" repeats="500" tolerance="0.3 deg" max-evaluations="10" note="second pass">
+    <set path="interaction:Scallion:Scallion:rolling_friction" value="2"/>
+    <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
+    <parameter path="interaction:Scallion:Scallion:static_friction" min="0.2" max="0.6"/>
+    <measurement kind="sliding" particle="Scallion" surface="Scallion"/>
+  </stage>
+  <stage name="sf-chicken-peanut-2" method="solve" way-of="sf-chicken-peanut" repeats="300" tolerance="0.3 deg" max-evaluations="10" note="second pass, the way kept">
+    <set path="interaction:Chicken:Peanut:rolling_friction" value="2"/>
+    <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
+    <parameter path="interaction:Chicken:Peanut:static_friction" min="0.2" max="0.6"/>
+  </stage>
+  <stage name="sf-chicken-scallion-2" method="solve" way-of="sf-chicken-scallion" repeats="300" tolerance="0.3 deg" max-evaluations="10" note="second pass, the way kept">
+    <set path="interaction:Chicken:Scallion:rolling_friction" value="2"/>
+    <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
+    <parameter path="interaction:Chicken:Scallion:static_friction" min="0.2" max="0.6"/>
+  </stage>
+  <stage name="sf-peanut-scallion-2" method="solve" way-of="sf-peanut-scallion" repeats="500" tolerance="0.3 deg" max-evaluations="10" note="second pass, the way kept">
+    <set path="interaction:Peanut:Scallion:rolling_friction" value="2"/>
+    <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
+    <parameter path="interaction:Peanut:Scallion:static_friction" min="0.2" max="0.6"/>
   </stage>
 
   <!-- ==== 3.3 Rolling friction: 60 deg ramp, released 200 mm up, distance L on the board ==========
@@ -315,10 +361,13 @@
        friction at the deck's start restitutions (0.12-0.35); the restitution stages then raised the
        board restitutions to 0.37-0.57, and the pieces bounced and rolled 18-51 % farther than the
        lab (100 repeats each, standard errors 5-9 mm). A roll-out on a board scatters by two thirds
-       of its mean: 200 repeats for the rolling (a standard error near 5 %) and for the drops
-       (seeds 1-200 of the validation's 1000), and a 2 % tolerance (finer would chase the repeats'
-       own scatter). The
-       lower bound is 0: four of the nine first-pass fits read a negative rolling friction. -->
+       of its mean: 200 repeats for the rolling (a standard error near 5 %) and a 2 % tolerance
+       (finer would chase the repeats' own scatter). The drops run 1000 (seeds 1-1000, the
+       validation's): a rebound on a board scatters by 60-80 % of its mean, so 200 drops knew it only
+       to +- 9-11 %, and solved on 200 the chicken on chicken and on scallion rebounded 5.9 % and
+       6.2 % short over the validation's 1000 (tolerance 5 %). A peanut on a scallion board scatters
+       by 80 %: 1500 (1.96 x 0.8 / sqrt(1500) = 4.1 %). The lower bound is 0: four of the nine
+       first-pass fits read a negative rolling friction. -->
   <stage name="rf-chicken-chicken-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Chicken:rolling_friction" min="0" max="0.38"/>
@@ -334,50 +383,47 @@
     <parameter path="interaction:Scallion:Scallion:rolling_friction" min="0" max="0.38"/>
     <measurement kind="rolling" particle="Scallion" surface="Scallion"/>
   </stage>
-  <stage name="e-chicken-chicken-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
+  <stage name="e-chicken-chicken-2" method="solve" repeats="1000" tolerance="2 %" note="second pass">
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Chicken:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Chicken" surface="Chicken"/>
   </stage>
-  <stage name="e-peanut-peanut-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
+  <stage name="e-peanut-peanut-2" method="solve" repeats="1000" tolerance="2 %" note="second pass">
     <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Peanut:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Peanut" surface="Peanut"/>
   </stage>
-  <stage name="e-scallion-scallion-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
+  <stage name="e-scallion-scallion-2" method="solve" repeats="1000" tolerance="2 %" note="second pass">
     <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Scallion:Scallion:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Scallion" surface="Scallion"/>
   </stage>
-  <!-- The cross pairs: their rolling friction solved again in the way the pick-closer kept (the
-       paper's Table 3 ways: peanut and scallion on a chicken board, scallion on a peanut board), then
-       their restitution in the drop their first pass measured. -->
-  <stage name="rf-chicken-peanut-2" method="solve" repeats="200" tolerance="2 %" note="second pass, the way kept">
+  <!-- The cross pairs: their rolling friction solved again in the way the pick-closer kept (way-of;
+       on this deck the paper's Table 3 ways: peanut and scallion on a chicken board, scallion on a
+       peanut board), then their restitution in the drop their first pass measured. -->
+  <stage name="rf-chicken-peanut-2" method="solve" way-of="rf-chicken-peanut" repeats="200" tolerance="2 %" note="second pass, the way kept">
     <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Peanut:rolling_friction" min="0" max="0.38"/>
-    <measurement kind="rolling" particle="Peanut" surface="Chicken"/>
   </stage>
-  <stage name="rf-chicken-scallion-2" method="solve" repeats="200" tolerance="2 %" note="second pass, the way kept">
+  <stage name="rf-chicken-scallion-2" method="solve" way-of="rf-chicken-scallion" repeats="200" tolerance="2 %" note="second pass, the way kept">
     <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Scallion:rolling_friction" min="0" max="0.38"/>
-    <measurement kind="rolling" particle="Scallion" surface="Chicken"/>
   </stage>
-  <stage name="rf-peanut-scallion-2" method="solve" repeats="200" tolerance="2 %" note="second pass, the way kept">
+  <stage name="rf-peanut-scallion-2" method="solve" way-of="rf-peanut-scallion" repeats="200" tolerance="2 %" note="second pass, the way kept">
     <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Scallion:rolling_friction" min="0" max="0.38"/>
-    <measurement kind="rolling" particle="Scallion" surface="Peanut"/>
   </stage>
-  <stage name="e-chicken-peanut-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
+  <stage name="e-chicken-peanut-2" method="solve" repeats="1000" tolerance="2 %" note="second pass">
     <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Peanut:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Chicken" surface="Peanut"/>
   </stage>
-  <stage name="e-chicken-scallion-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
+  <stage name="e-chicken-scallion-2" method="solve" repeats="1000" tolerance="2 %" note="second pass">
     <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Scallion:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Chicken" surface="Scallion"/>
   </stage>
-  <stage name="e-peanut-scallion-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
+  <stage name="e-peanut-scallion-2" method="solve" repeats="1500" tolerance="2 %" note="second pass">
     <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Scallion:restitution" min="0.1" max="0.9"/>
     <measurement kind="drop" particle="Peanut" surface="Scallion"/>
@@ -401,20 +447,17 @@
     <parameter path="interaction:Scallion:Scallion:rolling_friction" min="0" max="0.38"/>
     <measurement kind="rolling" particle="Scallion" surface="Scallion"/>
   </stage>
-  <stage name="rf-chicken-peanut-3" method="solve" repeats="200" tolerance="2 %" note="third pass, the way kept">
+  <stage name="rf-chicken-peanut-3" method="solve" way-of="rf-chicken-peanut" repeats="200" tolerance="2 %" note="third pass, the way kept">
     <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Peanut:rolling_friction" min="0" max="0.38"/>
-    <measurement kind="rolling" particle="Peanut" surface="Chicken"/>
   </stage>
-  <stage name="rf-chicken-scallion-3" method="solve" repeats="200" tolerance="2 %" note="third pass, the way kept">
+  <stage name="rf-chicken-scallion-3" method="solve" way-of="rf-chicken-scallion" repeats="200" tolerance="2 %" note="third pass, the way kept">
     <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Scallion:rolling_friction" min="0" max="0.38"/>
-    <measurement kind="rolling" particle="Scallion" surface="Chicken"/>
   </stage>
-  <stage name="rf-peanut-scallion-3" method="solve" repeats="200" tolerance="2 %" note="third pass, the way kept">
+  <stage name="rf-peanut-scallion-3" method="solve" way-of="rf-peanut-scallion" repeats="200" tolerance="2 %" note="third pass, the way kept">
     <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Scallion:rolling_friction" min="0" max="0.38"/>
-    <measurement kind="rolling" particle="Scallion" surface="Peanut"/>
   </stage>
   <!-- ==== Validation of the board tests =========================================================
        As soon as their stages are done: the piles change only the food pairs' surface energies,
@@ -447,9 +490,10 @@
        For a cross pair one coefficient serves both ways, so the way pick-closer did not keep need
        not reproduce its lab value: the paper's Tables 2-3 show the same. -->
   <!-- A piece's sliding angle on a cluster board scatters by 3-16 deg, so 10 repeats know a mean
-       only to 2-10 deg against 1 deg: max-repeats runs an undecided row with the repeats its spread
-       asks for, up to 100 (a board sliding run costs 1-8 s); a row that needs more stays undecided. -->
-  <stage name="validation-boards-sliding" method="validate" repeats="10" max-repeats="100" tolerance="1 deg"
+       only to 2-10 deg against 1 deg. 300 (seeds 1-300, the second pass's), and max-repeats runs an
+       undecided row with the repeats its spread asks for, up to 500 (a board sliding run costs
+       0.2-2.5 s); a row that needs more stays undecided. -->
+  <stage name="validation-boards-sliding" method="validate" repeats="300" max-repeats="500" tolerance="1 deg"
          note="as the sliding stages measured">
     <set path="interaction:Chicken:Chicken:rolling_friction" value="2"/>
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
@@ -473,12 +517,13 @@
     <measurement kind="sliding" particle="Scallion" surface="Peanut"/>
     <measurement kind="sliding" particle="Scallion" surface="Scallion"/>
   </stage>
-  <!-- 1000 repeats (seeds 1-1000; the solves ran 1-200, the campaign's common random numbers). A
-       board roll-out's standard error is still 3-5 % of its mean over 200, so those knew each mean
-       only to 6-10 % (1.96 standard errors) against the 5 % tolerance, and every rolling row and
-       most drop rows would be undecided. 1000 know them to 3-4.5 %; about 30 more minutes on 2
-       cores (board runs cost 0.05-1.4 s). -->
-  <stage name="validation-boards" method="validate" repeats="1000" tolerance="5 %"
+  <!-- 1000 repeats (seeds 1-1000; the rolling solves ran 1-200, the drops 1-1000 or 1-1500: the
+       campaign's common random numbers). A board roll-out's standard error is still 3-5 % of its
+       mean over 200, so those knew each mean only to 6-10 % (1.96 standard errors) against the 5 %
+       tolerance, and every rolling row and most drop rows would be undecided. 1000 know them to
+       3-4.5 %, and an undecided row runs up to 1500; about 30 more minutes on 2 cores (board runs
+       cost 0.05-1.4 s). -->
+  <stage name="validation-boards" method="validate" repeats="1000" max-repeats="1500" tolerance="5 %"
          note="as the rolling and restitution stages measured">
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
     <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>

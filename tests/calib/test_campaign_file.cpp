@@ -57,7 +57,7 @@ TEST_CASE("the Kung Pao campaign loads and validates against its deck and lab", 
   // (PMMA sliding, PMMA rolling and drop, cluster-board sliding, cluster-board rolling and drop)
   // and the pile validations (the chicken's and scallion's apart: their cheaper piles run until
   // they decide).
-  CHECK(c.stages.size() == 64);
+  CHECK(c.stages.size() == 70);
   CHECK(stage(c, "validation-boards-sliding").measurements.size() == 9);
   CHECK(stage(c, "validation-boards").measurements.size() == 15);
   CHECK(c.defaults.repeats == 10);
@@ -296,6 +296,8 @@ TEST_CASE("each broken campaign gives one error, on its line", "[campaign]") {
        "7: parameter@path: found 'interaction:Chicken:Beef:static_friction', expected a parameter of the deck (no interaction between 'Chicken' and 'Beef'); e.g. interaction:Chicken:Chicken:static_friction, interaction:Chicken:Peanut:static_friction, interaction:Chicken:Scallion:static_friction"},
       {"unknown-stage-reference",
        "13: factor@from: found 'ascnet', expected the name of an earlier steepest-ascent stage"},
+      {"way-of-not-a-pick",
+       "11: stage@way-of: found 'sf' (a sweep stage), expected the name of an earlier pick-closer stage"},
       {"wrong-unit",
        "7: parameter@values: found '0.2:2.0:0.2 mm' (a length), expected a surface energy (J/m2, mJ/m2, N/m, mN/m; a bare number is J/m2) for jkr:Chicken:Chicken:surface_energy"},
       {"wrong-version",
@@ -458,12 +460,17 @@ TEST_CASE("a preset may run a subset of the stages, never one without what it bu
   CHECK(stage(first, "validation-pmma").repeats == 1000);
   // Every board test of every pair with its validations, no pile.
   const CampaignFile boards = calib::apply_preset(c, "boards");
-  CHECK(boards.stages.size() == 55);
+  CHECK(boards.stages.size() == 61);
+  // Static friction on the boards solved again on 300-500 slides, a cross pair in the way kept.
+  CHECK(stage(boards, "sf-chicken-chicken-2").repeats == 500);
+  CHECK(stage(boards, "sf-peanut-scallion-2").way_of == "sf-peanut-scallion");
+  CHECK(stage(boards, "rf-chicken-peanut-3").way_of == "rf-chicken-peanut");
+  CHECK(stage(boards, "e-peanut-scallion-2").repeats == 1500);
   // The second pass on the cluster boards: a root search on the simulation, 200 rolling repeats.
   CHECK(stage(boards, "rf-peanut-scallion-2").method == StageMethod::solve);
   CHECK(stage(boards, "rf-peanut-scallion-2").repeats == 200);
   CHECK(stage(boards, "validation-boards").repeats == 1000);
-  CHECK(stage(boards, "validation-boards-sliding").max_repeats == 100);
+  CHECK(stage(boards, "validation-boards-sliding").max_repeats == 500);
   // The quick preset's 2 repeats cap the extension too.
   CHECK(stage(calib::apply_preset(c, "quick"), "validation-boards-sliding").max_repeats == 2);
   // The third pass solves the boards' rolling again, after the second pass's restitutions.
