@@ -23,6 +23,12 @@ const char* const kStages = R"(
     <parameter path="interaction:Body:Plate:restitution" min="0.3" max="0.9"/>
   </stage>
 )";
+const char* const kValidation = R"(
+  <stage name="check" method="validate" tolerance="5 %">
+    <measurement kind="drop" particle="Ball2" surface="Plate"/>
+    <measurement kind="drop" particle="Ball" surface="Plate"/>
+  </stage>
+)";
 
 std::string campaign_text(const std::string& stages) {
   return R"(<campaign format="demcal-campaign" version="1" name="way of">
@@ -88,8 +94,8 @@ TEST_CASE("campaign: a solve with way-of solves on the way the pick-closer kept"
   ball2.value = 0.4;
   lab.measurements.push_back(ball2);
 
-  const calib::CampaignResult r = test::run_campaign_text(campaign_text(kStages), deck, lab, "way-of");
-  REQUIRE(r.stages.size() == 2);
+  const calib::CampaignResult r = test::run_campaign_text(campaign_text(std::string(kStages) + kValidation), deck, lab, "way-of");
+  REQUIRE(r.stages.size() == 3);
   const auto& pick = r.stages[0];
   INFO(pick.message);
   REQUIRE(pick.chosen);
@@ -103,4 +109,21 @@ TEST_CASE("campaign: a solve with way-of solves on the way the pick-closer kept"
   // 0.5 % of 75 mm in the rebound is 0.25 % in e (h ~ e^2).
   CHECK(solve.solve->estimate == Approx(0.5).epsilon(0.003));
   CHECK(r.final_deck.interactions[0].restitution == Approx(0.5).epsilon(0.003));
+
+  // The validation says which row is the way the pick did not keep, and counts its fail apart.
+  const auto& v = r.stages[2];
+  INFO(v.message);
+  REQUIRE(v.comparisons.size() == 2);
+  const calib::ComparisonRow& other = v.comparisons[0];
+  CHECK(other.ref.text() == "drop Ball2 on Plate");
+  CHECK(other.way_not_kept_by == "pick");
+  CHECK(other.way_kept == "drop Ball on Plate");
+  CHECK(other.verdict == calib::ComparisonRow::Verdict::fail);
+  CHECK(other.verdict_text() == "FAIL; the way not kept (pick kept drop Ball on Plate)");
+  const calib::ComparisonRow& kept = v.comparisons[1];
+  CHECK(kept.way_not_kept_by.empty());
+  CHECK(kept.verdict_text() == "pass");
+  CHECK(v.message ==
+        "1 of 2 within tolerance (1 of the fails in a way a pick-closer did not keep: one coefficient serves both "
+        "ways); largest relative error 81.2 %");
 }

@@ -15,11 +15,28 @@ namespace campaign_run {
 
 namespace {
 
+/// The latest earlier pick-closer that had `ref` as an alternative and kept the other one, if any.
+void mark_way_not_kept(const StageContext& c, ComparisonRow& row) {
+  for (auto it = c.done.rbegin(); it != c.done.rend(); ++it) {
+    const CampaignStage& p = *it->stage;
+    if (p.method != StageMethod::pick_closer || !it->chosen) continue;
+    for (std::size_t k = 0; k < p.measurements.size(); ++k)
+      if (p.measurements[k].text() == row.ref.text()) {
+        if (static_cast<int>(k) == *it->chosen) return;
+        row.way_not_kept_by = p.name;
+        row.way_kept = p.measurements.at(static_cast<std::size_t>(*it->chosen)).text();
+        return;
+      }
+  }
+}
+
 /// One row judged from its measurement (the tolerance resolved against its lab value).
-ComparisonRow judged_row(const CampaignStage& s, std::size_t i, const io::LabMeasurement& lab, const Measurement& m) {
+ComparisonRow judged_row(const StageContext& c, const CampaignStage& s, std::size_t i, const io::LabMeasurement& lab,
+                         const Measurement& m) {
   ComparisonRow row;
   row.stage = s.name;
   row.ref = s.measurements[i];
+  mark_way_not_kept(c, row);
   row.lab = &lab;
   row.simulated = m;
   row.relative_error = relative_error(m, lab);
@@ -57,7 +74,7 @@ void run_validate_stage(StageContext& c, StageOutcome& out) {
   }
   std::vector<Measurement> ms = run_virtual_tests(cases, c.options(s));
   for (const Measurement& m : ms) out.simulations += static_cast<int>(m.repeats.size());
-  for (std::size_t i = 0; i < ms.size(); ++i) out.comparisons.push_back(judged_row(s, i, *labs[i], ms[i]));
+  for (std::size_t i = 0; i < ms.size(); ++i) out.comparisons.push_back(judged_row(c, s, i, *labs[i], ms[i]));
   // max-repeats: undecided rows run again with the repeats their spread asks for (seeds 1..n: the
   // first ones come from the store), at most three times, since each round re-estimates the spread.
   for (int round = 0; round < 3 && s.max_repeats > 0; ++round) {
@@ -70,30 +87,37 @@ void run_validate_stage(StageContext& c, StageOutcome& out) {
       o.repeats = n;
       ms[i] = run_virtual_tests({cases[i]}, o).front();
       out.simulations += n - before;
-      out.comparisons[i] = judged_row(s, i, *labs[i], ms[i]);
+      out.comparisons[i] = judged_row(c, s, i, *labs[i], ms[i]);
       any = true;
     }
     if (!any) break;
   }
-  int passed = 0, undecided = 0, judged = 0;
+  int passed = 0, undecided = 0, judged = 0, failed_not_kept = 0;
   for (const ComparisonRow& row : out.comparisons) {
     if (!row.tolerance) continue;
     ++judged;
     passed += row.verdict == ComparisonRow::Verdict::pass ? 1 : 0;
     undecided += row.verdict == ComparisonRow::Verdict::undecided ? 1 : 0;
+    failed_not_kept += row.verdict == ComparisonRow::Verdict::fail && !row.way_not_kept_by.empty() ? 1 : 0;
   }
+  const std::string not_kept =
+      failed_not_kept == 0 ? ""
+                           : fmt::format(" ({} of the fails in a way a pick-closer did not keep: one coefficient "
+                                         "serves both ways)",
+                                         failed_not_kept);
   out.ok = true;
   double worst = 0;
   for (const auto& r : out.comparisons) worst = std::max(worst, r.relative_error);
   if (judged == 0)
     out.message = fmt::format("{} measurements; largest relative error {:.3g} %", out.comparisons.size(), 100 * worst);
   else if (undecided == 0)
-    out.message = fmt::format("{} of {} within tolerance; largest relative error {:.3g} %", passed, judged, 100 * worst);
+    out.message = fmt::format("{} of {} within tolerance{}; largest relative error {:.3g} %", passed, judged, not_kept,
+                              100 * worst);
   else
     out.message = fmt::format(
-        "{} of {} pass, {} fail, {} undecided (the simulated mean is known to worse than the tolerance: more "
+        "{} of {} pass, {} fail{}, {} undecided (the simulated mean is known to worse than the tolerance: more "
         "repeats would decide); largest relative error {:.3g} %",
-        passed, judged, judged - passed - undecided, undecided, 100 * worst);
+        passed, judged, judged - passed - undecided, not_kept, undecided, 100 * worst);
 }
 
 }  // namespace campaign_run
@@ -122,17 +146,20 @@ const char* ComparisonRow::verdict_name() const {
 }
 
 std::string ComparisonRow::verdict_text() const {
+  const std::string way =
+      way_not_kept_by.empty() ? "" : fmt::format("; the way not kept ({} kept {})", way_not_kept_by, way_kept);
   switch (verdict) {
-    case Verdict::pass: return "pass";
-    case Verdict::fail: return "FAIL";
-    case Verdict::report_only: return "report only";
+    case Verdict::pass: return "pass" + way;
+    case Verdict::fail: return "FAIL" + way;
+    case Verdict::report_only: return "report only" + way;
     case Verdict::undecided: break;
   }
   const double f = io::display_factor(simulated.display_unit, simulated.dimension);
   const std::string unit = simulated.display_unit.empty() ? "" : " " + simulated.display_unit;
   return fmt::format("undecided: mean known to +- {:.3g}{}, tolerance {:.3g}{} (about {} repeats would know it to the "
                      "tolerance)",
-                     uncertainty / f, unit, tolerance.value_or(0.0) / f, unit, repeats_for_tolerance());
+                     uncertainty / f, unit, tolerance.value_or(0.0) / f, unit, repeats_for_tolerance()) +
+         way;
 }
 
 }  // namespace demcal::calib

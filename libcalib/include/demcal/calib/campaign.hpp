@@ -89,8 +89,13 @@ struct ComparisonRow {
   const char* verdict_name() const;
   /// The verdict for a reader, in the measurement's display unit: "pass", "FAIL", "report only" or
   /// "undecided: mean known to +- 3.92 deg, tolerance 0.5 deg (about 123 repeats would know it to
-  /// the tolerance)". The report's table and the console summary both print it.
+  /// the tolerance)"; a row in the way a pick-closer did not keep adds "; the way not kept
+  /// (STAGE kept MEASUREMENT)". The report's table and the console summary both print it.
   std::string verdict_text() const;
+  /// A cross pair's measurement in the way a pick-closer stage did not keep (validate): that
+  /// stage's name and the measurement it kept; empty otherwise. One coefficient serves both ways,
+  /// so this way's lab value need not be reproduced (the paper's Tables 2-3 show the same).
+  std::string way_not_kept_by, way_kept;
   /// Undecided: the repeats that would know the mean to the tolerance, n (uncertainty /
   /// tolerance)^2 rounded up (the spread taken as measured); 0 otherwise.
   int repeats_for_tolerance() const;
