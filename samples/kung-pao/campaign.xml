@@ -143,7 +143,7 @@
        only to +- 2-10 deg (1.96 standard errors: one slide on a board scatters by 4-17 deg), so the
        sweeps above read each coefficient to about +- 0.05; validated over 100 slides, chicken on
        chicken read 54.7 deg against the lab's 51.0 and scallion on peanut 38.4 against 41.8. Each
-       value is solved again on the mean of 300-500 slides (seeds 1-300 or 1-500: the validation's), to
+       value is solved again on the mean of 300-500 slides (seeds 1-300 or 1-500, as the validation), to
        0.3 deg: 500 where one slide scatters by 8-9 deg (chicken on chicken, scallion on scallion,
        scallion on peanut), so that the validation's 1 deg is decided (1.96 x 8.9 / sqrt(500) =
        0.78 deg). A cross pair is solved in the way its pick-closer kept (way-of), whichever that
@@ -490,10 +490,10 @@
        For a cross pair one coefficient serves both ways, so the way pick-closer did not keep need
        not reproduce its lab value: the paper's Tables 2-3 show the same. -->
   <!-- A piece's sliding angle on a cluster board scatters by 3-16 deg, so 10 repeats know a mean
-       only to 2-10 deg against 1 deg. 300 (seeds 1-300, the second pass's), and max-repeats runs an
-       undecided row with the repeats its spread asks for, up to 500 (a board sliding run costs
-       0.2-2.5 s); a row that needs more stays undecided. -->
-  <stage name="validation-boards-sliding" method="validate" repeats="300" max-repeats="500" tolerance="1 deg"
+       only to 2-10 deg against 1 deg. 500 (seeds 1-500: the second pass's 1-300 or 1-500), and
+       max-repeats runs an undecided row with the repeats its spread asks for, up to 800 (a board
+       sliding run costs 0.2-2.5 s); a row that needs more stays undecided. -->
+  <stage name="validation-boards-sliding" method="validate" repeats="500" max-repeats="800" tolerance="1 deg"
          note="as the sliding stages measured">
     <set path="interaction:Chicken:Chicken:rolling_friction" value="2"/>
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>

@@ -470,7 +470,7 @@ TEST_CASE("a preset may run a subset of the stages, never one without what it bu
   CHECK(stage(boards, "rf-peanut-scallion-2").method == StageMethod::solve);
   CHECK(stage(boards, "rf-peanut-scallion-2").repeats == 200);
   CHECK(stage(boards, "validation-boards").repeats == 1000);
-  CHECK(stage(boards, "validation-boards-sliding").max_repeats == 500);
+  CHECK(stage(boards, "validation-boards-sliding").max_repeats == 800);
   // The quick preset's 2 repeats cap the extension too.
   CHECK(stage(calib::apply_preset(c, "quick"), "validation-boards-sliding").max_repeats == 2);
   // The third pass solves the boards' rolling again, after the second pass's restitutions.
