@@ -184,6 +184,11 @@ std::string deck_to_json(const Deck& deck) {
                         : json{{"fixed", s.time_step.value}}},
       {"duration", s.duration},
       {"save_interval", s.save_interval}};
+  if (s.gravity_turn.active())
+    j["simulation"]["gravity_turn"] = {{"axis", vec(s.gravity_turn.axis)},
+                                       {"rate", s.gravity_turn.rate},
+                                       {"start", s.gravity_turn.start},
+                                       {"end", s.gravity_turn.end}};
   return j.dump(2) + "\n";
 }
 

@@ -141,6 +141,7 @@ class DeckReader {
   void read_particles(const XMLElement* e);
   void read_factory(const XMLElement* e);
   void read_simulation(const XMLElement* e);
+  void read_gravity_turn(const XMLElement* e, GravityTurn& g);
   void load_mesh(const XMLElement* e, Geometry& g);
 
   std::string file_, directory_;
@@ -832,7 +833,8 @@ void DeckReader::read_factory(const XMLElement* e) {
 }
 
 void DeckReader::read_simulation(const XMLElement* e) {
-  check_attributes(e, {"gravity", "time_step", "duration", "save_interval"});
+  check_attributes(e, {"gravity", "time_step", "duration", "save_interval", "gravity_turn_axis", "gravity_turn_rate",
+                       "gravity_turn_start", "gravity_turn_end"});
   Simulation& s = deck_.simulation;
   s.source.line = e->GetLineNum();
   s.gravity = vector(e, "gravity", Dimension::acceleration, false).value_or(s.gravity);
@@ -846,6 +848,23 @@ void DeckReader::read_simulation(const XMLElement* e) {
   }
   if (const auto d = scalar(e, "duration", Dimension::time, kPositive, false)) s.duration = *d;
   if (const auto d = scalar(e, "save_interval", Dimension::time, kPositive, false)) s.save_interval = *d;
+  read_gravity_turn(e, s.gravity_turn);
+}
+
+void DeckReader::read_gravity_turn(const XMLElement* e, GravityTurn& g) {
+  const bool any = e->FindAttribute("gravity_turn_axis") || e->FindAttribute("gravity_turn_rate") ||
+                   e->FindAttribute("gravity_turn_start") || e->FindAttribute("gravity_turn_end");
+  if (!any) return;
+  // All four or none: a turn without its rate or its end would be a silent constant gravity.
+  g.axis = direction(e, "gravity_turn_axis", true).value_or(g.axis);
+  g.rate = scalar(e, "gravity_turn_rate", Dimension::angular_velocity, kAny, true).value_or(0.0);
+  g.start = scalar(e, "gravity_turn_start", Dimension::time, kNonNegative, true).value_or(0.0);
+  const auto end = scalar(e, "gravity_turn_end", Dimension::time, kNonNegative, true);
+  if (end && !(*end > g.start))
+    error(e->GetLineNum(), e->Name(), "gravity_turn_end", format_scalar(*end, Dimension::time),
+          "a time after gravity_turn_start (" + format_scalar(g.start, Dimension::time) + ")");
+  else if (end)
+    g.end = *end;
 }
 
 // ----------------------------------------------------------------------------------------------

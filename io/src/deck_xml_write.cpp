@@ -287,6 +287,11 @@ std::string write_deck_string(const Deck& deck, const DeckWriteOptions& options)
   t.scalar("time_step", s.time_step.value,
            s.time_step.is_fraction_of_rayleigh ? Dimension::fraction : Dimension::time);
   t.scalar("duration", s.duration, Dimension::time).scalar("save_interval", s.save_interval, Dimension::time);
+  if (s.gravity_turn.active())
+    t.vector("gravity_turn_axis", s.gravity_turn.axis, Dimension::dimensionless)
+        .scalar("gravity_turn_rate", s.gravity_turn.rate, Dimension::angular_velocity)
+        .scalar("gravity_turn_start", s.gravity_turn.start, Dimension::time)
+        .scalar("gravity_turn_end", s.gravity_turn.end, Dimension::time);
   t.close();
   out += "</deck>\n";
   return out;

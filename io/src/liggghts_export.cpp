@@ -420,7 +420,26 @@ LiggghtsExport export_liggghts(const Deck& deck, const LiggghtsExportOptions& op
   line("pair_coeff * *");
   line("timestep " + num(dt));
   const double g = norm(deck.simulation.gravity);
-  if (g > 0) {
+  if (g > 0 && deck.simulation.gravity_turn.active()) {
+    // g(t) = c + a cos(phi) + b sin(phi) (Rodrigues; io::GravityTurn), phi = rate (clamp(t) - start)
+    // written with comparisons: LIGGGHTS 3.8's formulas have no min() or max().
+    const io::GravityTurn& turn = deck.simulation.gravity_turn;
+    const Vec3 k = mul(turn.axis, 1.0 / norm(turn.axis));
+    const Vec3& g0 = deck.simulation.gravity;
+    const double kg = k[0] * g0[0] + k[1] * g0[1] + k[2] * g0[2];
+    const Vec3 c = mul(k, kg);
+    const Vec3 a{g0[0] - c[0], g0[1] - c[1], g0[2] - c[2]};
+    const Vec3 b{k[1] * g0[2] - k[2] * g0[1], k[2] * g0[0] - k[0] * g0[2], k[0] * g0[1] - k[1] * g0[0]};
+    line("variable demcal_t equal step*dt");
+    line(fmt::format("variable demcal_phi equal \"{}*((v_demcal_t-{})*(v_demcal_t>{})*(v_demcal_t<={})+{}*(v_demcal_t>{}))\"",
+                     num(turn.rate), num(turn.start), num(turn.start), num(turn.end), num(turn.end - turn.start),
+                     num(turn.end)));
+    const char* axis_name[3] = {"x", "y", "z"};
+    for (int i = 0; i < 3; ++i)
+      line(fmt::format("variable demcal_g{} equal \"{}+({})*cos(v_demcal_phi)+({})*sin(v_demcal_phi)\"", axis_name[i],
+                       num(c[i]), num(a[i]), num(b[i])));
+    line(fmt::format("fix gravity all gravity {} vector v_demcal_gx v_demcal_gy v_demcal_gz", num(g)));
+  } else if (g > 0) {
     const Vec3 u = mul(deck.simulation.gravity, 1.0 / g);
     line(fmt::format("fix gravity all gravity {} vector {} {} {}", num(g), num(u[0]), num(u[1]), num(u[2])));
   }

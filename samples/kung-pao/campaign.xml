@@ -10,7 +10,7 @@
   paper's EDEM results; our solver need not land on them, it must land on the lab values.
 
   Cost (simulations = points x repeats): static friction 12 sweeps x 9 x 10 = 1080 sliding runs,
-  then on the cluster boards root searches of 4-10 x 300-500 slides (0.2-2.5 s each); rolling friction 3 x 10 x 400 = 12000 cheap runs on PMMA, 9 x 10 x 100 = 9000 on cluster boards
+  then on the cluster boards root searches of 4-10 x 200 slides (0.03-0.3 s each); rolling friction 3 x 10 x 400 = 12000 cheap runs on PMMA, 9 x 10 x 100 = 9000 on cluster boards
   and 3 x 2 x 100 = 600 cross-checks; restitution 3 x 9 x 200 = 5400 drops on PMMA, 6 x 9 x 100 =
   5400 on boards; their second pass on PMMA, root searches of 4-9 x 400 and 4-9 x 1000 runs, and on
   the cluster boards, of 4-9 x 200 (rolling) and 4-9 x 1000-1500 (drops), and a third pass of the boards' rolling, 4-8 x 200 each;
@@ -86,27 +86,28 @@
     <fit model="quadratic" x="measurement"/>
   </stage>
   <!-- Same material: the piece on a cluster board of its own kind (3.2.2 - 3.2.4). On a board of
-       pieces one run's angle scatters by 5-13 deg (chicken on chicken at mu 0.3: 29.8 +- 13 deg,
-       seeds 1-10), so, as for restitution, the angle is fitted as a function of mu and inverted
-       (x="parameter"): mu as a function of that noisy angle would flatten the curve. -->
+       pieces one run's angle scatters by 0.2-4.5 deg (at mu = tan(lab angle), seeds 1-10), so, as
+       for restitution, the angle is fitted as a function of mu and inverted (x="parameter"): mu as
+       a function of that noisy angle would flatten the curve. The board's bumps add 1-9 deg to
+       atan(mu), so the 9 points run 0.3 .. 1.5 (tan 51.0 deg, chicken on chicken, is 1.23). -->
   <stage name="sf-chicken-chicken" method="sweep" note="3.2.2, Figure 6b">
     <set path="interaction:Chicken:Chicken:rolling_friction" value="2"/>
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
-    <parameter path="interaction:Chicken:Chicken:static_friction" values="0.3:1.1:0.1"/>
+    <parameter path="interaction:Chicken:Chicken:static_friction" values="0.3:1.5:0.15"/>
     <measurement kind="sliding" particle="Chicken" surface="Chicken"/>
     <fit model="quadratic" x="parameter"/>
   </stage>
   <stage name="sf-peanut-peanut" method="sweep" note="3.2.3, Figure 6c">
     <set path="interaction:Peanut:Peanut:rolling_friction" value="2"/>
     <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
-    <parameter path="interaction:Peanut:Peanut:static_friction" values="0.3:1.1:0.1"/>
+    <parameter path="interaction:Peanut:Peanut:static_friction" values="0.3:1.5:0.15"/>
     <measurement kind="sliding" particle="Peanut" surface="Peanut"/>
     <fit model="quadratic" x="parameter"/>
   </stage>
   <stage name="sf-scallion-scallion" method="sweep" note="3.2.4, Figure 6d">
     <set path="interaction:Scallion:Scallion:rolling_friction" value="2"/>
     <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
-    <parameter path="interaction:Scallion:Scallion:static_friction" values="0.3:1.1:0.1"/>
+    <parameter path="interaction:Scallion:Scallion:static_friction" values="0.3:1.5:0.15"/>
     <measurement kind="sliding" particle="Scallion" surface="Scallion"/>
     <fit model="quadratic" x="parameter"/>
   </stage>
@@ -117,7 +118,7 @@
   <stage name="sf-chicken-peanut" method="pick-closer" rule="closed-form" note="Table 2, kept: peanut on chicken board">
     <set path="interaction:Chicken:Peanut:rolling_friction" value="2"/>
     <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
-    <parameter path="interaction:Chicken:Peanut:static_friction" values="0.3:1.1:0.1"/>
+    <parameter path="interaction:Chicken:Peanut:static_friction" values="0.3:1.5:0.15"/>
     <measurement kind="sliding" particle="Chicken" surface="Peanut"/>
     <measurement kind="sliding" particle="Peanut" surface="Chicken"/>
     <fit model="quadratic" x="parameter"/>
@@ -125,7 +126,7 @@
   <stage name="sf-chicken-scallion" method="pick-closer" rule="closed-form" note="Table 2, kept: chicken on scallion board">
     <set path="interaction:Chicken:Scallion:rolling_friction" value="2"/>
     <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
-    <parameter path="interaction:Chicken:Scallion:static_friction" values="0.3:1.1:0.1"/>
+    <parameter path="interaction:Chicken:Scallion:static_friction" values="0.3:1.5:0.15"/>
     <measurement kind="sliding" particle="Chicken" surface="Scallion"/>
     <measurement kind="sliding" particle="Scallion" surface="Chicken"/>
     <fit model="quadratic" x="parameter"/>
@@ -133,54 +134,51 @@
   <stage name="sf-peanut-scallion" method="pick-closer" rule="closed-form" note="Table 2, kept: peanut on scallion board">
     <set path="interaction:Peanut:Scallion:rolling_friction" value="2"/>
     <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
-    <parameter path="interaction:Peanut:Scallion:static_friction" values="0.3:1.1:0.1"/>
+    <parameter path="interaction:Peanut:Scallion:static_friction" values="0.3:1.5:0.15"/>
     <measurement kind="sliding" particle="Peanut" surface="Scallion"/>
     <measurement kind="sliding" particle="Scallion" surface="Peanut"/>
     <fit model="quadratic" x="parameter"/>
   </stage>
 
-  <!-- Second pass on the cluster boards: the mean of the first pass's 10 slides per value is known
-       only to +- 2-10 deg (1.96 standard errors: one slide on a board scatters by 4-17 deg), so the
-       sweeps above read each coefficient to about +- 0.05; validated over 100 slides, chicken on
-       chicken read 54.7 deg against the lab's 51.0 and scallion on peanut 38.4 against 41.8. Each
-       value is solved again on the mean of 300-500 slides (seeds 1-300 or 1-500, as the validation), to
-       0.3 deg: 500 where one slide scatters by 8-9 deg (chicken on chicken, scallion on scallion,
-       scallion on peanut), so that the validation's 1 deg is decided (1.96 x 8.9 / sqrt(500) =
-       0.78 deg). A cross pair is solved in the way its pick-closer kept (way-of), whichever that
-       was. The brackets hold the first pass's readings with room: 0.4 .. 0.8 gave 42-60 deg for
-       chicken on chicken (lab 51.0), 0.2 .. 0.6 every other kept way's lab value. -->
-  <stage name="sf-chicken-chicken-2" method="solve" repeats="500" tolerance="0.3 deg" max-evaluations="10" note="second pass">
+  <!-- Second pass on the cluster boards: one slide on a board scatters by 0.2-4.5 deg (at mu =
+       tan(lab angle), seeds 1-10), so the first pass's 10 slides per value know each mean only to
+       +- 0.1-2.8 deg (1.96 standard errors), against the validation's 1 deg. Each value is solved
+       again on the mean of 200 slides (seeds 1-200, the validation's), to 0.3 deg: 1.96 x 4.5 /
+       sqrt(200) = 0.62 deg. A cross pair is solved in the way its pick-closer kept (way-of),
+       whichever that was. At mu = tan(lab angle) every pair slid within 0.6-7 deg above its lab
+       angle: the bracket 0.3 .. 1.5 holds them all. A slide costs 0.03-0.3 s. -->
+  <stage name="sf-chicken-chicken-2" method="solve" repeats="200" tolerance="0.3 deg" max-evaluations="10" note="second pass">
     <set path="interaction:Chicken:Chicken:rolling_friction" value="2"/>
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
-    <parameter path="interaction:Chicken:Chicken:static_friction" min="0.4" max="0.8"/>
+    <parameter path="interaction:Chicken:Chicken:static_friction" min="0.3" max="1.5"/>
     <measurement kind="sliding" particle="Chicken" surface="Chicken"/>
   </stage>
-  <stage name="sf-peanut-peanut-2" method="solve" repeats="300" tolerance="0.3 deg" max-evaluations="10" note="second pass">
+  <stage name="sf-peanut-peanut-2" method="solve" repeats="200" tolerance="0.3 deg" max-evaluations="10" note="second pass">
     <set path="interaction:Peanut:Peanut:rolling_friction" value="2"/>
     <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
-    <parameter path="interaction:Peanut:Peanut:static_friction" min="0.2" max="0.6"/>
+    <parameter path="interaction:Peanut:Peanut:static_friction" min="0.3" max="1.5"/>
     <measurement kind="sliding" particle="Peanut" surface="Peanut"/>
   </stage>
-  <stage name="sf-scallion-scallion-2" method="solve" repeats="500" tolerance="0.3 deg" max-evaluations="10" note="second pass">
+  <stage name="sf-scallion-scallion-2" method="solve" repeats="200" tolerance="0.3 deg" max-evaluations="10" note="second pass">
     <set path="interaction:Scallion:Scallion:rolling_friction" value="2"/>
     <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
-    <parameter path="interaction:Scallion:Scallion:static_friction" min="0.2" max="0.6"/>
+    <parameter path="interaction:Scallion:Scallion:static_friction" min="0.3" max="1.5"/>
     <measurement kind="sliding" particle="Scallion" surface="Scallion"/>
   </stage>
-  <stage name="sf-chicken-peanut-2" method="solve" way-of="sf-chicken-peanut" repeats="300" tolerance="0.3 deg" max-evaluations="10" note="second pass, the way kept">
+  <stage name="sf-chicken-peanut-2" method="solve" way-of="sf-chicken-peanut" repeats="200" tolerance="0.3 deg" max-evaluations="10" note="second pass, the way kept">
     <set path="interaction:Chicken:Peanut:rolling_friction" value="2"/>
     <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
-    <parameter path="interaction:Chicken:Peanut:static_friction" min="0.2" max="0.6"/>
+    <parameter path="interaction:Chicken:Peanut:static_friction" min="0.3" max="1.5"/>
   </stage>
-  <stage name="sf-chicken-scallion-2" method="solve" way-of="sf-chicken-scallion" repeats="300" tolerance="0.3 deg" max-evaluations="10" note="second pass, the way kept">
+  <stage name="sf-chicken-scallion-2" method="solve" way-of="sf-chicken-scallion" repeats="200" tolerance="0.3 deg" max-evaluations="10" note="second pass, the way kept">
     <set path="interaction:Chicken:Scallion:rolling_friction" value="2"/>
     <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
-    <parameter path="interaction:Chicken:Scallion:static_friction" min="0.2" max="0.6"/>
+    <parameter path="interaction:Chicken:Scallion:static_friction" min="0.3" max="1.5"/>
   </stage>
-  <stage name="sf-peanut-scallion-2" method="solve" way-of="sf-peanut-scallion" repeats="500" tolerance="0.3 deg" max-evaluations="10" note="second pass, the way kept">
+  <stage name="sf-peanut-scallion-2" method="solve" way-of="sf-peanut-scallion" repeats="200" tolerance="0.3 deg" max-evaluations="10" note="second pass, the way kept">
     <set path="interaction:Peanut:Scallion:rolling_friction" value="2"/>
     <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
-    <parameter path="interaction:Peanut:Scallion:static_friction" min="0.2" max="0.6"/>
+    <parameter path="interaction:Peanut:Scallion:static_friction" min="0.3" max="1.5"/>
   </stage>
 
   <!-- ==== 3.3 Rolling friction: 60 deg ramp, released 200 mm up, distance L on the board ==========
@@ -489,11 +487,11 @@
   <!-- The cluster-board tests, measured as their stages did (no cohesion; sliding without rolling).
        For a cross pair one coefficient serves both ways, so the way pick-closer did not keep need
        not reproduce its lab value: the paper's Tables 2-3 show the same. -->
-  <!-- A piece's sliding angle on a cluster board scatters by 3-16 deg, so 10 repeats know a mean
-       only to 2-10 deg against 1 deg. 500 (seeds 1-500: the second pass's 1-300 or 1-500), and
-       max-repeats runs an undecided row with the repeats its spread asks for, up to 800 (a board
-       sliding run costs 0.2-2.5 s); a row that needs more stays undecided. -->
-  <stage name="validation-boards-sliding" method="validate" repeats="500" max-repeats="800" tolerance="1 deg"
+  <!-- A piece's sliding angle on a cluster board scatters by 0.2-4.5 deg, so 10 repeats know a mean
+       only to 0.1-2.8 deg against 1 deg. 200 (seeds 1-200, the second pass's), and max-repeats
+       runs an undecided row with the repeats its spread asks for, up to 500 (a board sliding run
+       costs 0.03-0.3 s); a row that needs more stays undecided. -->
+  <stage name="validation-boards-sliding" method="validate" repeats="200" max-repeats="500" tolerance="1 deg"
          note="as the sliding stages measured">
     <set path="interaction:Chicken:Chicken:rolling_friction" value="2"/>
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>

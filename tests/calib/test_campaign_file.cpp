@@ -461,8 +461,8 @@ TEST_CASE("a preset may run a subset of the stages, never one without what it bu
   // Every board test of every pair with its validations, no pile.
   const CampaignFile boards = calib::apply_preset(c, "boards");
   CHECK(boards.stages.size() == 61);
-  // Static friction on the boards solved again on 300-500 slides, a cross pair in the way kept.
-  CHECK(stage(boards, "sf-chicken-chicken-2").repeats == 500);
+  // Static friction on the boards solved again on 200 slides, a cross pair in the way kept.
+  CHECK(stage(boards, "sf-chicken-chicken-2").repeats == 200);
   CHECK(stage(boards, "sf-peanut-scallion-2").way_of == "sf-peanut-scallion");
   CHECK(stage(boards, "rf-chicken-peanut-3").way_of == "rf-chicken-peanut");
   CHECK(stage(boards, "e-peanut-scallion-2").repeats == 1500);
@@ -470,7 +470,7 @@ TEST_CASE("a preset may run a subset of the stages, never one without what it bu
   CHECK(stage(boards, "rf-peanut-scallion-2").method == StageMethod::solve);
   CHECK(stage(boards, "rf-peanut-scallion-2").repeats == 200);
   CHECK(stage(boards, "validation-boards").repeats == 1000);
-  CHECK(stage(boards, "validation-boards-sliding").max_repeats == 800);
+  CHECK(stage(boards, "validation-boards-sliding").max_repeats == 500);
   // The quick preset's 2 repeats cap the extension too.
   CHECK(stage(calib::apply_preset(c, "quick"), "validation-boards-sliding").max_repeats == 2);
   // The third pass solves the boards' rolling again, after the second pass's restitutions.

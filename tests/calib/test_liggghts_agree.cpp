@@ -1,6 +1,6 @@
 // Proof that the engines agree, part 2 (part 1: test_liggghts_engine.cpp): a sphere pile's angle
 // of repose (the funnel rig: a moving funnel mesh, a lifted hopper, the plate) and the rigs on a
-// cluster board (fixed particles following a tilting board, and a static board under a rolling
+// cluster board (a fixed board under a turning gravity, and a static board under a rolling
 // sphere), bundled solver against LIGGGHTS on the same scene, each with its tolerance and the
 // measured values in comments. Tagged [liggghts]: each passes with a warning when `liggghts` is
 // not on PATH.
@@ -126,12 +126,14 @@ TEST_CASE("liggghts: a table slides on a tilting cluster board at nearly the sam
   INFO(b.text() << "\n" << l.text() << "\n" << each);
   REQUIRE(b.repeats_ok == 3);
   REQUIRE(l.repeats_ok == 3);
-  // 8 mm beads of "Bead" (G = 1 MPa) as the board, fixed and following the tilt (fix move
-  // rotate about the hinge, as demcal's follow), the four-sphere table on it, mu = 0.5, tilting at
-  // 20 deg/s from 10 deg. Seeds 1-3 (one board per seed; the table's yaw moves its feet over the
-  // 8 mm bumps):
-  //   bundled   30.32 28.80 30.13 deg, mean 29.75, SD 0.82
-  //   LIGGGHTS  31.46 30.07 31.94 deg, mean 31.16, SD 0.97
+  // 8 mm beads of "Bead" (G = 1 MPa) as the board, fixed, the four-sphere table on it, mu = 0.5,
+  // tilting at 20 deg/s from 10 deg: the board stays at 10 deg and gravity turns (LIGGGHTS: fix
+  // gravity with equal-style variables). Seeds 1-3 (one board per seed; the table's yaw moves its
+  // feet over the 8 mm bumps):
+  //   bundled   30.32 28.79 30.14 deg, mean 29.75, SD 0.84
+  //   LIGGGHTS  31.47 30.08 31.96 deg, mean 31.17, SD 0.98
+  // (a board that turned, carrying its beads by fix move: 30.32 28.80 30.13 and 31.46 30.07 31.94;
+  // without rolling friction nothing resists the table's turn with the board either way)
   // LIGGGHTS is steeper by 1.2 to 1.8 deg per seed, 1.41 deg on the means (1.9 standard errors
   // of the difference, 0.73 deg). Not traced to one cause; candidates: LIGGGHTS inserts the
   // multi-sphere table at a random point of a 0.5 mm cube above its deck position

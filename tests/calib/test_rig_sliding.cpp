@@ -104,7 +104,7 @@ TEST_CASE("sliding: a sphere with rolling friction rolls at atan(mu_r)", "[rigs]
   CHECK(m.extras.at("rolling_ratio") == Approx(1.0).margin(0.1));
 }
 
-TEST_CASE("sliding: the scene lies the body flat and tilts the board about its hinge",
+TEST_CASE("sliding: the scene lies the body flat and turns gravity about the hinge line",
           "[rigs][sliding]") {
   const io::Deck deck = table_deck(0.3, 0.0);
   calib::TestSpec spec;
@@ -118,11 +118,15 @@ TEST_CASE("sliding: the scene lies the body flat and tilts the board about its h
   const io::Geometry& board = scene.deck.geometries[0];
   CHECK(board.normal[0] == Approx(-std::sin(10 * kDeg)));
   CHECK(board.normal[2] == Approx(std::cos(10 * kDeg)));
-  REQUIRE(board.kinematics.size() == 1);
-  CHECK(board.kinematics[0].kind == io::Kinematic::Kind::rotation);
-  CHECK(board.kinematics[0].angular_velocity == Approx(1 * kDeg));  // the default rate
-  CHECK(board.kinematics[0].start == Approx(0.3));                 // after settling
-  // Tilting to 85 deg bounds the run.
+  // The board stays at start_angle; gravity turns about +y (the board's turn about -y, seen from
+  // the board) at the tilt rate after settling, up to a tilt of 85 deg, which bounds the run.
+  CHECK(board.kinematics.empty());
+  CHECK(scene.deck.simulation.gravity == io::Vec3{0, 0, -9.81});
+  const io::GravityTurn& turn = scene.deck.simulation.gravity_turn;
+  CHECK(turn.axis == io::Vec3{0, 1, 0});
+  CHECK(turn.rate == Approx(1 * kDeg));  // the default rate
+  CHECK(turn.start == Approx(0.3));      // after settling
+  CHECK(turn.end == Approx(0.3 + 75.0));
   CHECK(scene.options.duration == Approx(0.3 + 75.0));
 
   REQUIRE(scene.deck.particles.size() == 1);
@@ -145,7 +149,7 @@ TEST_CASE("sliding: the scene lies the body flat and tilts the board about its h
   CHECK_THROWS_AS(rig.build(deck, spec, 1), std::invalid_argument);
 }
 
-TEST_CASE("sliding: a bulk surface is a cluster board that tilts with the plate", "[rigs][sliding]") {
+TEST_CASE("sliding: a bulk surface is a cluster board that stays put with the plate", "[rigs][sliding]") {
   const io::Deck deck = table_deck(0.5, 0.0);
   calib::TestSpec spec;
   spec.kind = "sliding";
@@ -158,7 +162,7 @@ TEST_CASE("sliding: a bulk surface is a cluster board that tilts with the plate"
   for (std::size_t i = 1; i < scene.deck.particles.size(); ++i) {
     const auto& b = scene.deck.particles[i];
     CHECK(b.fixed);
-    CHECK(b.follow == "board");
+    CHECK(b.follow.empty());  // gravity turns, the board does not
     const auto shape = calib::rig_util::template_shape(scene.deck, *scene.deck.particle_type(b.type), 1.0);
     top = std::max(top, -calib::rig_util::lowest_point(shape, b.position, b.orientation, {0, 0, -1}));
   }
@@ -167,4 +171,19 @@ TEST_CASE("sliding: a bulk surface is a cluster board that tilts with the plate"
   const auto shape = calib::rig_util::template_shape(scene.deck, *scene.deck.particle_type("Table"), p.scale);
   CHECK(calib::rig_util::lowest_point(shape, p.position, p.orientation, {0, 0, 1}) >= top - 1e-12);
   CHECK(scene.context.at("cluster_board") == 1.0);
+}
+
+TEST_CASE("sliding: a body whose rolling friction stops it rolling turns with the board", "[rigs][sliding]") {
+  // A 5 mm sphere with mu_r = 2 cannot roll below atan(2) = 63 deg; with mu = 0.6 it slides at
+  // atan(mu) + lag. The standard rolling law opposes the body's own spin, so on a board that
+  // turned, the ball kept its orientation in the world and rolled back up the board by R x the
+  // turn: 0.35 mm over the 4 deg before it slid (the rig's old scene). With the board fixed and
+  // gravity turning, the ball at rest on it has no spin to resist, and stays where it lies.
+  const double mu = 0.6;
+  const calib::Measurement m = slide(table_deck(mu, 2.0), "Ball", std::atan(mu) / kDeg - 4.0);
+  INFO(m.text());
+  REQUIRE(m.repeats_ok == 1);
+  CHECK(m.display_value() == Approx(std::atan(mu) / kDeg + lag_deg(std::atan(mu), 1.0, 1.0)).margin(0.05));
+  CHECK(m.extras.at("uphill_creep") < 1e-6);
+  CHECK(m.extras.at("rolling") == 0.0);
 }

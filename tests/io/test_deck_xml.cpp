@@ -517,3 +517,31 @@ TEST_CASE("fixed particles: fixed and follow round-trip, written only when set, 
   CHECK(y.diagnostics.format().find("particle@fixed: found 'yes', expected one of true | false") !=
         std::string::npos);
 }
+
+TEST_CASE("a turning gravity round-trips, is written only when set, and needs all four values",
+          "[deck][roundtrip][gravity]") {
+  Deck d = everything_deck();
+  CHECK(write_deck_string(d).find("gravity_turn") == std::string::npos);
+  d.simulation.gravity_turn = {{0, 1, 0}, 5 * std::numbers::pi / 180, 0.3, 17.3};
+  const std::string text = write_deck_string(d);
+  CHECK(text.find("gravity_turn_rate=\"0.08726646259971647 rad/s\"") != std::string::npos);  // 5 deg/s
+  const DeckReadResult r = read_deck_string(text, "turn.xml");
+  INFO(r.diagnostics.format() << text);
+  REQUIRE(r.deck);
+  CHECK(r.diagnostics.items.empty());
+  CHECK(*r.deck == d);
+
+  // All four or none: a turn without its end would silently be a constant gravity.
+  std::string no_end = text;
+  const std::size_t at = no_end.find(" gravity_turn_end=");
+  no_end.erase(at, no_end.find('"', no_end.find('"', at) + 1) + 1 - at);
+  const DeckReadResult e = read_deck_string(no_end, "noend.xml");
+  CHECK_FALSE(e.deck);
+  CHECK(e.diagnostics.format().find("simulation@gravity_turn_end") != std::string::npos);
+  std::string backwards = text;
+  backwards.replace(backwards.find("gravity_turn_end=\"") + 18, 6, "0.1 s");
+  const DeckReadResult b = read_deck_string(backwards, "backwards.xml");
+  INFO(b.diagnostics.format());
+  CHECK_FALSE(b.deck);
+  CHECK(b.diagnostics.format().find("expected a time after gravity_turn_start (0.3 s)") != std::string::npos);
+}

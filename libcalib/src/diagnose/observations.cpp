@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numbers>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -20,8 +19,6 @@
 namespace demcal::calib::diagnose_detail {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kMaxBoardAngle = 85.0 * kDeg;  // the sliding rig's end of tilt
 
 /// Records body 0's centre of mass at every save.
 class Track : public refsolver::Observer {
@@ -129,10 +126,11 @@ Prediction predict_drop(const Observations& obs, Run& run) {
 /// Sliding: displacement downhill along the board, relative to it; phases before and after onset.
 Prediction predict_sliding(const Observations& obs, Run& run) {
   const auto& c = run.scene.context;
-  const double start = c.at("start_angle"), rate = c.at("tilt_rate"), settle = c.at("settle_time");
-  auto along = [&](const refsolver::Vec3& x, double t) {
-    const double theta = std::min(kMaxBoardAngle, start + rate * std::max(0.0, t - settle));
-    return x.x() * std::cos(theta) + x.z() * std::sin(theta);  // uphill coordinate
+  // The rig's board stays at start_angle while gravity turns (sliding.cpp): the uphill direction
+  // is that of the board at start_angle throughout.
+  const double start = c.at("start_angle");
+  auto along = [&](const refsolver::Vec3& x, double /*t*/) {
+    return x.x() * std::cos(start) + x.z() * std::sin(start);  // uphill coordinate
   };
   std::vector<double> s;
   const double u0 = along(run.track.x.front(), run.track.t.front());

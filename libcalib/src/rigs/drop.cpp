@@ -109,12 +109,6 @@ class DropStop : public refsolver::Observer {
   bool free_rising_ = false;
 };
 
-double gravity_magnitude(const io::Deck& deck) {
-  const double g = rig_util::norm(deck.simulation.gravity);
-  if (!(g > 0) || !std::isfinite(g))
-    throw std::invalid_argument("the drop test needs gravity; the deck's is zero");
-  return g;
-}
 
 RigScene build(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
   const Rig& rig = drop_rig();
@@ -125,7 +119,7 @@ RigScene build(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
     throw std::invalid_argument(fmt::format("drop_height must be > 0, got {} m", H));
   const io::ParticleType& pt = rig_util::require_particle_type(deck, spec.particle);
   rig_util::require_interaction(deck, pt.material, spec.surface);
-  const double g = gravity_magnitude(deck);
+  const double g = rig_util::gravity_magnitude(deck, "drop");
 
   RigScene scene;
   scene.deck = rig_util::scene_deck(deck, fmt::format("drop test: {} on {}", spec.particle, spec.surface));

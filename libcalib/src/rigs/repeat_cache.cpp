@@ -48,6 +48,9 @@ std::string key_text(const io::Deck& deck, const TestSpec& spec, unsigned long s
   if (spec.kind == "sliding")
     for (const auto& m : deck.materials)
       if (m.name == spec.surface && m.type != io::MaterialType::equipment) text += "sliding=board-2-reach\n";
+  // A sliding board stays put and gravity turns since this line (the board turned before, and the
+  // standard rolling law held pieces back from turning with it): every stored slide must miss.
+  if (spec.kind == "sliding") text += "sliding=gravity-turns\n";
   // A pile stops since this line once its pieces on the plate are at rest, leaving out those the
   // funnel carries (repose.cpp): piles stored before must miss.
   if (spec.kind == "repose") text += "repose=stop-without-carried-pieces\n";

@@ -275,8 +275,7 @@ RigScene build(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
     pieces += c.fraction * mass / c.mass;
   }
   const double pitch = 2.02 * b_max;  // 1 % clearance: no two pieces touch at t = 0
-  const double g = rig_util::norm(deck.simulation.gravity);
-  if (!(g > 0) || !std::isfinite(g)) throw std::invalid_argument("the repose test needs gravity; the deck's is zero");
+  const double g = rig_util::gravity_magnitude(deck, "repose");
   if (funnel.outlet_diameter < 2.0 * b_max * 1.05)
     throw std::invalid_argument(fmt::format(
         "funnel_outlet_diameter {} mm is narrower than the largest piece ({} mm)",

@@ -23,6 +23,13 @@ io::Vec3 cross(const io::Vec3& a, const io::Vec3& b) {
 }
 double norm(const io::Vec3& a) { return std::sqrt(dot(a, a)); }
 
+double gravity_magnitude(const io::Deck& deck, const char* test) {
+  const double g = norm(deck.simulation.gravity);
+  if (!(g > 0) || !std::isfinite(g))
+    throw std::invalid_argument(fmt::format("the {} test needs gravity; the deck's is zero", test));
+  return g;
+}
+
 io::Vec3 normalized(const io::Vec3& a) {
   const double n = norm(a);
   if (!(n > 0) || !std::isfinite(n))

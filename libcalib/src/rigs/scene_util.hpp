@@ -40,6 +40,9 @@ io::Vec3 mul(const io::Vec3& a, double s);
 double dot(const io::Vec3& a, const io::Vec3& b);
 io::Vec3 cross(const io::Vec3& a, const io::Vec3& b);
 double norm(const io::Vec3& a);
+/// |deck gravity| (m/s^2); std::invalid_argument naming `test` when it is zero or not finite (a
+/// rig lays its scene out along gravity).
+double gravity_magnitude(const io::Deck& deck, const char* test);
 /// a / |a|; throws std::invalid_argument for a zero or non-finite vector.
 io::Vec3 normalized(const io::Vec3& a);
 /// Hamilton product a * b (apply b, then a).

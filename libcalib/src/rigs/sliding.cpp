@@ -1,28 +1,34 @@
 // The sliding rig: a particle at rest on a board that tilts slowly about a hinge until it slides
 // (the seed paper's inclined-plane test, 3.2; lab mu = tan theta).
 //
-// Scene (world frame; the hinge line is the y axis through the origin):
-//  - board: at angle theta, its uphill direction is u = (cos theta, 0, sin theta) and its normal
-//    n = (-sin theta, 0, cos theta). An equipment surface is an infinite plane of that material
-//    through the hinge (the particle is stopped long before it could reach a real board's edge,
-//    so the edge changes nothing and a plane is the cheapest wall); a bulk surface is a cluster
-//    board: the same plane, of the surface material itself, covered with fixed particles of the
-//    surface material that follow it (rig_util::make_cluster_board).
+// Scene (the board's frame; the hinge line is the y axis through the origin):
+//  - board: at start_angle theta0, its uphill direction is u = (cos theta0, 0, sin theta0) and its
+//    normal n = (-sin theta0, 0, cos theta0). An equipment surface is an infinite plane of that
+//    material through the hinge (the particle is stopped long before it could reach a real board's
+//    edge, so the edge changes nothing and a plane is the cheapest wall); a bulk surface is a
+//    cluster board: the same plane, of the surface material itself, covered with fixed particles
+//    of the surface material (rig_util::make_cluster_board).
 //  - particle: over the hinge line, lying on a flat face (place_flat):
 //    its principal axis of smallest extent along the board normal, a random choice of the two
 //    faces across that axis and a random turn about the normal, as a diced piece lies in the lab.
-//  - timeline: the board stands at start_angle from t = 0; the particle settles for settle_time;
-//    then a rotation kinematic turns the board about the hinge at tilt_rate up to kMaxAngle.
+//  - timeline: the particle settles for settle_time; then gravity turns about +y at tilt_rate (the
+//    deck's gravity_turn) until the tilt reaches kMaxAngle. The board never moves: tilting a board
+//    slowly by a about -y is, seen from the board, turning gravity by a about +y, and the terms of
+//    that turning frame are below 1e-4 g at these rates. A board that turned would make every piece
+//    on it turn with it, which EDEM's standard rolling law (and the engine's) resists, since it
+//    opposes a body's own spin: with the rolling friction of 2 that the calibration's sliding
+//    stages set, a diced piece kept its orientation in the world, crept 5-10 mm up a cluster board
+//    and wedged against its bumps (chicken on chicken at mu 0.497: 52.8 deg, SD 7.4, against 28.0,
+//    SD 2.8, now). The board's particles are then static too: 2.8 times cheaper (peanut on peanut,
+//    0.032 against 0.091 s of wall time per simulated second).
 //
-// Measurement: the centre of mass's progress down the slope relative to the board, from the most
-// uphill position it has had since tilting started. The sliding angle is the board angle at which
-// that progress first exceeds slide_threshold (default 1 mm, about what a video shows as "began to
-// slide"), interpolated between saved frames. A stop observer ends the run shortly after.
-// Why "from the most uphill position": EDEM's standard rolling torque (and the engine's) opposes
-// the body's own spin, not its spin relative to a moving wall, so a body that rolls easily (a
-// peanut on its side) is held still in the world while the board turns under it, and creeps
-// uphill relative to the board by its radius times the tilt (0.8 mm for a peanut by 12 deg) until
-// gravity wins. Measured from the start that creep would read as motion; it is not sliding.
+// Measurement: the centre of mass's progress down the slope, from the most uphill position it has
+// had since tilting started. The sliding angle is the tilt (start_angle + the turn of gravity) at
+// which that progress first exceeds slide_threshold (default 1 mm, about what a video shows as
+// "began to slide"), interpolated between saved frames. A stop observer ends the run shortly
+// after. "From the most uphill position": a piece that settles into the board's bumps may shift
+// up the slope a little first; that is not sliding (extra "uphill_creep" reports it; on a board
+// that turned, the standard rolling law made it 0.8 mm for a peanut by 12 deg).
 // With equal static and kinetic friction the body accelerates as g (t - t_c) rate / cos(theta_c)
 // past the critical angle, so the threshold is reached (6 s cos theta_c / (g rate))^(1/3) later:
 // 0.3 deg at 1 deg/s and 1 mm, falling as rate^(2/3); halving the rate moves the angle by ~0.1 deg.
@@ -52,10 +58,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 /// The board stops turning here: beyond it a lab particle falls off rather than slides.
 constexpr double kMaxAngle = 85.0 * kDeg;
 /// Distance of the particle's placement point from the hinge along the board, m. A lab board is
-/// hinged at its edge and lifts the piece by d sin theta; quasi-statically that changes nothing,
-/// and a board turning about a line under the particle does not lift it at all. That matters to
-/// the engine's runaway check, which counts the work of gravity but not that of a wall lifting a
-/// body: a piece lifted 0.1 m that then rolls away would be flagged unstable.
+/// hinged at its edge and lifts the piece by d sin theta; quasi-statically that changes nothing.
 constexpr double kHingeDistance = 0.0;
 /// The stop observer ends the run once the displacement exceeds this factor times the threshold,
 /// so that the last saved frame is surely past the threshold the measurement interpolates.
@@ -109,7 +112,7 @@ class SlideStop : public refsolver::Observer {
   bool on_check(double t, const refsolver::System& system, const char** reason) override {
     if (t < c_.at("settle_time")) return false;
     const auto x = system.position(static_cast<std::size_t>(c_.at("particle_id")));
-    const io::Vec3 b = to_board({x[0], x[1], x[2]}, board_angle(c_, t));
+    const io::Vec3 b = to_board({x[0], x[1], x[2]}, c_.at("start_angle"));
     if (!have_ref_ || b[0] > uphill_) uphill_ = b[0];
     have_ref_ = true;
     if (uphill_ - b[0] <= kStopFactor * c_.at("slide_threshold")) return false;
@@ -149,17 +152,14 @@ RigScene build_sliding(const io::Deck& deck, const TestSpec& spec, unsigned long
   // The plane's point sits under the particle so that a drawing of it is centred there; the
   // hinge (the rotation's axis) is the y axis through the origin.
   io::Geometry board = rig_util::make_plane_plate("board", spec.surface, site, n);
-  if (rate > 0.0) {
-    io::Kinematic tilt;
-    tilt.kind = io::Kinematic::Kind::rotation;
-    tilt.axis_point = {0, 0, 0};
-    tilt.axis = {0, -1, 0};  // right-handed about -y lifts the uphill end (+x) of the board
-    tilt.angular_velocity = rate;
-    tilt.start = settle;
-    tilt.end = settle + (kMaxAngle - start) / rate;
-    board.kinematics.push_back(tilt);
-  }
   scene.deck.geometries.push_back(board);
+  // The board stays at start_angle; gravity turns instead, the other way about the hinge line:
+  // a turn of the board by +a about -y (lifting its uphill end, +x) is, seen from the board, a
+  // turn of gravity by +a about +y (io::GravityTurn). A piece at rest on the board then has no
+  // spin to turn with it, which a rolling law opposing a body's own spin would resist.
+  scene.deck.simulation.gravity = {0, 0, -rig_util::gravity_magnitude(deck, "sliding")};
+  if (rate > 0.0)
+    scene.deck.simulation.gravity_turn = {{0, 1, 0}, rate, settle, settle + (kMaxAngle - start) / rate};
 
   std::mt19937_64 rng(seed);
   double lift = 0.0;  // lowest point of the particle above the board's plate, m
@@ -183,7 +183,6 @@ RigScene build_sliding(const io::Deck& deck, const TestSpec& spec, unsigned long
     // as much (the board's particles follow its turn every step) for the same angles (peanut on
     // peanut at mu 0.3953, seeds 1-100: 43.78 +- 0.58 deg against 43.36 +- 0.63).
     opt.half_size = 2.0 * reach;
-    opt.follow = board.name;
     std::mt19937_64 board_rng(seed ^ 0x9E3779B97F4A7C15ull);
     cluster = rig_util::make_cluster_board(deck, spec.surface, opt, board_rng);
     lift = cluster.top_height;
@@ -231,7 +230,8 @@ RepeatValue measure_sliding(const RigScene& scene, const refsolver::Trajectory& 
   if (!ref) throw std::runtime_error("sliding: the trajectory has no frames");
   const refsolver::BodySample* b0 = rig_util::find_body(*ref, id);
   if (!b0) throw std::runtime_error("sliding: the particle is not in the trajectory");
-  const double theta0 = board_angle(c, ref->t);
+  // The board stays at start_angle (gravity turns): board coordinates are taken at that angle.
+  const double theta0 = c.at("start_angle");
   const io::Vec3 x0 = to_board(b0->position, theta0);
   double height = 0.0;
   for (const auto& s : trajectory.shapes)
@@ -248,7 +248,7 @@ RepeatValue measure_sliding(const RigScene& scene, const refsolver::Trajectory& 
     if (f.t <= ref->t) continue;
     const refsolver::BodySample* b = rig_util::find_body(f, id);
     if (!b) continue;
-    const double theta = board_angle(c, f.t);
+    const double theta = theta0;
     const io::Vec3 x = to_board(b->position, theta);
     if (x[0] > x_up[0]) {
       x_up = x;

@@ -37,7 +37,9 @@ std::span<const BodyForceEntry> body_force_registry();
 /// in deck.physics.body_forces that no row implements, or bad parameters of one that does.
 std::vector<std::unique_ptr<BodyForce>> build_body_forces(const io::Deck& deck);
 
-/// Gravity factory (body_forces/gravity.cpp): F = m g for every body, g = deck.simulation.gravity.
+/// Gravity at time t: deck.simulation.gravity, turned by its gravity_turn (io::GravityTurn).
+Vec3 gravity_at(const io::Simulation& s, double t);
+/// Gravity factory (body_forces/gravity.cpp): F = m g(t) for every body, g = gravity_at.
 std::unique_ptr<BodyForce> make_gravity(const io::Deck& deck);
 
 /// Air drag factory (body_forces/air_drag.cpp), model "air-drag" of <body-forces>: on every body

@@ -448,8 +448,19 @@ void System::Impl::check_finite() const {
 }
 
 double System::Impl::gravity_work() const {
-  double w = 0.0;
   const std::size_t nb = st.body_count();
+  if (deck.simulation.gravity_turn.active()) {
+    const Vec3 g = gravity_at(deck.simulation, t);
+    // A body added since the last check starts from where it appeared (no work yet).
+    for (std::size_t i = turning_ref_position.size(); i < nb; ++i) turning_ref_position.push_back(st.bodies.position[i]);
+    for (std::size_t i = 0; i < nb; ++i) {
+      if (is_fixed(i)) continue;
+      turning_work += st.body_constants.mass[i] * g.dot(st.bodies.position[i] - turning_ref_position[i]);
+      turning_ref_position[i] = st.bodies.position[i];
+    }
+    return turning_work;
+  }
+  double w = 0.0;
   for (std::size_t i = 0; i < nb; ++i)
     if (!is_fixed(i)) w += st.body_constants.mass[i] * gravity.dot(st.bodies.position[i]);
   return w - gravity_moment0;

@@ -110,6 +110,10 @@ struct System::Impl {
   double energy_budget_base = 0.0;  // J: KE0 + floor
   Vec3 gravity = Vec3::Zero();      // m/s^2, deck.simulation.gravity
   double gravity_moment0 = 0.0;     // J: g . sum m x over the mobile bodies at t = 0
+  // A turning gravity (deck.simulation.gravity_turn) has no potential: its work is summed from
+  // check to check, m g(t) . (x - x at the last check), by gravity_work.
+  mutable double turning_work = 0.0;
+  mutable std::vector<Vec3> turning_ref_position;
   // Per body: g . m x when first seen, and the largest rise since (J), i.e. energy that walls or
   // contacts gave it against gravity and that it can turn back into kinetic energy (a grain the
   // funnel carried up, then dropped). Updated by check_energy.

@@ -270,8 +270,24 @@ struct TimeStep {
   bool operator==(const TimeStep&) const = default;
 };
 
+/// Gravity that turns: g(t) = R(axis, rate * (clamp(t, start, end) - start)) g, the deck's
+/// gravity turned about `axis` (right-handed). A board tilted slowly about a hinge is the same,
+/// seen from the board, as a fixed board under gravity turning the other way; the terms of that
+/// turning frame (centrifugal, Coriolis) are below 1e-4 g at a few deg/s. Unlike a turning board
+/// it needs no body to follow the board's turn, which a rolling law that opposes a body's own
+/// spin (EDEM's standard one) resists (docs/virtual-tests.md, sliding).
+struct GravityTurn {
+  Vec3 axis{0, 1, 0};  ///< unit axis
+  double rate = 0.0;   ///< rad/s; 0 = gravity does not turn
+  double start = 0.0;  ///< s
+  double end = 0.0;    ///< s, >= start
+  bool active() const { return rate != 0.0 && end > start; }
+  bool operator==(const GravityTurn&) const = default;
+};
+
 struct Simulation {
-  Vec3 gravity{0, 0, -9.81};   ///< m/s^2
+  Vec3 gravity{0, 0, -9.81};   ///< m/s^2, at t = 0 (and throughout unless gravity_turn turns it)
+  GravityTurn gravity_turn;
   TimeStep time_step;
   double duration = 1.0;       ///< s
   double save_interval = 0.01; ///< s
