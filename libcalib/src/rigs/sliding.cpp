@@ -203,13 +203,8 @@ RigScene build_sliding(const io::Deck& deck, const TestSpec& spec, unsigned long
   return scene;
 }
 
-/// Rotation angle (rad) of a body relative to the board between two frames.
-double relative_turn(const io::Quat& q0, double theta0, const io::Quat& q1, double theta1) {
-  // Board orientation at angle theta relative to angle 0: a turn of theta about -y.
-  auto in_board = [](const io::Quat& q, double theta) {
-    return rig_util::quat_multiply(rig_util::axis_angle({0, -1, 0}, -theta), q);
-  };
-  const io::Quat a = in_board(q0, theta0), b = in_board(q1, theta1);
+/// Rotation angle (rad) of a body between two frames (the board does not turn: relative to it).
+double turn_between(const io::Quat& a, const io::Quat& b) {
   const io::Quat a_inv{a[0], -a[1], -a[2], -a[3]};
   const io::Quat d = rig_util::quat_multiply(b, a_inv);
   return 2.0 * std::acos(std::min(1.0, std::abs(d[0])));
@@ -242,25 +237,22 @@ RepeatValue measure_sliding(const RigScene& scene, const refsolver::Trajectory& 
   // The most uphill frame so far (position and orientation), and the progress from it.
   io::Vec3 x_up = x0;
   io::Quat q_up = b0->orientation;
-  double theta_up = theta0;
   double t_prev = ref->t, d_prev = 0.0;
   for (const auto& f : trajectory.frames) {
     if (f.t <= ref->t) continue;
     const refsolver::BodySample* b = rig_util::find_body(f, id);
     if (!b) continue;
-    const double theta = theta0;
-    const io::Vec3 x = to_board(b->position, theta);
+    const io::Vec3 x = to_board(b->position, theta0);
     if (x[0] > x_up[0]) {
       x_up = x;
       q_up = b->orientation;
-      theta_up = theta;
     }
     const double d = x_up[0] - x[0];
     if (d > threshold) {
       const double t = t_prev + (f.t - t_prev) * (threshold - d_prev) / (d - d_prev);
       RepeatValue r;
       r.value = board_angle(c, t);
-      const double turn = relative_turn(q_up, theta_up, b->orientation, theta);
+      const double turn = turn_between(q_up, b->orientation);
       r.extras["onset_time"] = std::max(0.0, t - settle);
       r.extras["rolling_ratio"] = turn * height / in_plane(x, x_up);
       r.extras["rolling"] = r.extras["rolling_ratio"] > 0.5 ? 1.0 : 0.0;
