@@ -424,12 +424,11 @@ LiggghtsExport export_liggghts(const Deck& deck, const LiggghtsExportOptions& op
     // g(t) = c + a cos(phi) + b sin(phi) (Rodrigues; io::GravityTurn), phi = rate (clamp(t) - start)
     // written with comparisons: LIGGGHTS 3.8's formulas have no min() or max().
     const io::GravityTurn& turn = deck.simulation.gravity_turn;
-    const Vec3 k = mul(turn.axis, 1.0 / norm(turn.axis));
+    const Vec3 k = normalized(turn.axis);
     const Vec3& g0 = deck.simulation.gravity;
-    const double kg = k[0] * g0[0] + k[1] * g0[1] + k[2] * g0[2];
-    const Vec3 c = mul(k, kg);
-    const Vec3 a{g0[0] - c[0], g0[1] - c[1], g0[2] - c[2]};
-    const Vec3 b{k[1] * g0[2] - k[2] * g0[1], k[2] * g0[0] - k[0] * g0[2], k[0] * g0[1] - k[1] * g0[0]};
+    const Vec3 c = mul(k, dot(k, g0));
+    const Vec3 a = sub(g0, c);
+    const Vec3 b = cross(k, g0);
     line("variable demcal_t equal step*dt");
     line(fmt::format("variable demcal_phi equal \"{}*((v_demcal_t-{})*(v_demcal_t>{})*(v_demcal_t<={})+{}*(v_demcal_t>{}))\"",
                      num(turn.rate), num(turn.start), num(turn.start), num(turn.end), num(turn.end - turn.start),
