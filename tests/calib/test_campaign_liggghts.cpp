@@ -95,10 +95,11 @@ calib::CampaignOptions options_in(const fs::path& dir) {
 
 nlohmann::json results_of(const fs::path& dir) { return nlohmann::json::parse(io::read_file((dir / "results.json").string())); }
 
-/// `j` without its wall times (the only numbers a resumed run may change).
+/// `j` without its wall times and store counts (the only numbers a resumed run may change).
 nlohmann::json without_wall_times(nlohmann::json j) {
   if (j.is_object()) {
     j.erase("wall_time");
+    j.erase("reused");  // a resumed stage finds its simulations in the store
     for (auto& [k, v] : j.items()) v = without_wall_times(v);
   } else if (j.is_array()) {
     for (auto& v : j) v = without_wall_times(v);

@@ -72,6 +72,11 @@ TEST_CASE("demcal calibrate: every method on one campaign, outputs a reviewer ca
   CHECK(html.find("<html") != std::string::npos);
   CHECK(html.find("<svg") != std::string::npos);
   CHECK(r.out.find("validation (lab, simulated +- standard error, relative error):") != std::string::npos);
+  // The log says what each stage found as it ends: the sweep's line and the parameter it set.
+  CHECK(r.err.find("stage 1/6 sf: ok, ") != std::string::npos);
+  CHECK(r.err.find("  interaction:Chicken:PMMA:static_friction 0.308 -> ") != std::string::npos);
+  CHECK(r.err.find("stage 6/6 check: ok, ") != std::string::npos);
+  CHECK(j["stages"][0]["reused"] == 0);
   CHECK(html.find("standard error") != std::string::npos);  // next to every simulated mean
 
   SECTION("a second run into the same folder needs --resume, and then simulates nothing") {
@@ -82,6 +87,7 @@ TEST_CASE("demcal calibrate: every method on one campaign, outputs a reviewer ca
     REQUIRE(resumed.exit_code == 0);
     const auto rj = nlohmann::json::parse(resumed.out);
     CHECK(rj["reused"] == rj["simulations"]);
+    for (const auto& s : rj["stages"]) CHECK(s["reused"] == s["simulations"]);
     CHECK(results(dir) == stable(j));
   }
 }

@@ -62,6 +62,14 @@ void add_calibrate(CLI::App& app) {
       }
       bar->update(p.jobs);
     };
+    // What each stage found, as it ends: a campaign runs for hours, and its log should say more
+    // than how far it is.
+    o.stage_finished = [&](const calib::StageOutcome& s, int stage, int stages) {
+      if (bar) bar->finish();
+      bar.reset();
+      shown = -1;
+      std::fprintf(stderr, "stage %d/%d %s", stage + 1, stages, s.summary().c_str());
+    };
     const calib::CampaignResult r = calib::run_campaign(*in.campaign, *in.deck, *in.lab, o);
     if (bar) bar->finish();
     print_result(a->json ? r.json() : r.text());

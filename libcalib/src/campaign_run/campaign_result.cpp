@@ -66,6 +66,15 @@ std::string StageOutcome::failures_text(std::size_t shown) const {
   return t;
 }
 
+std::string StageOutcome::summary() const {
+  std::string t = fmt::format("{}: {}, {} ({} simulations, {} from the store, {:.1f} s)\n", stage->name,
+                              ok ? "ok" : "FAILED", message, simulations, reused, wall_time);
+  for (const auto& [path, v] : set) t += fmt::format("  {} {:.4g} -> {:.4g}\n", path, before.at(path), v);
+  if (failed_simulations > 0)
+    t += fmt::format("  {} of {} simulations failed: {}\n", failed_simulations, simulations, failures_text());
+  return t;
+}
+
 std::map<std::string, std::pair<double, double>> CampaignResult::changes() const {
   std::map<std::string, std::pair<double, double>> c;
   for (const StageOutcome& s : stages)
@@ -130,6 +139,7 @@ std::string CampaignResult::json() const {
     sj["engine"] = o.stage->engine;
     if (o.stage->engine == "liggghts") sj["mpi_ranks"] = o.stage->mpi_ranks;
     sj["simulations"] = o.simulations;
+    sj["reused"] = o.reused;
     sj["failed_simulations"] = o.failed_simulations;
     sj["failures"] = ordered_json::array();
     for (const auto& [reason, n] : o.failure_reasons) sj["failures"].push_back({{"reason", reason}, {"count", n}});

@@ -162,13 +162,16 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
       ++result.failed_stages;
     }
     out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
+    out.reused = store->hits() - hits_before;
     result.simulations += out.simulations;
-    result.reused += store->hits() - hits_before;
+    result.reused += out.reused;
     result.stages.push_back(std::move(out));
     result.final_deck = working;
     result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // What is finished is on disk after every stage, not only at the end.
     io::write_file_atomic((out_dir / "results.json").string(), result.json());
+    if (options.stage_finished)
+      options.stage_finished(result.stages.back(), static_cast<int>(i), static_cast<int>(campaign.stages.size()));
   }
   result.final_deck = working;
 

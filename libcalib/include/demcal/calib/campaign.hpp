@@ -44,6 +44,8 @@ struct CampaignProgress {
   JobProgress jobs;        ///< the running batch of simulations of that stage
 };
 
+struct StageOutcome;
+
 struct CampaignOptions {
   /// Folder of the outputs (created when missing). Required.
   std::string output_dir;
@@ -59,7 +61,12 @@ struct CampaignOptions {
   /// The LIGGGHTS executable of the stages with engine="liggghts": a path, or a name looked up on
   /// PATH ("" = "liggghts"); TestOptions::liggghts_command. Unused when no stage runs on LIGGGHTS.
   std::string liggghts_command;
+  /// Reports of the running stage's simulations, for a progress display (never concurrently).
   std::function<void(const CampaignProgress&)> progress;
+  /// Called as each stage ends (done or failed), with its outcome, its 0-based index and the
+  /// number of stages: a log of a run of hours shows what each stage found as it is found
+  /// (StageOutcome::summary()), not only at the end.
+  std::function<void(const StageOutcome&, int stage, int stages)> stage_finished;
   bool IsValid(std::string* error) const;
 };
 
@@ -132,6 +139,7 @@ struct StageOutcome {
   std::vector<DesignRun> confirmations;    ///< optimize: each candidate simulated
   std::vector<ComparisonRow> comparisons;  ///< validate (and the stage's own check where useful)
   int simulations = 0;                     ///< repeats simulated or found in the store
+  int reused = 0;                          ///< of `simulations`, those found in the store
   /// Repeats of `simulations` that failed (unstable, nothing to measure, the engine's error), and
   /// each distinct reason with how many repeats gave it, in order of first occurrence.
   int failed_simulations = 0;
@@ -141,6 +149,9 @@ struct StageOutcome {
   /// The first `shown` failure reasons with their counts on one line ("no rebound (x2); ..."),
   /// "" when no repeat failed.
   std::string failures_text(std::size_t shown = 3) const;
+  /// A few lines for a log: "sf-chicken-pmma: ok, MESSAGE (90 simulations, 0 from the store,
+  /// 12.3 s)", then one line per parameter set ("  PATH 0.308 -> 0.3308") and per failure reason.
+  std::string summary() const;
 };
 
 /// How summaries and the report name a stage's engine: "bundled", "LIGGGHTS",
