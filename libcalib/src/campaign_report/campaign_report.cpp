@@ -93,8 +93,15 @@ std::string stage_comparisons(const StageOutcome& s) {
   return o;
 }
 
+/// A report written while the campaign runs has not reached its end.
+bool partial(const CampaignResult& r) { return r.stages.size() < r.campaign.stages.size(); }
+
+const char* final_title(const CampaignResult& r) {
+  return partial(r) ? "Comparison and parameters so far" : "Final comparison and calibrated parameters";
+}
+
 std::string final_section(const CampaignResult& r) {
-  std::string o = "<section id=\"final\">\n<h2>Final comparison and calibrated parameters</h2>\n";
+  std::string o = std::string("<section id=\"final\">\n<h2>") + final_title(r) + "</h2>\n";
   std::vector<const ComparisonRow*> rows;
   for (const StageOutcome& s : r.stages)
     for (const ComparisonRow& c : s.comparisons) rows.push_back(&c);
@@ -125,7 +132,11 @@ std::string campaign_report_html(const CampaignResult& result) {
   body += facts({{"campaign file", result.campaign.file},
                  {"deck", result.campaign.deck_path.empty() ? result.campaign.deck_href : result.campaign.deck_path},
                  {"lab data", result.campaign.lab_path.empty() ? result.campaign.lab_href : result.campaign.lab_path},
-                 {"stages", fmt::format("{} ({} failed)", result.stages.size(), result.failed_stages)},
+                 {"stages", partial(result)
+                                ? fmt::format("{} of {} finished when this report was written ({} failed); it is "
+                                              "rewritten as stages end, and a stopped run continues with --resume",
+                                              result.stages.size(), result.campaign.stages.size(), result.failed_stages)
+                                : fmt::format("{} ({} failed)", result.stages.size(), result.failed_stages)},
                  {"simulations", fmt::format("{} ({} found in the store)", result.simulations, result.reused)},
                  {"wall time", fmt::format("{:.1f} s", result.wall_time)},
                  {"output folder", result.output_dir}});
@@ -134,7 +145,7 @@ std::string campaign_report_html(const CampaignResult& result) {
     const StageOutcome& s = result.stages[i];
     body += "<li><a href=\"#" + anchor(i) + "\">" + escape(stage_title(s, i)) + "</a> " + (s.ok ? "ok" : "FAILED") + "</li>\n";
   }
-  body += "<li><a href=\"#final\">Final comparison and calibrated parameters</a></li>\n</ol>\n</nav>\n";
+  body += std::string("<li><a href=\"#final\">") + final_title(result) + "</a></li>\n</ol>\n</nav>\n";
   for (std::size_t i = 0; i < result.stages.size(); ++i) {
     const StageOutcome& s = result.stages[i];
     body += stage_header(result, s, i) + method_body(result, s) + stage_comparisons(s) + "</section>\n";

@@ -1,5 +1,6 @@
 // run_campaign (campaign.hpp): the stages in order on one working deck, every simulation through
-// the on-disk store, partial results written after every stage, the outputs at the end.
+// the on-disk store, partial results written after every stage (results.json, the stage's plots,
+// now and then the report), the calibrated deck and the final report at the end.
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -23,6 +24,7 @@ bool CampaignOptions::IsValid(std::string* error) const {
   std::string e;
   if (output_dir.empty()) e = "no output folder given";
   else if (jobs < 0) e = fmt::format("jobs must be >= 0 (0 = all cores), got {}", jobs);
+  else if (!(report_interval >= 0)) e = fmt::format("report_interval must be >= 0 s, got {}", report_interval);
   if (error) *error = e;
   return e.empty();
 }
@@ -98,6 +100,15 @@ void record_failures(StageOutcome& o) {
     }
 }
 
+/// The stage's plots (each sweep, a solve's search) as DIR/plots/STAGE[-K].svg.
+void write_stage_plots(const fs::path& out_dir, const StageOutcome& s) {
+  for (std::size_t k = 0; k < s.sweeps.size(); ++k)
+    s.sweeps[k].plot().write(
+        (out_dir / "plots" / fmt::format("{}{}.svg", s.stage->name, s.sweeps.size() > 1 ? fmt::format("-{}", k + 1) : ""))
+            .string());
+  if (s.solve) s.solve->plot().write((out_dir / "plots" / (s.stage->name + ".svg")).string());
+}
+
 bool has_entries(const fs::path& dir) {
   std::error_code ec;
   return fs::is_directory(dir, ec) && !fs::is_empty(dir, ec);
@@ -133,6 +144,9 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
 
   const CampaignFile& campaign = result.campaign;
   result.stages.reserve(campaign.stages.size());
+  using clock = std::chrono::steady_clock;
+  auto last_report = clock::now();
+  double report_cost = 0.0;  // s, the last rewrite of report.html
   for (std::size_t i = 0; i < campaign.stages.size(); ++i) {
     const CampaignStage& stage = campaign.stages[i];
     const auto ts = std::chrono::steady_clock::now();
@@ -170,6 +184,15 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
     result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // What is finished is on disk after every stage, not only at the end.
     io::write_file_atomic((out_dir / "results.json").string(), result.json());
+    write_stage_plots(out_dir, result.stages.back());
+    const double since = std::chrono::duration<double>(clock::now() - last_report).count();
+    if (options.write_report && i + 1 < campaign.stages.size() &&
+        since >= std::max(options.report_interval, 10 * report_cost)) {
+      const auto tr = clock::now();
+      io::write_file_atomic((out_dir / "report.html").string(), campaign_report_html(result));
+      last_report = clock::now();
+      report_cost = std::chrono::duration<double>(last_report - tr).count();
+    }
     if (options.stage_finished)
       options.stage_finished(result.stages.back(), static_cast<int>(i), static_cast<int>(campaign.stages.size()));
   }
@@ -178,11 +201,6 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
   io::DeckWriteOptions wo;
   wo.relative_to = out_dir.string();
   io::write_file_atomic((out_dir / "calibrated-deck.xml").string(), io::write_deck_string(working, wo));
-  for (const StageOutcome& s : result.stages) {
-    for (std::size_t k = 0; k < s.sweeps.size(); ++k)
-      s.sweeps[k].plot().write((out_dir / "plots" / fmt::format("{}{}.svg", s.stage->name, s.sweeps.size() > 1 ? fmt::format("-{}", k + 1) : "")).string());
-    if (s.solve) s.solve->plot().write((out_dir / "plots" / (s.stage->name + ".svg")).string());
-  }
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   io::write_file_atomic((out_dir / "results.json").string(), result.json());
   if (options.write_report) io::write_file_atomic((out_dir / "report.html").string(), campaign_report_html(result));

@@ -58,6 +58,11 @@ struct CampaignOptions {
   bool resume = false;
   /// Write report.html (self-contained) next to results.json.
   bool write_report = true;
+  /// While the campaign runs, report.html (and the finished stages' plots) is rewritten as a stage
+  /// ends once this many seconds have passed since the last rewrite, and at least ten times as
+  /// long as that rewrite took (so a large report costs at most a tenth of the run); it is always
+  /// written at the end. A run of hours can be looked at before it finishes. 0 = after every stage.
+  double report_interval = 60.0;
   /// The LIGGGHTS executable of the stages with engine="liggghts": a path, or a name looked up on
   /// PATH ("" = "liggghts"); TestOptions::liggghts_command. Unused when no stage runs on LIGGGHTS.
   std::string liggghts_command;
