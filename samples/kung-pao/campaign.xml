@@ -16,7 +16,8 @@
   the cluster boards, of 4-9 x 200 (rolling) and 4-9 x 1000-1500 (drops), and a third pass of the boards' rolling, 4-8 x 200 each;
   surface energy 11 x 20 chicken piles (2 s each) and 2 x 11 x 3 = 66 peanut and scallion piles,
   then up to 5 x 3 + 17 + 5 x 10 = 82 mixture piles, 20-500 chicken and 10-80 scallion
-  validation piles and 2 x 10 others. The peanut and mixture piles dominate (about 7 minutes each on one core). The preset "quick" runs 2 repeats, 5 points
+  validation piles and 2 x 10 others. The peanut piles dominate (1100 small stiff peanuts on a 9 us
+  step: 2.5-3.5 minutes each on one core); a mixture pile costs about 75 s, a scallion pile 40 s. The preset "quick" runs 2 repeats, 5 points
   per sweep, 2 centre points and 2 candidate optima instead: about a tenth of the simulations.
 -->
 <campaign format="demcal-campaign" version="1" name="kung pao chicken (Song et al. 2025)">
@@ -582,8 +583,8 @@
     <fit model="linear" x="parameter" points="all" trend="rising"/>
   </stage>
   <!-- The peanut's sweep stops at 1.0 J/m2, by 0.1 (the paper's 0.39 lies inside): above it a
-       peanut fill plugs the funnel and drips (at 1.5 J/m2, 756 of 1100 pieces stayed in it), and
-       such a run goes on to the duration cap, 23 minutes a pile on one core. -->
+       peanut fill plugs the funnel and drips (at 1.5 J/m2, 756 of 1100 pieces stayed in it): a
+       failed repeat, which ends 1 s after the plug is seen, but no pile to fit. -->
   <stage name="jkr-peanut" method="sweep" repeats="3" note="4.1, Figure 12: 0.39 J/m2 in EDEM">
     <parameter path="jkr:Peanut:Peanut:surface_energy" values="0:1.0:0.1 J/m2"/>
     <measurement kind="repose" particle="Peanut" surface="PMMA"/>
@@ -617,7 +618,7 @@
        at the ascent's second step: 27.4, 33.3, 26.0, 37.1, 43.4 deg), about as much as the paper's
        Table 7 spans, so one pile per run may not resolve the surface: the stage's ANOVA says so
        (model not significant) rather than hide it. Three piles per run would cost 34 more piles,
-       about 2 hours on 2 cores. -->
+       about 20 minutes on 2 cores. -->
   <stage name="bbd" method="box-behnken" repeats="1" centre-points="5" model="quadratic" response="relative-error"
          note="4.3, Tables 6-8">
     <factor path="jkr:Chicken:Peanut:surface_energy" from="ascent"/>
@@ -638,7 +639,7 @@
        7 deg between seeds (five seeds at the ascent's second step, 16 views each), so a mean of 10
        has a standard error of about 2.3 deg: the row is undecided against 1 deg (its 95 % half-width
        is 4.5 deg) unless it misses by more than 5.5 deg, and says how many piles would decide it
-       (about 200). -->
+       (about 200, two hours on 2 cores). -->
   <stage name="validation" method="validate" repeats="10" seed="101" tolerance="1 deg" note="4.3.2, Figure 14">
     <measurement kind="repose" blend="Chicken Peanut Scallion" surface="PMMA"/>
     <measurement kind="repose" particle="Peanut" surface="PMMA"/>
@@ -646,7 +647,7 @@
   <!-- The single-material piles that are cheap enough to run until they decide: a scallion pile
        costs about 45 s and scatters by about 3 deg (20 seeds at 0.2 J/m2 on the start values:
        mean 34.4 deg, SD 3.0, 28.9 to 40.7, no plug), so about 35 piles know its mean to 1 deg; up
-       to 80 here (an hour on one core). A peanut pile (3-7 minutes, about 5 deg between seeds: 40.1-50.7 deg at
+       to 80 here (an hour on one core). A peanut pile (2.5-3.5 minutes, about 5 deg between seeds: 40.1-50.7 deg at
        0.39 J/m2 on the start values) would need about 100, and stays with the mixture above. -->
   <stage name="validation-scallion-pile" method="validate" repeats="10" max-repeats="80" seed="101"
          tolerance="1 deg" note="4.1">
