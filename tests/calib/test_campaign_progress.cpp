@@ -98,3 +98,23 @@ TEST_CASE("campaign: each stage's outcome as it ends, the report of the stages s
   }
   fs::remove_all(dir);
 }
+
+TEST_CASE("campaign: failed repeats that differ only in their numbers are one reason", "[campaign][progress]") {
+  calib::StageOutcome o;
+  o.add_failure("repose: a plug: 49 of the 75 pieces stay in the funnel (at t = 3.81 s)\n");
+  o.add_failure("unstable: a sphere moved 2.5 mm in one step");
+  // Alone, a reason keeps its own numbers.
+  REQUIRE(o.failure_reasons.size() == 2);
+  CHECK(o.failure_reasons[0].first == "repose: a plug: 49 of the 75 pieces stay in the funnel (at t = 3.81 s)");
+  o.add_failure("repose: a plug: 43 of the 78 pieces stay in the funnel (at t = 4.19 s)");
+  o.add_failure("repose: a plug: 47 of the 78 pieces stay in the funnel (at t = 12 s)");
+  o.add_failure("unstable: a sphere moved 2.5 mm in one step");
+  o.add_failure("repose: no pile formed");
+  CHECK(o.failed_simulations == 6);
+  REQUIRE(o.failure_reasons.size() == 3);
+  CHECK(o.failure_reasons[0] == std::pair<std::string, int>{"repose: a plug: N of the N pieces stay in the funnel (at t = N s)", 3});
+  CHECK(o.failure_reasons[1] == std::pair<std::string, int>{"unstable: a sphere moved 2.5 mm in one step", 2});
+  CHECK(o.failure_reasons[2] == std::pair<std::string, int>{"repose: no pile formed", 1});
+  CHECK(o.failures_text(2) == "repose: a plug: N of the N pieces stay in the funnel (at t = N s) (x3); "
+                              "unstable: a sphere moved 2.5 mm in one step (x2); 1 more (results.json)");
+}

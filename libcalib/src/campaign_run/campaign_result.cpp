@@ -1,4 +1,5 @@
 // CampaignResult's summaries (campaign.hpp): the changed parameters, the terminal text, results.json.
+#include <cctype>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -56,6 +57,40 @@ ordered_json comparison_json(const ComparisonRow& r) {
 std::string stage_engine_text(const CampaignStage& s) {
   if (s.engine != "liggghts") return s.engine;
   return s.mpi_ranks > 1 ? fmt::format("LIGGGHTS, {} MPI ranks", s.mpi_ranks) : std::string("LIGGGHTS");
+}
+
+namespace {
+
+/// `s` with each number (digits, with a decimal part) written N.
+std::string numbers_as_n(std::string_view s) {
+  std::string t;
+  auto digit = [&](std::size_t i) { return i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])); };
+  for (std::size_t i = 0; i < s.size();) {
+    if (!digit(i)) {
+      t += s[i++];
+      continue;
+    }
+    while (digit(i)) ++i;
+    if (i < s.size() && s[i] == '.' && digit(i + 1))
+      for (++i; digit(i);) ++i;
+    t += 'N';
+  }
+  return t;
+}
+
+}  // namespace
+
+void StageOutcome::add_failure(const std::string& reason) {
+  ++failed_simulations;
+  const std::string why = reason.substr(0, reason.find_last_not_of(" \t\r\n") + 1);
+  const std::string key = numbers_as_n(why);  // a text already written with N is its own key
+  for (auto& [text, count] : failure_reasons)
+    if (numbers_as_n(text) == key) {
+      if (text != why) text = key;
+      ++count;
+      return;
+    }
+  failure_reasons.emplace_back(why, 1);
 }
 
 std::string StageOutcome::failures_text(std::size_t shown) const {

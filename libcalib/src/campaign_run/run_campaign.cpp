@@ -88,16 +88,8 @@ void record_failures(StageOutcome& o) {
   if (o.stage->method != StageMethod::optimize)
     for (const ComparisonRow& c : o.comparisons) ms.push_back(&c.simulated);
   for (const Measurement* m : ms)
-    for (const RepeatResult& r : m->repeats) {
-      if (r.ok) continue;
-      ++o.failed_simulations;
-      // An engine's log line may end in a newline; the summary shows reasons on one line.
-      const std::string why = r.failure.substr(0, r.failure.find_last_not_of(" \t\r\n") + 1);
-      auto it = std::find_if(o.failure_reasons.begin(), o.failure_reasons.end(),
-                             [&](const auto& f) { return f.first == why; });
-      if (it == o.failure_reasons.end()) o.failure_reasons.emplace_back(why, 1);
-      else ++it->second;
-    }
+    for (const RepeatResult& r : m->repeats)
+      if (!r.ok) o.add_failure(r.failure);
 }
 
 /// The stage's plots (each sweep, a solve's search) as DIR/plots/STAGE[-K].svg.

@@ -151,6 +151,11 @@ struct StageOutcome {
   std::vector<std::pair<std::string, int>> failure_reasons;
   double wall_time = 0.0;                  ///< s
 
+  /// Counts one failed repeat under its reason (trailing white space dropped: an engine's log line
+  /// may end in a newline). Reasons that differ only in their numbers are one reason, written
+  /// with N for each number once two such texts met: the 41 plugs of a chicken pile sweep, each
+  /// of other pieces at another time, are one line, not 41.
+  void add_failure(const std::string& reason);
   /// The first `shown` failure reasons with their counts on one line ("no rebound (x2); ..."),
   /// "" when no repeat failed.
   std::string failures_text(std::size_t shown = 3) const;
