@@ -584,7 +584,12 @@
   </stage>
   <!-- The peanut's sweep stops at 1.0 J/m2, by 0.1 (the paper's 0.39 lies inside): above it a
        peanut fill plugs the funnel and drips (at 1.5 J/m2, 756 of 1100 pieces stayed in it): a
-       failed repeat, which ends 1 s after the plug is seen, but no pile to fit. -->
+       failed repeat, which ends 1 s after the plug is seen, but no pile to fit. On the friction
+       the board stages find (peanut-peanut 0.89, mu_r 0.051) a pile at 0 J/m2 already stands at
+       32.1 deg (2 seeds, SD 1.6) against the lab's 28.0: this sweep then takes its bound, 0, and
+       the validation's peanut row misses by about 4 deg. The standard rolling law holds pieces
+       that turn together in a pile; with RVD the same pile stands at 28.2 deg
+       (docs/virtual-tests.md, repose). -->
   <stage name="jkr-peanut" method="sweep" repeats="3" note="4.1, Figure 12: 0.39 J/m2 in EDEM">
     <parameter path="jkr:Peanut:Peanut:surface_energy" values="0:1.0:0.1 J/m2"/>
     <measurement kind="repose" particle="Peanut" surface="PMMA"/>
