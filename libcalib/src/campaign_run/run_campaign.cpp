@@ -101,6 +101,10 @@ void write_stage_plots(const fs::path& out_dir, const StageOutcome& s) {
   if (s.solve) s.solve->plot().write((out_dir / "plots" / (s.stage->name + ".svg")).string());
 }
 
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
 bool has_entries(const fs::path& dir) {
   std::error_code ec;
   return fs::is_directory(dir, ec) && !fs::is_empty(dir, ec);
@@ -110,7 +114,7 @@ bool has_entries(const fs::path& dir) {
 
 CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, const io::LabData& lab,
                             const CampaignOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
   CampaignResult result;
@@ -136,12 +140,11 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
 
   const CampaignFile& campaign = result.campaign;
   result.stages.reserve(campaign.stages.size());
-  using clock = std::chrono::steady_clock;
-  auto last_report = clock::now();
+  auto last_report = Clock::now();
   double report_cost = 0.0;  // s, the last rewrite of report.html
   for (std::size_t i = 0; i < campaign.stages.size(); ++i) {
     const CampaignStage& stage = campaign.stages[i];
-    const auto ts = std::chrono::steady_clock::now();
+    const auto ts = Clock::now();
     const int hits_before = store->hits();
     campaign_run::StageContext c{campaign, lab, working, {}, result.stages};
     c.test.jobs = options.jobs;
@@ -167,23 +170,23 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
       out.before.clear();
       ++result.failed_stages;
     }
-    out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count();
+    out.wall_time = seconds_since(ts);
     out.reused = store->hits() - hits_before;
     result.simulations += out.simulations;
     result.reused += out.reused;
     result.stages.push_back(std::move(out));
     result.final_deck = working;
-    result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    result.wall_time = seconds_since(t0);
     // What is finished is on disk after every stage, not only at the end.
     io::write_file_atomic((out_dir / "results.json").string(), result.json());
     write_stage_plots(out_dir, result.stages.back());
-    const double since = std::chrono::duration<double>(clock::now() - last_report).count();
+    const double since = seconds_since(last_report);
     if (options.write_report && i + 1 < campaign.stages.size() &&
         since >= std::max(options.report_interval, 10 * report_cost)) {
-      const auto tr = clock::now();
+      const auto tr = Clock::now();
       io::write_file_atomic((out_dir / "report.html").string(), campaign_report_html(result));
-      last_report = clock::now();
-      report_cost = std::chrono::duration<double>(last_report - tr).count();
+      report_cost = seconds_since(tr);
+      last_report = Clock::now();
     }
     if (options.stage_finished)
       options.stage_finished(result.stages.back(), static_cast<int>(i), static_cast<int>(campaign.stages.size()));
@@ -193,7 +196,7 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
   io::DeckWriteOptions wo;
   wo.relative_to = out_dir.string();
   io::write_file_atomic((out_dir / "calibrated-deck.xml").string(), io::write_deck_string(working, wo));
-  result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.wall_time = seconds_since(t0);
   io::write_file_atomic((out_dir / "results.json").string(), result.json());
   if (options.write_report) io::write_file_atomic((out_dir / "report.html").string(), campaign_report_html(result));
   return result;
