@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "demcal/io/deck_xml.hpp"
+#include "demcal/io/xml_diagnostics.hpp"
 #include "experiment_internal.hpp"
 
 namespace demcal::io {
@@ -110,16 +111,8 @@ class ExperimentReader {
     text << in.rdbuf();
     const std::string s = text.str();
     tinyxml2::XMLDocument doc;
-    if (doc.Parse(s.data(), s.size()) != tinyxml2::XML_SUCCESS) {
-      const char* what = doc.ErrorStr();
-      diag_.error(file_, doc.ErrorLineNum(), "document", "", what ? what : "malformed XML",
-                  "well-formed XML");
-    } else if (!doc.RootElement()) {
-      diag_.error(file_, 0, "document", "", "no root element",
-                  "<experiment format=\"demcal-experiment\">");
-    } else {
-      read_root(doc.RootElement());
-    }
+    if (const XMLElement* root = xml_.parse(doc, s, "<experiment format=\"demcal-experiment\">"))
+      read_root(root);
     if (diag_.has_errors()) throw ExperimentError(diag_);
     exp_.warnings = diag_;
     return std::move(exp_);
@@ -133,32 +126,17 @@ class ExperimentReader {
   }
 
   void error(const XMLElement* e, const char* attribute, std::string found, std::string expected) {
-    const XMLAttribute* a = attribute ? e->FindAttribute(attribute) : nullptr;
-    diag_.error(file_, a ? a->GetLineNum() : e->GetLineNum(), e->Name(), attribute ? attribute : "",
-                std::move(found), std::move(expected));
+    xml_.error(e, attribute, std::move(found), std::move(expected));
   }
   void warning(const XMLElement* e, const char* attribute, std::string found, std::string expected) {
-    const XMLAttribute* a = attribute ? e->FindAttribute(attribute) : nullptr;
-    diag_.warning(file_, a ? a->GetLineNum() : e->GetLineNum(), e->Name(),
-                  attribute ? attribute : "", std::move(found), std::move(expected));
+    xml_.warning(e, attribute, std::move(found), std::move(expected));
   }
   void check_attributes(const XMLElement* e, const std::vector<std::string>& known) {
-    for (const XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
-      bool ok = false;
-      for (const auto& k : known) ok = ok || k == a->Name();
-      if (!ok)
-        diag_.warning(file_, a->GetLineNum(), e->Name(), a->Name(), "an unknown attribute (ignored)",
-                      "one of " + join_names(known));
-    }
+    xml_.check_attributes(e, known);
   }
   std::optional<std::string> text(const XMLElement* e, const char* name, bool required,
                                   const char* expected = "a value") {
-    const char* v = e->Attribute(name);
-    if (!v) {
-      if (required) error(e, name, "", expected);
-      return std::nullopt;
-    }
-    return std::string(v);
+    return xml_.text(e, name, required, expected);
   }
 
   void read_root(const XMLElement* root) {
@@ -398,6 +376,7 @@ class ExperimentReader {
   std::filesystem::path path_;
   std::string file_;
   Diagnostics diag_;
+  XmlDiagnostics xml_{file_, diag_};
   Experiment exp_;
 };
 

@@ -5,6 +5,7 @@
 // wrong and return nothing, so reading goes on and every problem of the file is reported at once.
 // A measurement with a bad attribute is still read as far as it goes, so one typo gives one message.
 #include "demcal/io/lab.hpp"
+#include "demcal/io/xml_diagnostics.hpp"
 
 #include <tinyxml2.h>
 
@@ -125,17 +126,8 @@ class LabReader {
 
   LabReadResult read(const std::string& text) {
     tinyxml2::XMLDocument doc;
-    if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-      const char* what = doc.ErrorStr();
-      diag_.error(file_, doc.ErrorLineNum(), "document", "", what ? what : "malformed XML",
-                  "well-formed XML");
-      return {std::nullopt, diag_};
-    }
-    const XMLElement* root = doc.RootElement();
-    if (!root) {
-      diag_.error(file_, 0, "document", "", "no root element", "<lab format=\"demcal-lab\">");
-      return {std::nullopt, diag_};
-    }
+    const XMLElement* root = xml_.parse(doc, text, "<lab format=\"demcal-lab\">");
+    if (!root) return {std::nullopt, diag_};
     read_root(root);
     LabReadResult r;
     r.diagnostics = diag_;
@@ -145,26 +137,14 @@ class LabReader {
 
  private:
   void error(const XMLElement* e, const char* attribute, std::string found, std::string expected) {
-    const XMLAttribute* a = attribute ? e->FindAttribute(attribute) : nullptr;
-    diag_.error(file_, a ? a->GetLineNum() : e->GetLineNum(), e->Name(), attribute ? attribute : "",
-                std::move(found), std::move(expected));
+    xml_.error(e, attribute, std::move(found), std::move(expected));
   }
   void warning(const XMLElement* e, const char* attribute, std::string found,
                std::string expected) {
-    const XMLAttribute* a = attribute ? e->FindAttribute(attribute) : nullptr;
-    diag_.warning(file_, a ? a->GetLineNum() : e->GetLineNum(), e->Name(),
-                  attribute ? attribute : "", std::move(found), std::move(expected));
+    xml_.warning(e, attribute, std::move(found), std::move(expected));
   }
-
-  /// Warn about attributes not in `known` (a file written by another tool may carry more).
   void check_attributes(const XMLElement* e, const std::vector<std::string>& known) {
-    for (const XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
-      bool ok = false;
-      for (const auto& k : known) ok = ok || k == a->Name();
-      if (!ok)
-        diag_.warning(file_, a->GetLineNum(), e->Name(), a->Name(),
-                      "an unknown attribute (ignored)", "one of " + join(known));
-    }
+    xml_.check_attributes(e, known);
   }
   void unknown_element(const XMLElement* e, const char* parent, const char* expected) {
     warning(e, nullptr, "an unknown element <" + std::string(e->Name()) + "> in <" + parent +
@@ -172,12 +152,7 @@ class LabReader {
   }
 
   std::optional<std::string> text(const XMLElement* e, const char* name, bool required) {
-    const char* v = e->Attribute(name);
-    if (!v) {
-      if (required) error(e, name, "", "a value");
-      return std::nullopt;
-    }
-    return std::string(v);
+    return xml_.text(e, name, required);
   }
 
   std::optional<double> scalar(const XMLElement* e, const char* name, Dimension d, Range r,
@@ -420,6 +395,7 @@ class LabReader {
 
   std::string file_;
   Diagnostics diag_;
+  XmlDiagnostics xml_{file_, diag_};
   LabData lab_;
 };
 

@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "campaign/campaign_internal.hpp"
+#include "demcal/io/xml_diagnostics.hpp"
 
 namespace demcal::calib {
 namespace {
@@ -93,17 +94,8 @@ class CampaignReader {
 
   CampaignReadResult read(const std::string& text) {
     tinyxml2::XMLDocument doc;
-    if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-      const char* what = doc.ErrorStr();
-      diag_.error(file_, doc.ErrorLineNum(), "document", "", what ? what : "malformed XML",
-                  "well-formed XML");
-      return {std::nullopt, diag_};
-    }
-    const XMLElement* root = doc.RootElement();
-    if (!root) {
-      diag_.error(file_, 0, "document", "", "no root element", "<campaign format=\"demcal-campaign\">");
-      return {std::nullopt, diag_};
-    }
+    const XMLElement* root = xml_.parse(doc, text, "<campaign format=\"demcal-campaign\">");
+    if (!root) return {std::nullopt, diag_};
     c_.file = file_;
     read_root(root);
     CampaignReadResult r;
@@ -114,33 +106,19 @@ class CampaignReader {
 
  private:
   // ---- diagnostics, on the line of the attribute when there is one ----
-  int line_of(const XMLElement* e, const char* attribute) const {
-    const XMLAttribute* a = attribute ? e->FindAttribute(attribute) : nullptr;
-    return a ? a->GetLineNum() : e->GetLineNum();
-  }
   void error(const XMLElement* e, const char* attribute, std::string found, std::string expected) {
-    diag_.error(file_, line_of(e, attribute), e->Name(), attribute ? attribute : "", std::move(found),
-                std::move(expected));
+    xml_.error(e, attribute, std::move(found), std::move(expected));
   }
   void warning(const XMLElement* e, const char* attribute, std::string found, std::string expected) {
-    diag_.warning(file_, line_of(e, attribute), e->Name(), attribute ? attribute : "",
-                  std::move(found), std::move(expected));
+    xml_.warning(e, attribute, std::move(found), std::move(expected));
   }
   void check_attributes(const XMLElement* e, const std::vector<std::string>& known) {
-    for (const XMLAttribute* a = e->FirstAttribute(); a; a = a->Next())
-      if (std::find(known.begin(), known.end(), a->Name()) == known.end())
-        diag_.warning(file_, a->GetLineNum(), e->Name(), a->Name(), "an unknown attribute (ignored)",
-                      "one of " + join(known));
+    xml_.check_attributes(e, known);
   }
 
   // ---- typed attribute helpers: report and return nothing on a bad value ----
   std::optional<std::string> text(const XMLElement* e, const char* name, bool required) {
-    const char* v = e->Attribute(name);
-    if (!v) {
-      if (required) error(e, name, "", "a value");
-      return std::nullopt;
-    }
-    return std::string(v);
+    return xml_.text(e, name, required);
   }
   std::optional<int> integer(const XMLElement* e, const char* name, int min_value) {
     const char* v = e->Attribute(name);
@@ -778,6 +756,7 @@ class CampaignReader {
 
   std::string file_;
   io::Diagnostics diag_;
+  io::XmlDiagnostics xml_{file_, diag_};
   CampaignFile c_;
   std::vector<const XMLElement*> preset_elements_;
 };
