@@ -589,9 +589,9 @@
        32.1 deg (2 seeds, SD 1.6) against the lab's 28.0: this sweep then takes its bound, 0, and
        the validation's peanut row misses by about 4 deg. The standard rolling law holds pieces
        that turn together in a pile; with RVD the same pile stands at 28.2 deg. Under RVD the
-       boards find peanut-peanut mu_r 0.110 +- 0.026 (a roll on the board spreads 3 to 230 mm,
-       so 200 rolls fix it to a quarter), while the pile needs 0.06 to 0.08: 26.9 deg at 0.06,
-       30.6 at 0.110 (docs/virtual-tests.md, repose). -->
+       boards find peanut-peanut mu_r 0.110 +- 0.026 (a roll on the board spreads 3 to 230 mm),
+       while the pile is within 1 deg of the lab only below about 0.07 (26.9 deg at 0.06, 30.7
+       at 0.085), where the board roll runs 10-15 % long (docs/virtual-tests.md, repose). -->
   <stage name="jkr-peanut" method="sweep" repeats="3" note="4.1, Figure 12: 0.39 J/m2 in EDEM">
     <parameter path="jkr:Peanut:Peanut:surface_energy" values="0:1.0:0.1 J/m2"/>
     <measurement kind="repose" particle="Peanut" surface="PMMA"/>
