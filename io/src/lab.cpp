@@ -94,18 +94,24 @@ struct SetupSpec {
   Range range;
 };
 
+/// How a cluster board was laid (a bulk surface; nothing on a plate): the lattice pitch over the
+/// pieces' volume-equivalent diameter, and the share of pieces glued at random rather than flat.
+constexpr SetupSpec kBoardPitch{"board_pitch", Dimension::dimensionless, kPositive};
+constexpr SetupSpec kBoardRandomShare{"board_random_share", Dimension::fraction, kUnitFraction};
+
 /// The set-up names of each kind (experiment-format.md). Anything else is an error: a misspelt
 /// set-up value silently replaced by the rig's default would calibrate against the wrong test.
 std::vector<SetupSpec> setup_specs(LabKind k) {
   switch (k) {
     case LabKind::sliding:
       return {{"start_angle", Dimension::angle, kStartAngle},
-              {"tilt_rate", Dimension::angular_velocity, kNonNegative}};
+              {"tilt_rate", Dimension::angular_velocity, kNonNegative},
+              kBoardPitch, kBoardRandomShare};
     case LabKind::rolling:
       return {{"ramp_angle", Dimension::angle, kAcuteAngle},
-              {"release_distance", Dimension::length, kPositive}};
+              {"release_distance", Dimension::length, kPositive}, kBoardPitch, kBoardRandomShare};
     case LabKind::drop:
-      return {{"drop_height", Dimension::length, kPositive}};
+      return {{"drop_height", Dimension::length, kPositive}, kBoardPitch, kBoardRandomShare};
     case LabKind::repose:
       return {{"mass", Dimension::mass, kPositive}, {"lift_speed", Dimension::velocity, kPositive}};
   }

@@ -198,6 +198,66 @@ TEST_CASE("rig_util: the lab board's pieces lie flat at the equivalent-diameter 
   CHECK(r.top_height > r.mean_top_height + 1e-4);
 }
 
+TEST_CASE("rig_util: a lab's board layout from the set-up values board_pitch, board_random_share",
+          "[rigs][scene]") {
+  io::Deck d = ball_deck(0.5);
+  d.particle_types.insert(d.particle_types.begin(), dumbbell());
+  const calib::Rig& rig = calib::rolling_rig();
+  calib::TestSpec spec;
+  spec.kind = "rolling";
+  spec.particle = "Ball";
+  spec.surface = "Bulk";
+  // No set-up values: exactly the lab board (same pitch, every piece flat).
+  const ru::ClusterBoardOptions plain = ru::lab_board_options(d, "Bulk");
+  ru::ClusterBoardOptions o = ru::lab_board_options(d, rig, spec);
+  CHECK(o.spacing == plain.spacing);
+  CHECK(o.random_share == 0.0);
+  o.half_size = 0.08;
+  std::mt19937_64 rng_a(9), rng_b(9);
+  ru::ClusterBoardOptions flat = plain;
+  flat.half_size = 0.08;
+  const ru::ClusterBoard a = ru::make_cluster_board(d, "Bulk", o, rng_a);
+  const ru::ClusterBoard b = ru::make_cluster_board(d, "Bulk", flat, rng_b);
+  REQUIRE(a.particles.size() == b.particles.size());
+  for (std::size_t i = 0; i < a.particles.size(); ++i)
+    CHECK(a.particles[i].orientation == b.particles[i].orientation);  // the same draws
+
+  // Half the pieces turned at random: a flat dumbbell's centre is 4 mm above the plate, a turned
+  // one's higher (3 mm |sin| more, tilt angle of its axis). The count of turned pieces is
+  // binomial(N, 1/2): within 4 standard deviations.
+  spec.setup = {{"board_pitch", 1.0}, {"board_random_share", 0.5}};
+  o = ru::lab_board_options(d, rig, spec);
+  o.half_size = 0.08;
+  std::mt19937_64 rng_c(9);
+  const ru::ClusterBoard half = ru::make_cluster_board(d, "Bulk", o, rng_c);
+  const double n = static_cast<double>(half.particles.size());
+  REQUIRE(n > 300);
+  int turned = 0;
+  for (const auto& p : half.particles) turned += std::abs(p.position[2] - 0.004) > 1e-7 ? 1 : 0;
+  CHECK(std::abs(turned - 0.5 * n) < 4.0 * std::sqrt(0.25 * n));
+  CHECK(half.mean_top_height > b.mean_top_height + 1e-4);
+
+  // A pitch 1.5 times the equivalent diameter: 1.5 times the spacing, about 1 / 1.5^2 the sites.
+  spec.setup = {{"board_pitch", 1.5}};
+  o = ru::lab_board_options(d, rig, spec);
+  CHECK(o.spacing == Approx(1.5 * plain.spacing).epsilon(1e-12));
+  o.half_size = 0.08;
+  std::mt19937_64 rng_d(9);
+  const double sparse = static_cast<double>(ru::make_cluster_board(d, "Bulk", o, rng_d).particles.size());
+  CHECK(sparse / static_cast<double>(b.particles.size()) == Approx(1.0 / 2.25).epsilon(0.1));
+
+  spec.setup = {{"board_random_share", 1.5}};
+  CHECK_THROWS_WITH(ru::lab_board_options(d, rig, spec), Catch::Contains("board_random_share must be in 0..1"));
+  spec.setup = {{"board_pitch", 0.0}};
+  CHECK_THROWS_WITH(ru::lab_board_options(d, rig, spec), Catch::Contains("board_pitch must be > 0"));
+  // Every rig that lays a board takes them; the pile's does not.
+  for (const calib::Rig* r : {&calib::sliding_rig(), &calib::rolling_rig(), &calib::drop_rig()}) {
+    int found = 0;
+    for (const auto& p : r->setup) found += (p.name == "board_pitch" || p.name == "board_random_share");
+    CHECK(found == 2);
+  }
+}
+
 TEST_CASE("drop: measure takes the apex of a ballistic rebound between frames", "[rigs][drop]") {
   // A ball (radius 5 mm) falls from lowest point 0.3 m, bounces at t_i with speed e v and rises;
   // frames every 2 ms, the apex between two frames. measure() must find the apex to < 1 um.

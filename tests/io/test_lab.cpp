@@ -194,6 +194,32 @@ TEST_CASE("blend fractions may miss 1 by at most 0.5 %", "[lab]") {
                               "t.xml").lab);
 }
 
+TEST_CASE("a board's layout is a set-up value of the board tests, not of the pile", "[lab]") {
+  LabReadResult r = read_lab_string(
+      lab_text("<measurement kind=\"rolling\" particle=\"Peanut\" surface=\"Peanut\" value=\"94 mm\">"
+               "<setup board_pitch=\"1.2\" board_random_share=\"50 %\"/></measurement>"),
+      "t.xml");
+  INFO(r.diagnostics.format());
+  REQUIRE(r.lab);
+  CHECK(r.lab->measurements[0].setup.at("board_pitch") == Approx(1.2).epsilon(1e-14));
+  CHECK(r.lab->measurements[0].setup.at("board_random_share") == Approx(0.5).epsilon(1e-14));
+  // A share above 100 %, and a board layout on a pile (its plate is PMMA), are errors.
+  LabReadResult over = read_lab_string(
+      lab_text("<measurement kind=\"drop\" particle=\"Peanut\" surface=\"Peanut\" value=\"34.8 mm\">"
+               "<setup board_random_share=\"1.5\"/></measurement>"),
+      "t.xml");
+  CHECK_FALSE(over.lab);
+  REQUIRE(over.diagnostics.error_count() == 1);
+  CHECK(over.diagnostics.items[0].attribute == "board_random_share");
+  LabReadResult pile = read_lab_string(
+      lab_text("<measurement kind=\"repose\" particle=\"Peanut\" surface=\"PMMA\" value=\"28 deg\">"
+               "<setup board_pitch=\"1.2\"/></measurement>"),
+      "t.xml");
+  CHECK_FALSE(pile.lab);
+  REQUIRE(pile.diagnostics.error_count() == 1);
+  CHECK(pile.diagnostics.items[0].attribute == "board_pitch");
+}
+
 TEST_CASE("unknown attributes and elements are warnings, not errors", "[lab]") {
   LabReadResult r = read_lab_string(
       lab_text("<measurement kind=\"drop\" particle=\"Chicken\" surface=\"PMMA\" value=\"50.5 mm\" "

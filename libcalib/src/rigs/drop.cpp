@@ -140,7 +140,7 @@ RigScene build(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
     const double big = std::isfinite(pt.size.largest_scale()) ? pt.size.largest_scale() : 1.0;
     // The pitch is the board pieces' volume-equivalent diameter (lab_board_options): the
     // bounding-sphere pitch would leave gaps a piece of the same kind falls into.
-    rig_util::ClusterBoardOptions bo = rig_util::lab_board_options(deck, spec.surface);
+    rig_util::ClusterBoardOptions bo = rig_util::lab_board_options(deck, drop_rig(), spec);
     bo.half_size = 1.5 * 2.0 * bounding * std::max(big, 1.0);
     std::mt19937_64 board_rng(kBoardSeed);
     rig_util::ClusterBoard cb = rig_util::make_cluster_board(deck, spec.surface, bo, board_rng);
@@ -262,8 +262,8 @@ const Rig& drop_rig() {
       "cluster board of its particles). Measured: the highest point its lowest point reaches after the "
       "first impact, h; extras restitution = sqrt(h / drop_height) and impact_speed (m/s). The run "
       "stops once the first rebound's apex is passed.",
-      {{"drop_height", io::Dimension::length, 0.3,
-        "height of the particle's lowest point above the board surface at release (paper: 300 mm)"}},
+      rig_util::with_board_setup({{"drop_height", io::Dimension::length, 0.3,
+        "height of the particle's lowest point above the board surface at release (paper: 300 mm)"}}),
       &build,
       &measure,
   };

@@ -130,7 +130,7 @@ RigScene build_rolling(const io::Deck& deck, const TestSpec& spec, unsigned long
     // Lay the board with the plate at z = 0, then lower everything by the mean top height. Its
     // orientations come from their own generator, so the particle's pose for a seed is the same
     // on every surface.
-    rig_util::ClusterBoardOptions opt = rig_util::lab_board_options(scene.deck, spec.surface);
+    rig_util::ClusterBoardOptions opt = rig_util::lab_board_options(scene.deck, rig, spec);
     opt.centre = {0.5 * kBoardLength, 0, 0};
     opt.half_size = 0.5 * kBoardLength;
     std::mt19937_64 board_rng(seed ^ 0x9E3779B97F4A7C15ull);
@@ -221,11 +221,11 @@ const Rig& rolling_rig() {
       "from the foot of the ramp to where its centre of mass comes to rest, along the travel "
       "direction. Equipment surface: ramp and flat of that material; bulk surface: a cluster board "
       "on the flat, ramp of PMMA (or the deck's first equipment material).",
-      {
+      rig_util::with_board_setup({
           {"ramp_angle", io::Dimension::angle, 60.0 * kDeg, "inclination of the ramp (paper: 60 deg)"},
           {"release_distance", io::Dimension::length, 0.2,
            "from the foot of the ramp, along it, to the point under the centre of mass (paper: 200 mm)"},
-      },
+      }),
       &build_rolling,
       &measure_rolling,
   };

@@ -262,6 +262,9 @@ ClusterBoard make_cluster_board(const io::Deck& deck, const std::string& surface
   if (!(options.spacing_factor > 0) || !std::isfinite(options.spacing_factor))
     throw std::invalid_argument(fmt::format("cluster board: spacing_factor must be > 0, got {}",
                                             options.spacing_factor));
+  if (!(options.random_share >= 0.0 && options.random_share <= 1.0))
+    throw std::invalid_argument(fmt::format("cluster board: random_share must be in 0..1, got {}",
+                                            options.random_share));
   const io::Vec3 n = normalized(options.normal);
   const io::Vec3 u = normalized(sub(options.row_direction, mul(n, dot(options.row_direction, n))));
   const io::Vec3 v = cross(n, u);
@@ -296,7 +299,10 @@ ClusterBoard make_cluster_board(const io::Deck& deck, const std::string& surface
       p.fixed = true;
       p.follow = options.follow;
       p.scale = 1.0;
-      p.orientation = flat ? flat_orientation(thinnest, rng, n) : random_orientation(rng);
+      const bool lie_flat =
+          flat && !(options.random_share > 0.0 &&
+                    std::uniform_real_distribution<double>(0.0, 1.0)(rng) < options.random_share);
+      p.orientation = lie_flat ? flat_orientation(thinnest, rng, n) : random_orientation(rng);
       const double low = lowest_point(shape, {0, 0, 0}, p.orientation, n);
       const double high = -lowest_point(shape, {0, 0, 0}, p.orientation, mul(n, -1.0));
       p.position = add(add(options.centre, add(mul(u, a), mul(v, b))), mul(n, -low));
@@ -318,6 +324,35 @@ ClusterBoardOptions lab_board_options(const io::Deck& deck, const std::string& s
   o.packing = ClusterBoardOptions::Packing::hexagonal;
   o.pose = ClusterBoardOptions::Pose::flat;
   o.spacing = equivalent_diameter(deck, cluster_particle_type(deck, surface_material));
+  return o;
+}
+
+std::vector<RigSetupParam> board_setup_params() {
+  return {
+      {"board_pitch", io::Dimension::dimensionless, 1.0,
+       "cluster board: lattice pitch over the pieces' volume-equivalent diameter (paper: not given; "
+       "1 closes the gaps between flat pieces)"},
+      {"board_random_share", io::Dimension::fraction, 0.0,
+       "cluster board: share of pieces at a random orientation instead of lying flat (0 .. 100 %; paper: "
+       "not given)"},
+  };
+}
+
+std::vector<RigSetupParam> with_board_setup(std::vector<RigSetupParam> own) {
+  for (auto& p : board_setup_params()) own.push_back(p);
+  return own;
+}
+
+ClusterBoardOptions lab_board_options(const io::Deck& deck, const Rig& rig, const TestSpec& spec) {
+  ClusterBoardOptions o = lab_board_options(deck, spec.surface);
+  const double pitch = setup_value(rig, spec, "board_pitch");
+  const double share = setup_value(rig, spec, "board_random_share");
+  if (!(pitch > 0.0) || !std::isfinite(pitch))
+    throw std::invalid_argument(fmt::format("board_pitch must be > 0, got {}", pitch));
+  if (!(share >= 0.0 && share <= 1.0))
+    throw std::invalid_argument(fmt::format("board_random_share must be in 0..1, got {}", share));
+  o.spacing *= pitch;
+  o.random_share = share;
   return o;
 }
 

@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "demcal/calib/virtual_test.hpp"
 #include "demcal/io/deck.hpp"
 #include "demcal/refsolver/trajectory.hpp"
 
@@ -162,6 +163,10 @@ struct ClusterBoardOptions {
   /// flat face, turned at random about the normal (flat_orientation), as diced pieces glued to a
   /// lab board lie.
   Pose pose = Pose::random;
+  /// With Pose::flat, the share of sites (0..1) whose piece takes a uniformly random orientation
+  /// instead of lying flat: a rougher board. One extra draw per site when > 0; 0 lays exactly the
+  /// flat board (the same draws).
+  double random_share = 0.0;
   /// Name of a geometry whose kinematics the particles follow (ExplicitParticle::follow), e.g. a
   /// tilting board; empty = static. Particles are laid on the plate as it is at t = 0.
   std::string follow;
@@ -198,6 +203,17 @@ ClusterBoard make_cluster_board(const io::Deck& deck, const std::string& surface
 /// pitch is their volume-equivalent diameter (gaps smaller than a piece; board pieces may overlap,
 /// they do not act on each other). The rig sets centre, normal, row direction, size and follow.
 ClusterBoardOptions lab_board_options(const io::Deck& deck, const std::string& surface_material);
+
+/// The set-up values of every rig that lays a cluster board (sliding, rolling, drop), which
+/// change lab_board_options' layout to match a lab's board: board_pitch (the lattice pitch over
+/// the pieces' volume-equivalent diameter, default 1) and board_random_share (the share of pieces
+/// at a random orientation instead of lying flat, default 0). They do nothing on a plate.
+std::vector<RigSetupParam> board_setup_params();
+/// A board rig's set-up list: its own values, then board_setup_params().
+std::vector<RigSetupParam> with_board_setup(std::vector<RigSetupParam> own);
+/// lab_board_options with the spec's board_pitch and board_random_share (rig's defaults when not
+/// given). Throws std::invalid_argument for a pitch <= 0 or a share outside 0..1.
+ClusterBoardOptions lab_board_options(const io::Deck& deck, const Rig& rig, const TestSpec& spec);
 
 /// Diameter of the sphere of the same volume as the type at scale 1 (m): the volume of the deck's
 /// mass properties (or mass / density when only the mass is given), else of the sphere union.

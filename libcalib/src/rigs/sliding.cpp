@@ -174,7 +174,7 @@ RigScene build_sliding(const io::Deck& deck, const TestSpec& spec, unsigned long
       for (const auto& s : rig_util::template_shape(deck, *t, largest))
         reach = std::max(reach, rig_util::norm(s.offset) + s.contact_radius);
     }
-    rig_util::ClusterBoardOptions opt = rig_util::lab_board_options(deck, spec.surface);
+    rig_util::ClusterBoardOptions opt = rig_util::lab_board_options(deck, sliding_rig(), spec);
     opt.centre = site;
     opt.normal = n;
     opt.row_direction = uphill(start);
@@ -280,14 +280,14 @@ const Rig& sliding_rig() {
       "tilt_rate after settling; the sliding angle is the board angle at which the particle has "
       "moved slide_threshold on the board (it says whether it slid or rolled). Equipment surface: "
       "a plate; bulk surface: a cluster board of that material.",
-      {
+      rig_util::with_board_setup({
           {"start_angle", io::Dimension::angle, 0.0, "board angle while the particle settles (paper: 0 deg, level)"},
           {"tilt_rate", io::Dimension::angular_velocity, 1.0 * kDeg,
            "tilting speed of the board (paper: 'slowly' by hand; 1 deg/s is quasi-static; 0 = fixed board)"},
           {"settle_time", io::Dimension::time, 0.3, "time the particle settles on the board before tilting (0: tilting starts at release, as a recording's t = 0)"},
           {"slide_threshold", io::Dimension::length, 1e-3,
            "displacement on the board that counts as sliding (a video shows about 1 mm)"},
-      },
+      }),
       &build_sliding,
       &measure_sliding,
   };
