@@ -63,7 +63,8 @@
        A lab piece slides as one body: it does not roll down the board. The model pieces are rounder
        than the real ones (a peanut or scallion template rolls at about atan(mu_r), 9-13 deg, long
        before the lab's 26-46 deg), so each sliding stage sets its pair's rolling friction to 2 for
-       its own runs (a body that cannot roll below 63 deg) and measures friction alone, the issue's
+       its own runs (a body that cannot roll below 63 deg; 4 between two pieces, where the deck's
+       RVD law takes R*, about half a piece's radius) and measures friction alone, the issue's
        "sliding angle of a non-rolling body = atan(mu)". The calibrated rolling friction comes later.
        The paper calibrates the surface energies last (4.1-4.3), so its board tests of food-food pairs
        (3.2-3.4) ran without cohesion: those stages set the pair's JKR energy to 0 for their runs
@@ -92,21 +93,21 @@
        a function of that noisy angle would flatten the curve. The board's bumps add 1-9 deg to
        atan(mu), so the 9 points run 0.3 .. 1.5 (tan 51.0 deg, chicken on chicken, is 1.23). -->
   <stage name="sf-chicken-chicken" method="sweep" note="3.2.2, Figure 6b">
-    <set path="interaction:Chicken:Chicken:rolling_friction" value="2"/>
+    <set path="interaction:Chicken:Chicken:rolling_friction" value="4"/>
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Chicken:static_friction" values="0.3:1.5:0.15"/>
     <measurement kind="sliding" particle="Chicken" surface="Chicken"/>
     <fit model="quadratic" x="parameter"/>
   </stage>
   <stage name="sf-peanut-peanut" method="sweep" note="3.2.3, Figure 6c">
-    <set path="interaction:Peanut:Peanut:rolling_friction" value="2"/>
+    <set path="interaction:Peanut:Peanut:rolling_friction" value="4"/>
     <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Peanut:static_friction" values="0.3:1.5:0.15"/>
     <measurement kind="sliding" particle="Peanut" surface="Peanut"/>
     <fit model="quadratic" x="parameter"/>
   </stage>
   <stage name="sf-scallion-scallion" method="sweep" note="3.2.4, Figure 6d">
-    <set path="interaction:Scallion:Scallion:rolling_friction" value="2"/>
+    <set path="interaction:Scallion:Scallion:rolling_friction" value="4"/>
     <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Scallion:Scallion:static_friction" values="0.3:1.5:0.15"/>
     <measurement kind="sliding" particle="Scallion" surface="Scallion"/>
@@ -117,7 +118,7 @@
        relative error against the lab's tan(angle) of the same way (the asterisks of Table 2: peanut
        on chicken 0.667 vs 0.675, chicken on scallion 0.602 vs 0.589, peanut on scallion 0.727 vs 0.742). -->
   <stage name="sf-chicken-peanut" method="pick-closer" rule="closed-form" note="Table 2, kept: peanut on chicken board">
-    <set path="interaction:Chicken:Peanut:rolling_friction" value="2"/>
+    <set path="interaction:Chicken:Peanut:rolling_friction" value="4"/>
     <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Peanut:static_friction" values="0.3:1.5:0.15"/>
     <measurement kind="sliding" particle="Chicken" surface="Peanut"/>
@@ -125,7 +126,7 @@
     <fit model="quadratic" x="parameter"/>
   </stage>
   <stage name="sf-chicken-scallion" method="pick-closer" rule="closed-form" note="Table 2, kept: chicken on scallion board">
-    <set path="interaction:Chicken:Scallion:rolling_friction" value="2"/>
+    <set path="interaction:Chicken:Scallion:rolling_friction" value="4"/>
     <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Scallion:static_friction" values="0.3:1.5:0.15"/>
     <measurement kind="sliding" particle="Chicken" surface="Scallion"/>
@@ -133,7 +134,7 @@
     <fit model="quadratic" x="parameter"/>
   </stage>
   <stage name="sf-peanut-scallion" method="pick-closer" rule="closed-form" note="Table 2, kept: peanut on scallion board">
-    <set path="interaction:Peanut:Scallion:rolling_friction" value="2"/>
+    <set path="interaction:Peanut:Scallion:rolling_friction" value="4"/>
     <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Scallion:static_friction" values="0.3:1.5:0.15"/>
     <measurement kind="sliding" particle="Peanut" surface="Scallion"/>
@@ -149,35 +150,35 @@
        whichever that was. At mu = tan(lab angle) every pair slid within 0.6-7 deg above its lab
        angle: the bracket 0.3 .. 1.5 holds them all. A slide costs 0.03-0.3 s. -->
   <stage name="sf-chicken-chicken-2" method="solve" repeats="200" tolerance="0.3 deg" max-evaluations="10" note="second pass">
-    <set path="interaction:Chicken:Chicken:rolling_friction" value="2"/>
+    <set path="interaction:Chicken:Chicken:rolling_friction" value="4"/>
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Chicken:static_friction" min="0.3" max="1.5"/>
     <measurement kind="sliding" particle="Chicken" surface="Chicken"/>
   </stage>
   <stage name="sf-peanut-peanut-2" method="solve" repeats="200" tolerance="0.3 deg" max-evaluations="10" note="second pass">
-    <set path="interaction:Peanut:Peanut:rolling_friction" value="2"/>
+    <set path="interaction:Peanut:Peanut:rolling_friction" value="4"/>
     <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Peanut:static_friction" min="0.3" max="1.5"/>
     <measurement kind="sliding" particle="Peanut" surface="Peanut"/>
   </stage>
   <stage name="sf-scallion-scallion-2" method="solve" repeats="200" tolerance="0.3 deg" max-evaluations="10" note="second pass">
-    <set path="interaction:Scallion:Scallion:rolling_friction" value="2"/>
+    <set path="interaction:Scallion:Scallion:rolling_friction" value="4"/>
     <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Scallion:Scallion:static_friction" min="0.3" max="1.5"/>
     <measurement kind="sliding" particle="Scallion" surface="Scallion"/>
   </stage>
   <stage name="sf-chicken-peanut-2" method="solve" way-of="sf-chicken-peanut" repeats="200" tolerance="0.3 deg" max-evaluations="10" note="second pass, the way kept">
-    <set path="interaction:Chicken:Peanut:rolling_friction" value="2"/>
+    <set path="interaction:Chicken:Peanut:rolling_friction" value="4"/>
     <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Peanut:static_friction" min="0.3" max="1.5"/>
   </stage>
   <stage name="sf-chicken-scallion-2" method="solve" way-of="sf-chicken-scallion" repeats="200" tolerance="0.3 deg" max-evaluations="10" note="second pass, the way kept">
-    <set path="interaction:Chicken:Scallion:rolling_friction" value="2"/>
+    <set path="interaction:Chicken:Scallion:rolling_friction" value="4"/>
     <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Scallion:static_friction" min="0.3" max="1.5"/>
   </stage>
   <stage name="sf-peanut-scallion-2" method="solve" way-of="sf-peanut-scallion" repeats="200" tolerance="0.3 deg" max-evaluations="10" note="second pass, the way kept">
-    <set path="interaction:Peanut:Scallion:rolling_friction" value="2"/>
+    <set path="interaction:Peanut:Scallion:rolling_friction" value="4"/>
     <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Scallion:static_friction" min="0.3" max="1.5"/>
   </stage>
@@ -191,7 +192,10 @@
        way) flattens the curve, as for restitution below, so the distance is fitted as a function of
        mu_r and inverted (x="parameter"). On PMMA a run costs 5-30 ms, so those stages run 400
        repeats (standard error of the mean about 1.7 %, against the validation's 5 %); with 10
-       repeats, as the paper ran, the PMMA validation rolled 8-13 % too far. -->
+       repeats, as the paper ran, the PMMA validation rolled 8-13 % too far. Between two pieces
+       the deck's RVD law takes R*, about half a piece's radius, so the food-food grids and bounds
+       are twice the paper's: 0.04 .. 0.76 (the first RVD run's scallion-scallion solve ended on
+       the old bound, 0.38). -->
   <stage name="rf-chicken-pmma" method="sweep" repeats="400" note="3.3.1, Figure 8a">
     <parameter path="interaction:Chicken:PMMA:rolling_friction" values="0.02:0.38:0.04"/>
     <measurement kind="rolling" particle="Chicken" surface="PMMA"/>
@@ -209,19 +213,19 @@
   </stage>
   <stage name="rf-chicken-chicken" method="sweep" repeats="100" note="3.3.2, Figure 8b">
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
-    <parameter path="interaction:Chicken:Chicken:rolling_friction" values="0.02:0.38:0.04"/>
+    <parameter path="interaction:Chicken:Chicken:rolling_friction" values="0.04:0.76:0.08"/>
     <measurement kind="rolling" particle="Chicken" surface="Chicken"/>
     <fit model="exponential" x="parameter"/>
   </stage>
   <stage name="rf-peanut-peanut" method="sweep" repeats="100" note="3.3.3, Figure 8c">
     <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
-    <parameter path="interaction:Peanut:Peanut:rolling_friction" values="0.02:0.38:0.04"/>
+    <parameter path="interaction:Peanut:Peanut:rolling_friction" values="0.04:0.76:0.08"/>
     <measurement kind="rolling" particle="Peanut" surface="Peanut"/>
     <fit model="exponential" x="parameter"/>
   </stage>
   <stage name="rf-scallion-scallion" method="sweep" repeats="100" note="3.3.4, Figure 8d">
     <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
-    <parameter path="interaction:Scallion:Scallion:rolling_friction" values="0.02:0.38:0.04"/>
+    <parameter path="interaction:Scallion:Scallion:rolling_friction" values="0.04:0.76:0.08"/>
     <measurement kind="rolling" particle="Scallion" surface="Scallion"/>
     <fit model="exponential" x="parameter"/>
   </stage>
@@ -235,21 +239,21 @@
        the other way's test and the one that reproduces the other lab distance better is kept. -->
   <stage name="rf-chicken-peanut" method="pick-closer" repeats="100" rule="cross-check" note="Table 3; paper kept peanut on chicken board">
     <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
-    <parameter path="interaction:Chicken:Peanut:rolling_friction" values="0.02:0.38:0.04"/>
+    <parameter path="interaction:Chicken:Peanut:rolling_friction" values="0.04:0.76:0.08"/>
     <measurement kind="rolling" particle="Chicken" surface="Peanut"/>
     <measurement kind="rolling" particle="Peanut" surface="Chicken"/>
     <fit model="exponential" x="parameter"/>
   </stage>
   <stage name="rf-chicken-scallion" method="pick-closer" repeats="100" rule="cross-check" note="Table 3; paper kept scallion on chicken board">
     <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
-    <parameter path="interaction:Chicken:Scallion:rolling_friction" values="0.02:0.38:0.04"/>
+    <parameter path="interaction:Chicken:Scallion:rolling_friction" values="0.04:0.76:0.08"/>
     <measurement kind="rolling" particle="Chicken" surface="Scallion"/>
     <measurement kind="rolling" particle="Scallion" surface="Chicken"/>
     <fit model="exponential" x="parameter"/>
   </stage>
   <stage name="rf-peanut-scallion" method="pick-closer" repeats="100" rule="cross-check" note="Table 3; paper kept scallion on peanut board">
     <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
-    <parameter path="interaction:Peanut:Scallion:rolling_friction" values="0.02:0.38:0.04"/>
+    <parameter path="interaction:Peanut:Scallion:rolling_friction" values="0.04:0.76:0.08"/>
     <measurement kind="rolling" particle="Peanut" surface="Scallion"/>
     <measurement kind="rolling" particle="Scallion" surface="Peanut"/>
     <fit model="exponential" x="parameter"/>
@@ -369,17 +373,17 @@
        first-pass fits read a negative rolling friction. -->
   <stage name="rf-chicken-chicken-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
-    <parameter path="interaction:Chicken:Chicken:rolling_friction" min="0" max="0.38"/>
+    <parameter path="interaction:Chicken:Chicken:rolling_friction" min="0" max="0.76"/>
     <measurement kind="rolling" particle="Chicken" surface="Chicken"/>
   </stage>
   <stage name="rf-peanut-peanut-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
     <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
-    <parameter path="interaction:Peanut:Peanut:rolling_friction" min="0" max="0.38"/>
+    <parameter path="interaction:Peanut:Peanut:rolling_friction" min="0" max="0.76"/>
     <measurement kind="rolling" particle="Peanut" surface="Peanut"/>
   </stage>
   <stage name="rf-scallion-scallion-2" method="solve" repeats="200" tolerance="2 %" note="second pass">
     <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
-    <parameter path="interaction:Scallion:Scallion:rolling_friction" min="0" max="0.38"/>
+    <parameter path="interaction:Scallion:Scallion:rolling_friction" min="0" max="0.76"/>
     <measurement kind="rolling" particle="Scallion" surface="Scallion"/>
   </stage>
   <stage name="e-chicken-chicken-2" method="solve" repeats="1000" tolerance="2 %" note="second pass">
@@ -402,15 +406,15 @@
        peanut board), then their restitution in the drop their first pass measured. -->
   <stage name="rf-chicken-peanut-2" method="solve" way-of="rf-chicken-peanut" repeats="200" tolerance="2 %" note="second pass, the way kept">
     <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
-    <parameter path="interaction:Chicken:Peanut:rolling_friction" min="0" max="0.38"/>
+    <parameter path="interaction:Chicken:Peanut:rolling_friction" min="0" max="0.76"/>
   </stage>
   <stage name="rf-chicken-scallion-2" method="solve" way-of="rf-chicken-scallion" repeats="200" tolerance="2 %" note="second pass, the way kept">
     <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
-    <parameter path="interaction:Chicken:Scallion:rolling_friction" min="0" max="0.38"/>
+    <parameter path="interaction:Chicken:Scallion:rolling_friction" min="0" max="0.76"/>
   </stage>
   <stage name="rf-peanut-scallion-2" method="solve" way-of="rf-peanut-scallion" repeats="200" tolerance="2 %" note="second pass, the way kept">
     <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
-    <parameter path="interaction:Peanut:Scallion:rolling_friction" min="0" max="0.38"/>
+    <parameter path="interaction:Peanut:Scallion:rolling_friction" min="0" max="0.76"/>
   </stage>
   <stage name="e-chicken-peanut-2" method="solve" repeats="1000" tolerance="2 %" note="second pass">
     <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
@@ -433,30 +437,44 @@
        final restitutions; the drops move by less again (their rolling friction changes little). -->
   <stage name="rf-chicken-chicken-3" method="solve" repeats="200" tolerance="2 %" note="third pass">
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
-    <parameter path="interaction:Chicken:Chicken:rolling_friction" min="0" max="0.38"/>
+    <parameter path="interaction:Chicken:Chicken:rolling_friction" min="0" max="0.76"/>
     <measurement kind="rolling" particle="Chicken" surface="Chicken"/>
   </stage>
   <stage name="rf-peanut-peanut-3" method="solve" repeats="200" tolerance="2 %" note="third pass">
     <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
-    <parameter path="interaction:Peanut:Peanut:rolling_friction" min="0" max="0.38"/>
+    <parameter path="interaction:Peanut:Peanut:rolling_friction" min="0" max="0.76"/>
     <measurement kind="rolling" particle="Peanut" surface="Peanut"/>
   </stage>
   <stage name="rf-scallion-scallion-3" method="solve" repeats="200" tolerance="2 %" note="third pass">
     <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
-    <parameter path="interaction:Scallion:Scallion:rolling_friction" min="0" max="0.38"/>
+    <parameter path="interaction:Scallion:Scallion:rolling_friction" min="0" max="0.76"/>
     <measurement kind="rolling" particle="Scallion" surface="Scallion"/>
   </stage>
   <stage name="rf-chicken-peanut-3" method="solve" way-of="rf-chicken-peanut" repeats="200" tolerance="2 %" note="third pass, the way kept">
     <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
-    <parameter path="interaction:Chicken:Peanut:rolling_friction" min="0" max="0.38"/>
+    <parameter path="interaction:Chicken:Peanut:rolling_friction" min="0" max="0.76"/>
   </stage>
   <stage name="rf-chicken-scallion-3" method="solve" way-of="rf-chicken-scallion" repeats="200" tolerance="2 %" note="third pass, the way kept">
     <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
-    <parameter path="interaction:Chicken:Scallion:rolling_friction" min="0" max="0.38"/>
+    <parameter path="interaction:Chicken:Scallion:rolling_friction" min="0" max="0.76"/>
   </stage>
   <stage name="rf-peanut-scallion-3" method="solve" way-of="rf-peanut-scallion" repeats="200" tolerance="2 %" note="third pass, the way kept">
     <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
-    <parameter path="interaction:Peanut:Scallion:rolling_friction" min="0" max="0.38"/>
+    <parameter path="interaction:Peanut:Scallion:rolling_friction" min="0" max="0.76"/>
+  </stage>
+  <!-- Not in the paper: the peanut's rolling friction from its pile. On the peanut board (a fifth
+       of its kernels askew, lab.xml) a roll hardly depends on it: 96.0, 96.3 and 89.4 mm at 0.06,
+       0.075 and 0.1095 (200-400 rolls, standard errors 4-5 mm), so the board solve above lands
+       anywhere in 0.06 .. 0.11, while the pile moves by about 4 deg over that range (26.9 deg at
+       0.06, 29.3 at 0.075, 30.6 at 0.11; docs/virtual-tests.md, repose). So the pile sets it, at
+       zero cohesion: the smallest assumption, since cohesion only raises a pile; jkr-peanut then
+       finds the surface energy the pile leaves room for, and the board validation below checks
+       the roll at the value this stage sets. Four piles a point (common seeds), 0.5 deg. -->
+  <stage name="rf-peanut-pile" method="solve" repeats="4" tolerance="0.5 deg" max-evaluations="6"
+         note="the peanut pile at 0 J/m2 (not in the paper)">
+    <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
+    <parameter path="interaction:Peanut:Peanut:rolling_friction" min="0.03" max="0.12"/>
+    <measurement kind="repose" particle="Peanut" surface="PMMA"/>
   </stage>
   <!-- ==== Validation of the board tests =========================================================
        As soon as their stages are done: the piles change only the food pairs' surface energies,
@@ -494,17 +512,17 @@
        costs 0.03-0.3 s); a row that needs more stays undecided. -->
   <stage name="validation-boards-sliding" method="validate" repeats="200" max-repeats="500" tolerance="1 deg"
          note="as the sliding stages measured">
-    <set path="interaction:Chicken:Chicken:rolling_friction" value="2"/>
+    <set path="interaction:Chicken:Chicken:rolling_friction" value="4"/>
     <set path="jkr:Chicken:Chicken:surface_energy" value="0"/>
-    <set path="interaction:Peanut:Peanut:rolling_friction" value="2"/>
+    <set path="interaction:Peanut:Peanut:rolling_friction" value="4"/>
     <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
-    <set path="interaction:Scallion:Scallion:rolling_friction" value="2"/>
+    <set path="interaction:Scallion:Scallion:rolling_friction" value="4"/>
     <set path="jkr:Scallion:Scallion:surface_energy" value="0"/>
-    <set path="interaction:Chicken:Peanut:rolling_friction" value="2"/>
+    <set path="interaction:Chicken:Peanut:rolling_friction" value="4"/>
     <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
-    <set path="interaction:Chicken:Scallion:rolling_friction" value="2"/>
+    <set path="interaction:Chicken:Scallion:rolling_friction" value="4"/>
     <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
-    <set path="interaction:Peanut:Scallion:rolling_friction" value="2"/>
+    <set path="interaction:Peanut:Scallion:rolling_friction" value="4"/>
     <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
     <measurement kind="sliding" particle="Chicken" surface="Chicken"/>
     <measurement kind="sliding" particle="Chicken" surface="Peanut"/>

@@ -96,7 +96,13 @@
         <pair a="Chicken"  b="Scallion" surface_energy="1.1 J/m2"/>
         <pair a="Peanut"   b="Scallion" surface_energy="1.107 J/m2"/>
       </model>
-      <model name="rolling-friction" type="standard"/>
+      <!-- Rolling friction: EDEM's RVD model (relative velocity dependent; LIGGGHTS' cdt), not the
+           paper's standard one, which opposes each piece's own spin: in a pile it holds back pieces
+           that turn together, and a peanut pile stood 4 deg above the lab's at zero cohesion on the
+           boards' values (docs/virtual-tests.md, repose). On a plate the two are the same torque;
+           between two pieces RVD takes R*, so its food-food coefficients are about twice the
+           paper's. The start values below are the paper's (standard) ones. -->
+      <model name="rolling-friction" type="rvd"/>
     </particle-particle>
     <particle-geometry>
       <!-- The paper uses JKR for food on equipment too, but never states those surface energies (its
@@ -104,7 +110,7 @@
            JKR with zero surface energy is Hertz-Mindlin, so the chain simply has no JKR model. A
            calibration that needs adhesion to PMMA can add one (e.g. from a drop recording). -->
       <model name="hertz-mindlin"/>
-      <model name="rolling-friction" type="standard"/>
+      <model name="rolling-friction" type="rvd"/>
     </particle-geometry>
   </physics>
 

@@ -41,7 +41,14 @@
          piece takes 40-85 s of simulated tilting at that rate (10-50 s of wall time a run), and
          5 deg/s reads the same: peanut on a peanut board at mu 0.3, seeds 1-10, 37.56 +- 6.2 deg at
          1 deg/s and 37.07 +- 5.7 deg at 5 deg/s (per seed -5.8 .. +3.6 deg, mean -0.5), in a
-         quarter of the time. lab mu = tan(angle) is derived, not stored. -->
+         quarter of the time. lab mu = tan(angle) is derived, not stored.
+         The cluster boards: the paper does not say how they were laid. Diced chicken and scallion
+         lie on a face; the rigs lay every board flat, touching. ASSUMED for the peanut board
+         (board_random_share="20 %" on each of its eight measurements): a fifth of its kernels
+         askew, as ellipsoids glued side by side come out. On a flat peanut board the peanut's
+         roll and its pile ask for rolling frictions that no single value meets (0.11 and below
+         0.07); with a fifth askew one set meets the board's slide, roll and the pile within
+         1.3 deg (docs/virtual-tests.md, repose). -->
     <measurement kind="sliding" particle="Chicken" surface="PMMA" value="18.6 deg" trials="20" note="3.2.1, chicken on PMMA board">
       <setup start_angle="0 deg"/>
     </measurement>
@@ -49,7 +56,7 @@
       <setup start_angle="0 deg" tilt_rate="5 deg/s"/>
     </measurement>
     <measurement kind="sliding" particle="Chicken" surface="Peanut" value="41.6 deg" trials="20" note="3.2.3, chicken on peanut cluster board">
-      <setup start_angle="0 deg" tilt_rate="5 deg/s"/>
+      <setup start_angle="0 deg" tilt_rate="5 deg/s" board_random_share="20 %"/>
     </measurement>
     <measurement kind="sliding" particle="Chicken" surface="Scallion" value="30.6 deg" trials="20" note="3.2.4, chicken on scallion cluster board">
       <setup start_angle="0 deg" tilt_rate="5 deg/s"/>
@@ -61,7 +68,7 @@
       <setup start_angle="0 deg" tilt_rate="5 deg/s"/>
     </measurement>
     <measurement kind="sliding" particle="Peanut" surface="Peanut" value="43.0 deg" trials="20" note="3.2.3, peanut on peanut cluster board">
-      <setup start_angle="0 deg" tilt_rate="5 deg/s"/>
+      <setup start_angle="0 deg" tilt_rate="5 deg/s" board_random_share="20 %"/>
     </measurement>
     <measurement kind="sliding" particle="Peanut" surface="Scallion" value="36.6 deg" trials="20" note="3.2.4, peanut on scallion cluster board">
       <setup start_angle="0 deg" tilt_rate="5 deg/s"/>
@@ -73,7 +80,7 @@
       <setup start_angle="0 deg" tilt_rate="5 deg/s"/>
     </measurement>
     <measurement kind="sliding" particle="Scallion" surface="Peanut" value="41.8 deg" trials="20" note="3.2.3, scallion on peanut cluster board">
-      <setup start_angle="0 deg" tilt_rate="5 deg/s"/>
+      <setup start_angle="0 deg" tilt_rate="5 deg/s" board_random_share="20 %"/>
     </measurement>
     <measurement kind="sliding" particle="Scallion" surface="Scallion" value="44.2 deg" trials="20" note="3.2.4, scallion on scallion cluster board">
       <setup start_angle="0 deg" tilt_rate="5 deg/s"/>
@@ -87,7 +94,7 @@
       <setup ramp_angle="60 deg" release_distance="200 mm"/>
     </measurement>
     <measurement kind="rolling" particle="Chicken" surface="Peanut" value="92 mm" trials="20" note="3.3.3, chicken on peanut cluster board">
-      <setup ramp_angle="60 deg" release_distance="200 mm"/>
+      <setup ramp_angle="60 deg" release_distance="200 mm" board_random_share="20 %"/>
     </measurement>
     <measurement kind="rolling" particle="Chicken" surface="Scallion" value="88.5 mm" trials="20" note="3.3.4, chicken on scallion cluster board">
       <setup ramp_angle="60 deg" release_distance="200 mm"/>
@@ -99,7 +106,7 @@
       <setup ramp_angle="60 deg" release_distance="200 mm"/>
     </measurement>
     <measurement kind="rolling" particle="Peanut" surface="Peanut" value="94 mm" trials="20" note="3.3.3, peanut on peanut cluster board">
-      <setup ramp_angle="60 deg" release_distance="200 mm"/>
+      <setup ramp_angle="60 deg" release_distance="200 mm" board_random_share="20 %"/>
     </measurement>
     <measurement kind="rolling" particle="Peanut" surface="Scallion" value="112.5 mm" trials="20" note="3.3.4, peanut on scallion cluster board">
       <setup ramp_angle="60 deg" release_distance="200 mm"/>
@@ -111,7 +118,7 @@
       <setup ramp_angle="60 deg" release_distance="200 mm"/>
     </measurement>
     <measurement kind="rolling" particle="Scallion" surface="Peanut" value="122.5 mm" trials="20" note="3.3.3, scallion on peanut cluster board">
-      <setup ramp_angle="60 deg" release_distance="200 mm"/>
+      <setup ramp_angle="60 deg" release_distance="200 mm" board_random_share="20 %"/>
     </measurement>
     <measurement kind="rolling" particle="Scallion" surface="Scallion" value="111.7 mm" trials="20" note="3.3.4, scallion on scallion cluster board">
       <setup ramp_angle="60 deg" release_distance="200 mm"/>
@@ -134,13 +141,13 @@
       <setup drop_height="300 mm"/>
     </measurement>
     <measurement kind="drop" particle="Chicken" surface="Peanut" value="20.7 mm" trials="20" note="Table 4, chicken on peanut cluster board">
-      <setup drop_height="300 mm"/>
+      <setup drop_height="300 mm" board_random_share="20 %"/>
     </measurement>
     <measurement kind="drop" particle="Chicken" surface="Scallion" value="13.2 mm" trials="20" note="Table 4, chicken on scallion cluster board">
       <setup drop_height="300 mm"/>
     </measurement>
     <measurement kind="drop" particle="Peanut" surface="Peanut" value="34.8 mm" trials="20" note="Table 4, peanut on peanut cluster board">
-      <setup drop_height="300 mm"/>
+      <setup drop_height="300 mm" board_random_share="20 %"/>
     </measurement>
     <measurement kind="drop" particle="Peanut" surface="Scallion" value="8.2 mm" trials="20" note="Table 4, peanut on scallion cluster board">
       <setup drop_height="300 mm"/>

@@ -53,11 +53,12 @@ TEST_CASE("the Kung Pao campaign loads and validates against its deck and lab", 
   const CampaignFile& c = *r.campaign;
   // 9 static friction + 9 rolling friction + 9 restitution + 3 surface energies + ascent, design,
   // optimum, a second pass of rolling friction and restitution on PMMA and on the six pairs'
-  // cluster boards, a third pass of the cluster boards' rolling, the board validations
+  // cluster boards, a third pass of the cluster boards' rolling, the peanut's rolling friction
+  // from its pile, the board validations
   // (PMMA sliding, PMMA rolling and drop, cluster-board sliding, cluster-board rolling and drop)
   // and the pile validations (the chicken's and scallion's apart: their cheaper piles run until
   // they decide).
-  CHECK(c.stages.size() == 70);
+  CHECK(c.stages.size() == 71);
   CHECK(stage(c, "validation-boards-sliding").measurements.size() == 9);
   CHECK(stage(c, "validation-boards").measurements.size() == 15);
   CHECK(c.defaults.repeats == 10);
@@ -259,7 +260,7 @@ TEST_CASE("each broken campaign gives one error, on its line", "[campaign]") {
   };
   const Case cases[] = {
       {"ambiguous-measurement",
-       "8: measurement: found 4 measurements sliding Chicken in ../../../../samples/kung-pao/lab.xml (lines 45, 48, 51, 54), expected exactly one: add surface or funnel"},
+       "8: measurement: found 4 measurements sliding Chicken in ../../../../samples/kung-pao/lab.xml (lines 52, 55, 58, 61), expected exactly one: add surface or funnel"},
       {"bad-fit-points", "9: fit@points: found 'successful', expected one of all, complete"},
       {"bad-fit-trend", "9: fit@trend: found 'rising', expected a trend with x=\"parameter\" only (the response curve)"},
       {"bad-grid",

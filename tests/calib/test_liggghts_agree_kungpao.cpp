@@ -214,6 +214,8 @@ TEST_CASE("Kung Pao: standard rolling friction against RVD (cdt's twin) between 
   calib::TestOptions options;
   options.repeats = 30;
   options.jobs = 1;
+  for (auto* chain : {&deck.physics.particle_particle, &deck.physics.particle_geometry})
+    chain->find("rolling-friction")->type = "standard";
   const calib::Measurement standard = calib::run_virtual_test(deck, spec, options);
   for (auto* chain : {&deck.physics.particle_particle, &deck.physics.particle_geometry})
     chain->find("rolling-friction")->type = "rvd";
