@@ -195,29 +195,26 @@ TEST_CASE("blend fractions may miss 1 by at most 0.5 %", "[lab]") {
 }
 
 TEST_CASE("a board's layout is a set-up value of the board tests, not of the pile", "[lab]") {
-  LabReadResult r = read_lab_string(
-      lab_text("<measurement kind=\"rolling\" particle=\"Peanut\" surface=\"Peanut\" value=\"94 mm\">"
-               "<setup board_pitch=\"1.2\" board_random_share=\"50 %\"/></measurement>"),
-      "t.xml");
+  // One measurement of `kind` on `surface` with the set-up attributes `setup`.
+  const auto read = [](const char* kind, const char* surface, const char* value, const char* setup) {
+    return read_lab_string(lab_text(std::string("<measurement kind=\"") + kind +
+                                    "\" particle=\"Peanut\" surface=\"" + surface + "\" value=\"" +
+                                    value + "\"><setup " + setup + "/></measurement>"),
+                           "t.xml");
+  };
+  LabReadResult r = read("rolling", "Peanut", "94 mm", "board_pitch=\"1.2\" board_random_share=\"50 %\"");
   INFO(r.diagnostics.format());
   REQUIRE(r.lab);
   CHECK(r.lab->measurements[0].setup.at("board_pitch") == Approx(1.2).epsilon(1e-14));
   CHECK(r.lab->measurements[0].setup.at("board_random_share") == Approx(0.5).epsilon(1e-14));
   // A share above 100 %, and a board layout on a pile (its plate is PMMA), are errors.
-  LabReadResult over = read_lab_string(
-      lab_text("<measurement kind=\"drop\" particle=\"Peanut\" surface=\"Peanut\" value=\"34.8 mm\">"
-               "<setup board_random_share=\"1.5\"/></measurement>"),
-      "t.xml");
-  CHECK_FALSE(over.lab);
-  REQUIRE(over.diagnostics.error_count() == 1);
-  CHECK(over.diagnostics.items[0].attribute == "board_random_share");
-  LabReadResult pile = read_lab_string(
-      lab_text("<measurement kind=\"repose\" particle=\"Peanut\" surface=\"PMMA\" value=\"28 deg\">"
-               "<setup board_pitch=\"1.2\"/></measurement>"),
-      "t.xml");
-  CHECK_FALSE(pile.lab);
-  REQUIRE(pile.diagnostics.error_count() == 1);
-  CHECK(pile.diagnostics.items[0].attribute == "board_pitch");
+  for (const auto& [bad, attribute] :
+       {std::pair{read("drop", "Peanut", "34.8 mm", "board_random_share=\"1.5\""), "board_random_share"},
+        std::pair{read("repose", "PMMA", "28 deg", "board_pitch=\"1.2\""), "board_pitch"}}) {
+    CHECK_FALSE(bad.lab);
+    REQUIRE(bad.diagnostics.error_count() == 1);
+    CHECK(bad.diagnostics.items[0].attribute == attribute);
+  }
 }
 
 TEST_CASE("unknown attributes and elements are warnings, not errors", "[lab]") {
