@@ -247,7 +247,7 @@ TEST_CASE("rig_util: a lab's board layout from the set-up values board_pitch, bo
   CHECK(sparse / static_cast<double>(b.particles.size()) == Approx(1.0 / 2.25).epsilon(0.1));
 
   spec.setup = {{"board_random_share", 1.5}};
-  CHECK_THROWS_WITH(ru::lab_board_options(d, rig, spec), Catch::Contains("board_random_share must be in 0..1"));
+  CHECK_THROWS_WITH(ru::lab_board_options(d, rig, spec), Catch::Contains("board_random_share must be in 0 .. 100 %, got 150 %"));
   spec.setup = {{"board_pitch", 0.0}};
   CHECK_THROWS_WITH(ru::lab_board_options(d, rig, spec), Catch::Contains("board_pitch must be > 0"));
   // Every rig that lays a board takes them; the pile's does not.

@@ -350,7 +350,8 @@ ClusterBoardOptions lab_board_options(const io::Deck& deck, const Rig& rig, cons
   if (!(pitch > 0.0) || !std::isfinite(pitch))
     throw std::invalid_argument(fmt::format("board_pitch must be > 0, got {}", pitch));
   if (!(share >= 0.0 && share <= 1.0))
-    throw std::invalid_argument(fmt::format("board_random_share must be in 0..1, got {}", share));
+    throw std::invalid_argument(
+        fmt::format("board_random_share must be in 0 .. 100 %, got {:g} %", 100.0 * share));
   o.spacing *= pitch;
   o.random_share = share;
   return o;
