@@ -502,3 +502,35 @@ TEST_CASE("pile profile: the lab lines have the lab slope on equal axes and meet
   Measurement none = measured("repose", "angle of repose", io::Dimension::angle, "deg", {0.5});
   CHECK(rd::pile_profile_html(none, 0.5, "none").empty());
 }
+
+TEST_CASE("the comparison table names what the lab file assumed: a board's layout, a blend",
+          "[campaign_report]") {
+  io::LabMeasurement board;
+  board.kind = io::LabKind::rolling;
+  board.particle = "Peanut";
+  board.surface = "Peanut";
+  board.value = 0.094;
+  board.setup = {{"ramp_angle", 60.0 * deg}, {"board_random_share", 0.2}};
+  io::LabMeasurement mixture;
+  mixture.kind = io::LabKind::repose;
+  mixture.surface = "PMMA";
+  mixture.value = 29.96 * deg;
+  mixture.blend_assumed = true;
+  io::LabMeasurement plain = board;
+  plain.setup = {{"ramp_angle", 60.0 * deg}};
+  ComparisonRow a, b, c;
+  a.lab = &board;
+  a.ref.kind = io::LabKind::rolling;
+  a.ref.particle = "Peanut";
+  a.ref.surface = "Peanut";
+  a.simulated = measured("rolling", "rolling distance", io::Dimension::length, "mm", {0.095});
+  b = a;
+  b.lab = &mixture;
+  c = a;
+  c.lab = &plain;
+  const std::string html = rd::comparisons_html({&a, &b, &c}, false);
+  INFO(html);
+  CHECK(count(html, "(board_random_share 20 %)") == 1);
+  CHECK(count(html, "(blend assumed)") == 1);
+  CHECK(count(html, "ramp_angle") == 0);  // a set-up value the lab measured is not an assumption
+}

@@ -28,6 +28,23 @@ double crossing(const std::vector<double>& r, const std::vector<double>& hgt, st
   }
 }
 
+/// What the lab file says of a measurement beyond its value that a reviewer must weigh: an assumed
+/// blend, and a cluster board laid otherwise than the rigs' default (flat, touching), e.g.
+/// " (board_random_share 20 %; blend assumed)"; empty when there is nothing to say.
+std::string lab_notes(const io::LabMeasurement* lab) {
+  if (!lab) return "";
+  std::vector<std::string> notes;
+  if (const auto it = lab->setup.find("board_pitch"); it != lab->setup.end())
+    notes.push_back("board_pitch " + num(it->second));
+  if (const auto it = lab->setup.find("board_random_share"); it != lab->setup.end())
+    notes.push_back("board_random_share " + num(100.0 * it->second) + " %");
+  if (lab->blend_assumed) notes.push_back("blend assumed");
+  if (notes.empty()) return "";
+  std::string out = " (";
+  for (std::size_t i = 0; i < notes.size(); ++i) out += (i ? "; " : "") + notes[i];
+  return out + ")";
+}
+
 }  // namespace
 
 const io::LabMeasurement* find_lab(const CampaignResult& result, const MeasurementRef& ref) {
@@ -84,7 +101,7 @@ std::string comparisons_html(const std::vector<const ComparisonRow*>& rows, bool
     const ComparisonRow& c = *rows[i];
     std::vector<std::string> row;
     if (with_stage) row.push_back(c.stage);
-    row.push_back(c.ref.text());
+    row.push_back(c.ref.text() + lab_notes(c.lab));
     if (c.lab) {
       const io::Dimension d = reading_dimension(c.lab->kind);
       row.push_back(reading(c.lab->value, d) + (c.lab->std ? " +- " + num(*c.lab->std / display_factor(d)) : ""));
