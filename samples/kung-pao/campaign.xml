@@ -594,9 +594,12 @@
        so every value has some and all are fitted (points="all"): where the lab's 33.0 deg is read,
        at 0-0.4 J/m2, at most 1 seed of 20 plugs. On the deck's start values the line read
        0.195 +- 0.11 J/m2, and 200 fresh piles (seeds 101-309) stood at 33.36 deg, 95 % half-width
-       0.89 deg: within the 1 deg, decided. -->
+       0.89 deg: within the 1 deg, decided. Under RVD the dice roll more: on the RVD boards'
+       values (chicken-chicken mu_r 0.329) 12 piles read 26.5, 30.5, 32.5, 29.2 and 39.4 deg at 0,
+       0.8, 1.6, 2.0 and 2.4 J/m2 (plugs 0, 0, 0, 4, 3 of 12; 6 of 12 at 3.0), so the lab's 33.0 lies
+       near 2 J/m2 and the sweep runs to 3.0, by 0.3. -->
   <stage name="jkr-chicken" method="sweep" repeats="20" note="4.1, Figure 12: 0.88 J/m2 in EDEM">
-    <parameter path="jkr:Chicken:Chicken:surface_energy" values="0:2.0:0.2 J/m2"/>
+    <parameter path="jkr:Chicken:Chicken:surface_energy" values="0:3.0:0.3 J/m2"/>
     <measurement kind="repose" particle="Chicken" surface="PMMA"/>
     <fit model="linear" x="parameter" points="all" trend="rising"/>
   </stage>

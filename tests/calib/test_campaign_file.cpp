@@ -114,8 +114,8 @@ TEST_CASE("the sample's stages are the paper's procedure", "[campaign]") {
   CHECK(stage(c, "validation-chicken-pile").max_repeats == 500);
   REQUIRE(jkr.parameter->values.size() == 11);
   CHECK(jkr.parameter->values.front() == 0.0);
-  CHECK(jkr.parameter->values[1] == Approx(0.2));
-  CHECK(jkr.parameter->values.back() == 2.0);
+  CHECK(jkr.parameter->values[1] == Approx(0.3));
+  CHECK(jkr.parameter->values.back() == Approx(3.0));
   CHECK(jkr.parameter->unit_dimension == io::Dimension::surface_energy);
 
   // 4.2, Table 5: three factors; step k of X3 is 0.2 + 0.4 k J/m2.
