@@ -327,19 +327,13 @@ ClusterBoardOptions lab_board_options(const io::Deck& deck, const std::string& s
   return o;
 }
 
-std::vector<RigSetupParam> board_setup_params() {
-  return {
-      {"board_pitch", io::Dimension::dimensionless, 1.0,
-       "cluster board: lattice pitch over the pieces' volume-equivalent diameter (paper: not given; "
-       "1 closes the gaps between flat pieces)"},
-      {"board_random_share", io::Dimension::fraction, 0.0,
-       "cluster board: share of pieces at a random orientation instead of lying flat (0 .. 100 %; paper: "
-       "not given)"},
-  };
-}
-
 std::vector<RigSetupParam> with_board_setup(std::vector<RigSetupParam> own) {
-  for (auto& p : board_setup_params()) own.push_back(p);
+  own.push_back({"board_pitch", io::Dimension::dimensionless, 1.0,
+                 "cluster board: lattice pitch over the pieces' volume-equivalent diameter (paper: not "
+                 "given; 1 closes the gaps between flat pieces)"});
+  own.push_back({"board_random_share", io::Dimension::fraction, 0.0,
+                 "cluster board: share of pieces at a random orientation instead of lying flat (0 .. "
+                 "100 %; paper: not given)"});
   return own;
 }
 

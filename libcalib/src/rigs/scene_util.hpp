@@ -204,12 +204,10 @@ ClusterBoard make_cluster_board(const io::Deck& deck, const std::string& surface
 /// they do not act on each other). The rig sets centre, normal, row direction, size and follow.
 ClusterBoardOptions lab_board_options(const io::Deck& deck, const std::string& surface_material);
 
-/// The set-up values of every rig that lays a cluster board (sliding, rolling, drop), which
-/// change lab_board_options' layout to match a lab's board: board_pitch (the lattice pitch over
-/// the pieces' volume-equivalent diameter, default 1) and board_random_share (the share of pieces
-/// at a random orientation instead of lying flat, default 0). They do nothing on a plate.
-std::vector<RigSetupParam> board_setup_params();
-/// A board rig's set-up list: its own values, then board_setup_params().
+/// A board rig's set-up list (sliding, rolling, drop): its own values, then the two that change
+/// lab_board_options' layout to match a lab's board: board_pitch (the lattice pitch over the
+/// pieces' volume-equivalent diameter, default 1) and board_random_share (the share of pieces at
+/// a random orientation instead of lying flat, default 0). They do nothing on a plate.
 std::vector<RigSetupParam> with_board_setup(std::vector<RigSetupParam> own);
 /// lab_board_options with the spec's board_pitch and board_random_share (rig's defaults when not
 /// given). Throws std::invalid_argument for a pitch <= 0 or a share outside 0..1.
