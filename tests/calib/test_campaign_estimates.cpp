@@ -1,11 +1,13 @@
 // A fit read past its data can land on a value the parameter cannot take (a restitution above 1,
 // a negative friction). The campaign then records the stage as without an estimate, says why,
 // leaves the deck's value, and goes on; it does not fail the stage on the deck writer's check.
-// Unless the sweep ran the parameter's own bound: then the bound is the closest the model comes to
-// the lab, and the stage takes it.
+// Unless the sweep (or a solve's bracket) ran the parameter's own bound: then the bound is the
+// closest the model comes to the lab, and the stage takes it.
 #include <catch2/catch.hpp>
 
 #include <string>
+
+#include <fmt/format.h>
 
 #include "campaign_test_support.hpp"
 #include "demcal/calib/campaign.hpp"
@@ -29,6 +31,20 @@ calib::CampaignResult run_drop_campaign(const std::string& values, double lab_re
   </stage>
 </campaign>
 )";
+  return test::run_campaign_text(text, test::campaign_ball_deck(), test::ball_drop_lab(lab_rebound), "estimates");
+}
+
+calib::CampaignResult run_drop_solve(double lower, double upper, double lab_rebound) {
+  const std::string text = fmt::format(R"(<campaign format="demcal-campaign" version="1" name="impossible">
+  <deck href="deck.xml"/>
+  <lab href="lab.xml"/>
+  <defaults repeats="1" seed="1"/>
+  <stage name="e" method="solve">
+    <parameter path="interaction:Body:Plate:restitution" min="{}" max="{}"/>
+    <measurement kind="drop" particle="Ball" surface="Plate"/>
+  </stage>
+</campaign>
+)", lower, upper);
   return test::run_campaign_text(text, test::campaign_ball_deck(), test::ball_drop_lab(lab_rebound), "estimates");
 }
 
@@ -88,5 +104,24 @@ TEST_CASE("campaign: a curve that reaches the lab value only past a swept bound 
   // Swept short of the bound (0.3 .. 0.9), the same lab leaves the deck's value.
   const calib::CampaignResult short_of = run_drop_campaign("0.3:0.9:0.3", 2.0);
   CHECK_FALSE(short_of.stages[0].ok);
+  CHECK(short_of.final_deck.interactions[0].restitution == 0.5);
+}
+
+TEST_CASE("campaign: a solve whose closer bound is the parameter's own bound takes it", "[campaign][estimate]") {
+  // The lab's 400 mm rebound from 0.3 m is beyond any restitution (e = 1 gives 300 mm). Solved
+  // in 0.4 .. 1.0, the bounds do not bracket it, the closer one is 1 and no restitution lies past
+  // it: the stage takes 1 and says so.
+  const calib::CampaignResult r = run_drop_solve(0.4, 1.0, 0.4);
+  REQUIRE(r.stages.size() == 1);
+  INFO(r.stages[0].message);
+  CHECK(r.stages[0].ok);
+  CHECK_THAT(r.stages[0].message, Catch::Contains("at the parameter's own bound (300 mm)"));
+  CHECK_THAT(r.stages[0].message, Catch::Contains("the bound is taken"));
+  CHECK(r.final_deck.interactions[0].restitution == 1.0);
+  // In 0.3 .. 0.9 the closer bound 0.9 is only the search's: the stage fails and the deck keeps 0.5.
+  const calib::CampaignResult short_of = run_drop_solve(0.3, 0.9, 0.4);
+  INFO(short_of.stages[0].message);
+  CHECK_FALSE(short_of.stages[0].ok);
+  CHECK_THAT(short_of.stages[0].message, Catch::Contains("do not bracket"));
   CHECK(short_of.final_deck.interactions[0].restitution == 0.5);
 }

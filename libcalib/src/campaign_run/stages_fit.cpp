@@ -91,6 +91,19 @@ std::optional<double> bound_beyond_curve(const io::Deck& deck, const std::string
   return at;
 }
 
+/// A solve whose bounds did not bracket the lab value, with the closer bound the parameter's own
+/// (a rolling friction of 0, a restitution of 1): as for a sweep, the lab lies past what the
+/// parameter can do and the bound is the closest the model comes. nullopt otherwise.
+std::optional<double> bound_beyond_bracket(const io::Deck& deck, const SolveResult& r, const SolveOptions& o) {
+  if (r.converged || r.evaluations.size() != 2) return std::nullopt;
+  const double f_lo = r.evaluations[0].residual, f_hi = r.evaluations[1].residual;
+  if (!std::isfinite(f_lo) || !std::isfinite(f_hi) || f_lo * f_hi <= 0) return std::nullopt;
+  if (r.estimate != o.lower && r.estimate != o.upper) return std::nullopt;
+  const double beyond = r.estimate == o.lower ? o.lower - (o.upper - o.lower) : o.upper + (o.upper - o.lower);
+  if (!is_bound(deck, o.parameter, r.estimate, beyond)) return std::nullopt;
+  return r.estimate;
+}
+
 /// The sweep's estimate when the parameter can take it, else nullopt and why: a fit extrapolated
 /// past the lab value can read a negative friction or a restitution above 1. One exception: when
 /// the sweep ran the parameter's own bound and the fit reads past it, the bound is taken (`note`
@@ -180,16 +193,27 @@ void run_solve_stage(StageContext& c, StageOutcome& out) {
   if (s.tolerance) o.tolerance = s.tolerance->relative ? s.tolerance->value * std::abs(lab.value) : s.tolerance->value;
   o.max_evaluations = std::max(3, s.max_evaluations);  // the bounds and at least one point between
   o.test = c.options(s);
-  out.solve = solve_parameter(c.stage_deck(s), test_spec(lab), o);
+  const io::Deck deck = c.stage_deck(s);
+  out.solve = solve_parameter(deck, test_spec(lab), o);
   out.simulations += out.solve->simulations;
-  if (!out.solve->converged) {
+  const std::optional<double> bound = bound_beyond_bracket(deck, *out.solve, o);
+  if (!out.solve->converged && !bound) {
     out.message = out.solve->message;
     return;
   }
   set_result(c, out, s.parameter->path, out.solve->estimate);
   out.ok = true;
+  std::string how = out.solve->message;
+  if (bound) {
+    const SolveResult& r = *out.solve;
+    const double mf = io::display_factor(r.measurement_unit, r.measurement_dimension);
+    const std::string unit = r.measurement_unit.empty() ? "" : " " + r.measurement_unit;
+    how = fmt::format("the {} comes closest to the lab's {:.5g}{} at the parameter's own bound ({:.5g}{}) and "
+                      "reaches it only past the bound: the bound is taken",
+                      r.quantity, r.target / mf, unit, (r.target + r.residual) / mf, unit);
+  }
   out.message = fmt::format("{} = {:.4g} after {} simulations{}: {}", s.parameter->path, out.solve->estimate,
-                            out.solve->simulations, way_note, out.solve->message);
+                            out.solve->simulations, way_note, how);
 }
 
 void run_pick_closer_stage(StageContext& c, StageOutcome& out) {
