@@ -253,8 +253,8 @@
   </stage>
   <!-- This sweep starts at 0, rolling friction's own bound: on the peanut board (a fifth of its
        kernels askew, lab.xml) a scallion rolls only 113 mm at 0.04 against the lab's 122.5, and both
-       ways' fits read below 0 (-0.010 and -0.13 from 0.04). With 0 swept, a fit past it takes 0, the
-       closest the model comes (docs/campaign-format.md, "the bound is taken"). -->
+       ways' fits read below 0 when swept from 0.04 (-0.010 and -0.13). With 0 swept, a fit past it
+       takes 0, the closest the model comes (docs/campaign-format.md, "the bound is taken"). -->
   <stage name="rf-peanut-scallion" method="pick-closer" repeats="100" rule="cross-check" note="Table 3; paper kept scallion on peanut board">
     <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>
     <parameter path="interaction:Peanut:Scallion:rolling_friction" values="0:0.72:0.08"/>
