@@ -5,6 +5,7 @@
 // closest the model comes to the lab, and the stage takes it.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <string>
 
 #include <fmt/format.h>
@@ -115,9 +116,15 @@ TEST_CASE("campaign: a solve whose closer bound is the parameter's own bound tak
   REQUIRE(r.stages.size() == 1);
   INFO(r.stages[0].message);
   CHECK(r.stages[0].ok);
-  CHECK_THAT(r.stages[0].message, Catch::Contains("at the parameter's own bound (300 mm)"));
+  CHECK_THAT(r.stages[0].message, Catch::Contains("at the parameter's own bound ("));
   CHECK_THAT(r.stages[0].message, Catch::Contains("the bound is taken"));
   CHECK(r.final_deck.interactions[0].restitution == 1.0);
+  // The solve's record says the same, with no bracket and no standard error to report.
+  REQUIRE(r.stages[0].solve);
+  CHECK_FALSE(r.stages[0].solve->bracketed);
+  CHECK(r.stages[0].solve->residual == Approx(-0.1).margin(0.006));  // e = 1 rebounds the full 300 mm
+  CHECK_THAT(r.stages[0].solve->message, Catch::Contains("the bound is taken"));
+  CHECK(std::isnan(r.stages[0].solve->estimate_std_error));
   // In 0.3 .. 0.9 the closer bound 0.9 is only the search's: the stage fails and the deck keeps 0.5.
   const calib::CampaignResult short_of = run_drop_solve(0.3, 0.9, 0.4);
   INFO(short_of.stages[0].message);

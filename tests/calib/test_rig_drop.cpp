@@ -258,6 +258,45 @@ TEST_CASE("rig_util: a lab's board layout from the set-up values board_pitch, bo
   }
 }
 
+TEST_CASE("drop: a board with askew pieces is laid afresh for each repeat, a flat one is not", "[rigs][drop]") {
+  // The drop lands within one lattice cell of the board's centre, so with one board for every
+  // seed the few pieces under it would be askew for all drops or for none.
+  io::Deck d = ball_deck(0.5);
+  d.particle_types.insert(d.particle_types.begin(), dumbbell());
+  const calib::Rig& rig = calib::drop_rig();
+  calib::TestSpec spec;
+  spec.kind = "drop";
+  spec.particle = "Ball";
+  spec.surface = "Bulk";
+  const auto board = [&](unsigned long seed) {
+    std::vector<io::Quat> q;
+    const calib::RigScene scene = rig.build(d, spec, seed);
+    for (std::size_t i = 1; i < scene.deck.particles.size(); ++i) q.push_back(scene.deck.particles[i].orientation);
+    return q;
+  };
+  const auto askew = [&](unsigned long seed) {  // pieces whose centre is off the flat height
+    const calib::RigScene scene = rig.build(d, spec, seed);
+    int n = 0;
+    for (std::size_t i = 1; i < scene.deck.particles.size(); ++i)
+      n += std::abs(scene.deck.particles[i].position[2] - 0.004) > 1e-7 ? 1 : 0;
+    return n;
+  };
+  REQUIRE(board(1).size() > 4);
+  CHECK(board(1) == board(2));  // flat: one board
+  CHECK(askew(1) == 0);
+  spec.setup = {{"board_random_share", 0.5}};
+  CHECK(board(1) == board(1));  // a seed lays its board again
+  int differing = 0, total = 0;
+  for (unsigned long seed = 1; seed <= 10; ++seed) {
+    differing += board(seed) != board(seed + 1) ? 1 : 0;
+    total += askew(seed);
+  }
+  CHECK(differing == 10);
+  // Half of the pieces askew on average over the boards of 10 seeds (binomial, 4 SD).
+  const double n = 10.0 * static_cast<double>(board(1).size());
+  CHECK(std::abs(total - 0.5 * n) < 4.0 * std::sqrt(0.25 * n));
+}
+
 TEST_CASE("drop: measure takes the apex of a ballistic rebound between frames", "[rigs][drop]") {
   // A ball (radius 5 mm) falls from lowest point 0.3 m, bounces at t_i with speed e v and rises;
   // frames every 2 ms, the apex between two frames. measure() must find the apex to < 1 um.

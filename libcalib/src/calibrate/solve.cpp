@@ -94,8 +94,11 @@ SolveResult solve_parameter(const io::Deck& deck, const TestSpec& spec, const So
                                      r.evaluations[std::isfinite(f_lo) ? 1 : 0].measurement.repeats.front().failure));
   if (f_lo * f_hi > 0) {
     const bool lo_closer = std::abs(f_lo) < std::abs(f_hi);
+    r.bracketed = false;
     r.estimate = lo_closer ? options.lower : options.upper;
     r.residual = lo_closer ? f_lo : f_hi;
+    r.estimate_std_error = std::numeric_limits<double>::quiet_NaN();
+    r.bracket = {r.estimate_std_error, r.estimate_std_error};
     return finish(false, fmt::format("the bounds do not bracket the target {:.5g}{}: the {} gives {:.5g}{} at {:.5g} and "
                                      "{:.5g}{} at {:.5g}; widen the bounds on the side of the {} bound",
                                      options.target / mf, unit, r.quantity, r.evaluations[0].measurement.value / mf, unit,
@@ -192,7 +195,8 @@ std::string SolveResult::json() const {
   j["estimate_si"] = finite_or_null(estimate);
   j["estimate_std_error_si"] = finite_or_null(estimate_std_error);
   j["residual_si"] = finite_or_null(residual);
-  j["bracket_si"] = {bracket.first, bracket.second};
+  j["bracketed"] = bracketed;
+  j["bracket_si"] = {finite_or_null(bracket.first), finite_or_null(bracket.second)};
   j["evaluations"] = ordered_json::array();
   for (const auto& e : evaluations)
     j["evaluations"].push_back({{"parameter_si", e.parameter},

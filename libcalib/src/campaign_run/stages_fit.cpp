@@ -92,14 +92,20 @@ std::optional<double> bound_beyond_curve(const io::Deck& deck, const std::string
 }
 
 /// A solve whose bounds did not bracket the lab value, with the closer bound the parameter's own
-/// (a rolling friction of 0, a restitution of 1): as for a sweep, the lab lies past what the
-/// parameter can do and the bound is the closest the model comes. nullopt otherwise.
+/// (a rolling friction of 0, a restitution of 1) and closer beyond the repeats' noise (2 standard
+/// errors of the difference): as for a sweep, the lab lies past what the parameter can do and the
+/// bound is the closest the model comes. nullopt otherwise.
 std::optional<double> bound_beyond_bracket(const io::Deck& deck, const SolveResult& r, const SolveOptions& o) {
-  if (r.converged || r.evaluations.size() != 2) return std::nullopt;
-  const double f_lo = r.evaluations[0].residual, f_hi = r.evaluations[1].residual;
-  if (!std::isfinite(f_lo) || !std::isfinite(f_hi) || f_lo * f_hi <= 0) return std::nullopt;
-  if (r.estimate != o.lower && r.estimate != o.upper) return std::nullopt;
-  const double beyond = r.estimate == o.lower ? o.lower - (o.upper - o.lower) : o.upper + (o.upper - o.lower);
+  if (r.bracketed || r.evaluations.size() != 2) return std::nullopt;
+  const bool at_lower = r.estimate == o.lower;
+  const SolveEvaluation& near = r.evaluations[at_lower ? 0 : 1];
+  const SolveEvaluation& far = r.evaluations[at_lower ? 1 : 0];
+  const auto se = [](const SolveEvaluation& e) {  // one repeat has no spread to count
+    return std::isfinite(e.measurement.std_error) ? e.measurement.std_error : 0.0;
+  };
+  const double noise = std::hypot(se(near), se(far));
+  if (!(std::abs(far.residual) - std::abs(near.residual) > 2.0 * noise)) return std::nullopt;
+  const double beyond = at_lower ? o.lower - (o.upper - o.lower) : o.upper + (o.upper - o.lower);
   if (!is_bound(deck, o.parameter, r.estimate, beyond)) return std::nullopt;
   return r.estimate;
 }
@@ -203,17 +209,17 @@ void run_solve_stage(StageContext& c, StageOutcome& out) {
   }
   set_result(c, out, s.parameter->path, out.solve->estimate);
   out.ok = true;
-  std::string how = out.solve->message;
   if (bound) {
-    const SolveResult& r = *out.solve;
+    // The solve's own message advises widening the bounds, which this bound cannot be.
+    SolveResult& r = *out.solve;
     const double mf = io::display_factor(r.measurement_unit, r.measurement_dimension);
     const std::string unit = r.measurement_unit.empty() ? "" : " " + r.measurement_unit;
-    how = fmt::format("the {} comes closest to the lab's {:.5g}{} at the parameter's own bound ({:.5g}{}) and "
-                      "reaches it only past the bound: the bound is taken",
-                      r.quantity, r.target / mf, unit, (r.target + r.residual) / mf, unit);
+    r.message = fmt::format("the {} comes closest to the lab's {:.5g}{} at the parameter's own bound ({:.5g}{}) and "
+                            "reaches it only past the bound: the bound is taken",
+                            r.quantity, r.target / mf, unit, (r.target + r.residual) / mf, unit);
   }
   out.message = fmt::format("{} = {:.4g} after {} simulations{}: {}", s.parameter->path, out.solve->estimate,
-                            out.solve->simulations, way_note, how);
+                            out.solve->simulations, way_note, out.solve->message);
 }
 
 void run_pick_closer_stage(StageContext& c, StageOutcome& out) {

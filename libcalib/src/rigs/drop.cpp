@@ -140,9 +140,13 @@ RigScene build(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
     const double big = std::isfinite(pt.size.largest_scale()) ? pt.size.largest_scale() : 1.0;
     // The pitch is the board pieces' volume-equivalent diameter (lab_board_options): the
     // bounding-sphere pitch would leave gaps a piece of the same kind falls into.
-    rig_util::ClusterBoardOptions bo = rig_util::lab_board_options(deck, drop_rig(), spec);
+    rig_util::ClusterBoardOptions bo = rig_util::lab_board_options(deck, rig, spec);
     bo.half_size = 1.5 * 2.0 * bounding * std::max(big, 1.0);
-    std::mt19937_64 board_rng(kBoardSeed);
+    // A flat board is the same for every repeat (its pieces differ only by their turn about the
+    // normal). A board with a share of askew pieces is laid afresh for each repeat (seeded from
+    // it, so still common to every value of a sweep): with one board, whether the few pieces under
+    // the landing point are askew would be decided once for every drop.
+    std::mt19937_64 board_rng(bo.random_share > 0.0 ? seed ^ kBoardSeed : kBoardSeed);
     rig_util::ClusterBoard cb = rig_util::make_cluster_board(deck, spec.surface, bo, board_rng);
     // The board surface is the mean height of the pieces' tops (a lab measures from the board's
     // apparent surface); the release must clear the highest top.

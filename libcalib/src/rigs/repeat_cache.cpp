@@ -61,6 +61,10 @@ std::string key_text(const io::Deck& deck, const TestSpec& spec, unsigned long s
   if (spec.kind == "repose") text += "repose=plug-stop-1s\n";
   // A pile with more than half the fill still in the funnel fails since this line (it was measured).
   if (spec.kind == "repose") text += "repose=plug-half-fails\n";
+  // A drop board with askew pieces is laid afresh for each repeat since this line (drop.cpp; one
+  // board served every drop before): those drops must miss, flat boards keep their keys.
+  if (spec.kind == "drop" && spec.setup.count("board_random_share") && spec.setup.at("board_random_share") > 0.0)
+    text += "drop=askew-board-per-repeat\n";
   return text;
 }
 

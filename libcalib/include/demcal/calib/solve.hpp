@@ -62,6 +62,9 @@ struct SolveResult {
   /// True when an evaluated point met the tolerance, or the bracket shrank below
   /// parameter_tolerance around a sign change.
   bool converged = false;
+  /// False when the readings at the two bounds lay on one side of the target: then the
+  /// estimate is the closer bound, and estimate_std_error and bracket are NaN.
+  bool bracketed = true;
   std::string message;            ///< how it ended (bracket not found, tolerance met, ...)
   double estimate = 0.0;          ///< SI: the best point (smallest |residual|), or the bracket's
                                   ///< secant root when the bracket closed first
