@@ -96,7 +96,10 @@ struct SetupSpec {
 
 /// How a cluster board was laid (a bulk surface; nothing on a plate): the lattice pitch over the
 /// pieces' volume-equivalent diameter, and the share of pieces glued at random rather than flat.
-constexpr SetupSpec kBoardPitch{"board_pitch", Dimension::dimensionless, kPositive};
+/// The pitch is bounded: below half a diameter the pieces overlap past recognition (and their
+/// count, and a run's cost, grows as 1 / pitch^2); above 4 a piece meets one board piece at most.
+constexpr Range kBoardPitchRange{0.5, 4.0, false, false, "a pitch in [0.5, 4] (times the pieces' equivalent diameter)"};
+constexpr SetupSpec kBoardPitch{"board_pitch", Dimension::dimensionless, kBoardPitchRange};
 constexpr SetupSpec kBoardRandomShare{"board_random_share", Dimension::fraction, kUnitFraction};
 
 /// The set-up names of each kind (experiment-format.md). Anything else is an error: a misspelt
@@ -450,6 +453,12 @@ Diagnostics validate_lab_against_deck(const LabData& lab, const Deck& deck,
       d.error(file_name, line, "measurement", "surface", quote(m.surface), "a material of the deck");
     if (!m.funnel.empty() && !deck.material(m.funnel))
       d.error(file_name, line, "measurement", "funnel", quote(m.funnel), "a material of the deck");
+    // A plate has no pieces to lay: a board value there would be reported and do nothing.
+    if (surface && surface->type == MaterialType::equipment)
+      for (const SetupSpec& b : {kBoardPitch, kBoardRandomShare})
+        if (m.setup.count(b.name))
+          d.error(file_name, line, "measurement", b.name, quote(m.surface),
+                  "a bulk surface (a cluster board): an equipment surface is a plate");
     // The particle types the test puts on the surface: the one tested, or the blend's.
     std::vector<std::pair<std::string, const char*>> types;
     if (!m.particle.empty()) types.push_back({m.particle, "particle"});

@@ -517,7 +517,7 @@ TEST_CASE("the comparison table names what the lab file assumed: a board's layou
   mixture.value = 29.96 * deg;
   mixture.blend_assumed = true;
   io::LabMeasurement plain = board;
-  plain.setup = {{"ramp_angle", 60.0 * deg}};
+  plain.setup = {{"ramp_angle", 60.0 * deg}, {"board_pitch", 1.0}, {"board_random_share", 0.0}};  // the defaults, written out
   ComparisonRow a, b, c;
   a.lab = &board;
   a.ref.kind = io::LabKind::rolling;
@@ -533,4 +533,5 @@ TEST_CASE("the comparison table names what the lab file assumed: a board's layou
   CHECK(count(html, "(board_random_share 20 %)") == 1);
   CHECK(count(html, "(blend assumed)") == 1);
   CHECK(count(html, "ramp_angle") == 0);  // a set-up value the lab measured is not an assumption
+  CHECK(count(html, "board_pitch") == 0);  // nor is the rigs' own board, written out
 }

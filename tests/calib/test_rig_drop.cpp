@@ -249,7 +249,11 @@ TEST_CASE("rig_util: a lab's board layout from the set-up values board_pitch, bo
   spec.setup = {{"board_random_share", 1.5}};
   CHECK_THROWS_WITH(ru::lab_board_options(d, rig, spec), Catch::Contains("board_random_share must be in 0 .. 100 %, got 150 %"));
   spec.setup = {{"board_pitch", 0.0}};
-  CHECK_THROWS_WITH(ru::lab_board_options(d, rig, spec), Catch::Contains("board_pitch must be > 0"));
+  CHECK_THROWS_WITH(ru::lab_board_options(d, rig, spec), Catch::Contains("rolling: board_pitch must be in 0.5 .. 4"));
+  spec.setup = {{"board_pitch", 0.01}};  // would lay 10^4 times the pieces
+  CHECK_THROWS_WITH(ru::lab_board_options(d, rig, spec), Catch::Contains("got 0.01"));
+  spec.setup = {{"board_pitch", 4.0}};
+  CHECK_NOTHROW(ru::lab_board_options(d, rig, spec));
   // Every rig that lays a board takes them; the pile's does not.
   for (const calib::Rig* r : {&calib::sliding_rig(), &calib::rolling_rig(), &calib::drop_rig()}) {
     int found = 0;

@@ -207,9 +207,11 @@ TEST_CASE("a board's layout is a set-up value of the board tests, not of the pil
   REQUIRE(r.lab);
   CHECK(r.lab->measurements[0].setup.at("board_pitch") == Approx(1.2).epsilon(1e-14));
   CHECK(r.lab->measurements[0].setup.at("board_random_share") == Approx(0.5).epsilon(1e-14));
-  // A share above 100 %, and a board layout on a pile (its plate is PMMA), are errors.
+  // A share above 100 %, a pitch below half a diameter, and a board layout on a pile (its plate
+  // is PMMA), are errors.
   for (const auto& [bad, attribute] :
        {std::pair{read("drop", "Peanut", "34.8 mm", "board_random_share=\"1.5\""), "board_random_share"},
+        std::pair{read("drop", "Peanut", "34.8 mm", "board_pitch=\"0.01\""), "board_pitch"},
         std::pair{read("repose", "PMMA", "28 deg", "board_pitch=\"1.2\""), "board_pitch"}}) {
     CHECK_FALSE(bad.lab);
     REQUIRE(bad.diagnostics.error_count() == 1);
@@ -280,5 +282,17 @@ TEST_CASE("lab data are checked against the deck they calibrate", "[lab]") {
     // Peanut on a scallion board: sliding, rolling, drop; scallion on a peanut board: sliding,
     // rolling; the mixture pile does not touch the pair through the surface (PMMA).
     CHECK(d.error_count() == 5);
+  }
+  SECTION("a board layout on a plate is an error at the measurement's line") {
+    LabData bad = lab;
+    auto& m = bad.measurements[0];  // sliding, chicken on PMMA
+    REQUIRE(m.surface == "PMMA");
+    m.setup["board_random_share"] = 0.2;
+    Diagnostics d = validate_lab_against_deck(bad, deck, "lab.xml");
+    INFO(d.format());
+    REQUIRE(d.error_count() == 1);
+    CHECK(d.items[0].attribute == "board_random_share");
+    CHECK(d.items[0].line == m.source.line);
+    CHECK_THAT(d.format(), Catch::Contains("a bulk surface"));
   }
 }

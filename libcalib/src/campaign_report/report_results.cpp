@@ -34,9 +34,10 @@ double crossing(const std::vector<double>& r, const std::vector<double>& hgt, st
 std::string lab_notes(const io::LabMeasurement* lab) {
   if (!lab) return "";
   std::vector<std::string> notes;
-  if (const auto it = lab->setup.find("board_pitch"); it != lab->setup.end())
+  // The rigs' defaults (rig_util::with_board_setup): pitch 1, no piece askew.
+  if (const auto it = lab->setup.find("board_pitch"); it != lab->setup.end() && it->second != 1.0)
     notes.push_back("board_pitch " + num(it->second));
-  if (const auto it = lab->setup.find("board_random_share"); it != lab->setup.end())
+  if (const auto it = lab->setup.find("board_random_share"); it != lab->setup.end() && it->second != 0.0)
     notes.push_back("board_random_share " + num(100.0 * it->second) + " %");
   if (lab->blend_assumed) notes.push_back("blend assumed");
   if (notes.empty()) return "";
