@@ -27,6 +27,9 @@ class XmlDiagnostics {
  public:
   /// Reports go to `out` under the name `file`; both must outlive this object.
   XmlDiagnostics(const std::string& file, Diagnostics& out) : file_(file), out_(out) {}
+  // Not copyable: a copy inside a copied reader would still report to the original's members.
+  XmlDiagnostics(const XmlDiagnostics&) = delete;
+  XmlDiagnostics& operator=(const XmlDiagnostics&) = delete;
 
   /// Parses `text` into `doc` and returns its root element, or nullptr after reporting why:
   /// malformed XML (on the line tinyxml2 names) or no root element (`expected_root` says which).
