@@ -45,6 +45,22 @@ io::ParticleType dumbbell() {
   return t;
 }
 
+/// The ball deck with a dumbbell type first, so that a "Bulk" surface is a board of dumbbells.
+io::Deck dumbbell_board_deck() {
+  io::Deck d = ball_deck(0.5);
+  d.particle_types.insert(d.particle_types.begin(), dumbbell());
+  return d;
+}
+
+/// The Ball tested on that board.
+calib::TestSpec ball_on_board(const char* kind) {
+  calib::TestSpec spec;
+  spec.kind = kind;
+  spec.particle = "Ball";
+  spec.surface = "Bulk";
+  return spec;
+}
+
 }  // namespace
 
 TEST_CASE("rig_util: random orientations are unit and uniform over rotations", "[rigs][scene]") {
@@ -200,13 +216,9 @@ TEST_CASE("rig_util: the lab board's pieces lie flat at the equivalent-diameter 
 
 TEST_CASE("rig_util: a lab's board layout from the set-up values board_pitch, board_random_share",
           "[rigs][scene]") {
-  io::Deck d = ball_deck(0.5);
-  d.particle_types.insert(d.particle_types.begin(), dumbbell());
+  const io::Deck d = dumbbell_board_deck();
   const calib::Rig& rig = calib::rolling_rig();
-  calib::TestSpec spec;
-  spec.kind = "rolling";
-  spec.particle = "Ball";
-  spec.surface = "Bulk";
+  calib::TestSpec spec = ball_on_board("rolling");
   // No set-up values: exactly the lab board (same pitch, every piece flat).
   const ru::ClusterBoardOptions plain = ru::lab_board_options(d, "Bulk");
   ru::ClusterBoardOptions o = ru::lab_board_options(d, rig, spec);
@@ -265,13 +277,9 @@ TEST_CASE("rig_util: a lab's board layout from the set-up values board_pitch, bo
 TEST_CASE("drop: a board with askew pieces is laid afresh for each repeat, a flat one is not", "[rigs][drop]") {
   // The drop lands within one lattice cell of the board's centre, so with one board for every
   // seed the few pieces under it would be askew for all drops or for none.
-  io::Deck d = ball_deck(0.5);
-  d.particle_types.insert(d.particle_types.begin(), dumbbell());
+  const io::Deck d = dumbbell_board_deck();
   const calib::Rig& rig = calib::drop_rig();
-  calib::TestSpec spec;
-  spec.kind = "drop";
-  spec.particle = "Ball";
-  spec.surface = "Bulk";
+  calib::TestSpec spec = ball_on_board("drop");
   const auto board = [&](unsigned long seed) {
     std::vector<io::Quat> q;
     const calib::RigScene scene = rig.build(d, spec, seed);
