@@ -473,12 +473,16 @@
        0.06, 29.3 at 0.075, 30.6 at 0.11; docs/virtual-tests.md, repose). So the pile sets it, at
        zero cohesion: the smallest assumption, since cohesion only raises a pile; jkr-peanut then
        finds the surface energy the pile leaves room for, and the board validation below checks
-       the roll at the value this stage sets. Four piles a point (common seeds), 0.5 deg. -->
-  <stage name="rf-peanut-pile" method="solve" repeats="4" tolerance="0.5 deg" max-evaluations="6"
-         note="the peanut pile at 0 J/m2 (not in the paper)">
+       the roll at the value this stage sets. A sweep with a straight line, as the surface-energy
+       stages: one peanut pile scatters by about 2 deg, so a mean of 4 piles is known to about 1 deg,
+       and a root search on such means chases their noise (the first run's solve: 27.2, 30.7, 28.9,
+       28.8, 28.6, 27.4 deg at 0.03, 0.12, 0.050, 0.039, 0.034, 0.0325, lab 28.0, and no point
+       within its 0.5 deg after 6), while a line through 7 means of 4 piles reads the slope of all 28. -->
+  <stage name="rf-peanut-pile" method="sweep" repeats="4" note="the peanut pile at 0 J/m2 (not in the paper)">
     <set path="jkr:Peanut:Peanut:surface_energy" value="0"/>
-    <parameter path="interaction:Peanut:Peanut:rolling_friction" min="0.03" max="0.12"/>
+    <parameter path="interaction:Peanut:Peanut:rolling_friction" values="0.03:0.12:0.015"/>
     <measurement kind="repose" particle="Peanut" surface="PMMA"/>
+    <fit model="linear" x="parameter" points="all" trend="rising"/>
   </stage>
   <!-- ==== Validation of the board tests =========================================================
        As soon as their stages are done: the piles change only the food pairs' surface energies,
