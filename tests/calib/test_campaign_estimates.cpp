@@ -132,3 +132,74 @@ TEST_CASE("campaign: a solve whose closer bound is the parameter's own bound tak
   CHECK_THAT(short_of.stages[0].message, Catch::Contains("do not bracket"));
   CHECK(short_of.final_deck.interactions[0].restitution == 0.5);
 }
+
+namespace {
+
+/// A lab with one roll of the Ball down a 30 deg ramp from 50 mm onto a board of Balls, rolling
+/// `distance` m on it.
+io::LabData ball_roll_lab(double distance) {
+  io::LabData lab;
+  lab.name = "roll lab";
+  io::LabMeasurement m;
+  m.kind = io::LabKind::rolling;
+  m.particle = "Ball";
+  m.surface = "Body";
+  m.value = distance;
+  m.setup["ramp_angle"] = 30.0 * 3.14159265358979323846 / 180.0;
+  m.setup["release_distance"] = 0.05;
+  lab.measurements.push_back(m);
+  return lab;
+}
+
+/// A solve of the Balls' rolling friction in 0 .. `upper` on the roll above. `sized`: the Ball's
+/// scale drawn from N(1, 0.1) in 0.8 .. 1.2, so the repeats scatter.
+calib::CampaignResult run_roll_solve(double upper, int repeats, double lab_distance, bool sized = false) {
+  const std::string text = fmt::format(R"(<campaign format="demcal-campaign" version="1" name="lower">
+  <deck href="deck.xml"/>
+  <lab href="lab.xml"/>
+  <defaults repeats="{}" seed="1"/>
+  <stage name="rf" method="solve">
+    <parameter path="interaction:Body:Body:rolling_friction" min="0" max="{}"/>
+    <measurement kind="rolling" particle="Ball" surface="Body"/>
+  </stage>
+</campaign>
+)", repeats, upper);
+  io::Deck d = test::campaign_ball_deck();
+  d.interactions[1].rolling_friction = 0.1;  // Body:Body, what a failed stage leaves
+  if (sized) {
+    auto& z = d.particle_types[0].size;
+    z.kind = io::SizeDistributionKind::normal;
+    z.mean = 1.0;
+    z.std = 0.1;
+    z.min = 0.8;
+    z.max = 1.2;
+  }
+  return test::run_campaign_text(text, d, ball_roll_lab(lab_distance), "lower-bound");
+}
+
+}  // namespace
+
+TEST_CASE("campaign: a solve whose closer bound is rolling friction's 0 takes it, unless within the noise",
+          "[campaign][estimate]") {
+  // Balls of drawn sizes (scale 0.8 .. 1.2) roll off a ramp onto a board of Balls; the lab says
+  // 150 mm, farther than any rolling friction goes (the rest settle in the board's hollows, 5
+  // repeats: 75 +- 5.5 mm at mu_r = 0). Solved in 0 .. 0.3 (43.8 +- 2.3 mm at 0.3), 0 is the
+  // closer end by 31 mm, more than 2 standard errors of the difference (12 mm), and no rolling
+  // friction lies below it: the stage takes 0.
+  const calib::CampaignResult r = run_roll_solve(0.3, 5, 0.15, true);
+  REQUIRE(r.stages.size() == 1);
+  INFO(r.stages[0].message);
+  REQUIRE(r.stages[0].solve);
+  CHECK(r.stages[0].ok);
+  CHECK_THAT(r.stages[0].message, Catch::Contains("at the parameter's own bound ("));
+  CHECK(r.final_deck.interactions[1].rolling_friction == 0.0);
+  REQUIRE(r.stages[0].solve->evaluations.size() == 2);
+  CHECK(r.stages[0].solve->evaluations[0].measurement.value == Approx(0.075).margin(0.002));
+  // In 0 .. 0.02 the ends read 75 +- 5.5 and 69 +- 5.1 mm: 0 is closer, but by less than the noise
+  // (15 mm), so it is not known to be the closest: the stage fails and the deck keeps 0.1.
+  const calib::CampaignResult near = run_roll_solve(0.02, 5, 0.15, true);
+  INFO(near.stages[0].message);
+  CHECK_FALSE(near.stages[0].ok);
+  CHECK_THAT(near.stages[0].message, Catch::Contains("do not bracket"));
+  CHECK(near.final_deck.interactions[1].rolling_friction == 0.1);
+}
