@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include "deck_builders.hpp"
@@ -33,17 +34,25 @@ inline io::Deck campaign_ball_deck() {
   return d;
 }
 
+/// A lab of one measurement of the Ball: `kind` on `surface`, the lab's `value` (SI) with `setup`.
+inline io::LabData ball_lab(io::LabKind kind, const std::string& surface, double value,
+                            std::map<std::string, double> setup) {
+  io::LabData lab;
+  lab.name = "ball lab";
+  io::LabMeasurement m;
+  m.kind = kind;
+  m.particle = "Ball";
+  m.surface = surface;
+  m.value = value;
+  m.setup = std::move(setup);
+  lab.measurements.push_back(m);
+  return lab;
+}
+
 /// A lab with one drop of the Ball on the Plate from 0.3 m rebounding `rebound` m.
 inline io::LabData ball_drop_lab(double rebound) {
-  io::LabData lab;
+  io::LabData lab = ball_lab(io::LabKind::drop, "Plate", rebound, {{"drop_height", 0.3}});
   lab.name = "drop lab";
-  io::LabMeasurement m;
-  m.kind = io::LabKind::drop;
-  m.particle = "Ball";
-  m.surface = "Plate";
-  m.value = rebound;
-  m.setup["drop_height"] = 0.3;
-  lab.measurements.push_back(m);
   return lab;
 }
 

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include <fmt/format.h>
@@ -138,17 +139,8 @@ namespace {
 /// A lab with one roll of the Ball down a 30 deg ramp from 50 mm onto a board of Balls, rolling
 /// `distance` m on it.
 io::LabData ball_roll_lab(double distance) {
-  io::LabData lab;
-  lab.name = "roll lab";
-  io::LabMeasurement m;
-  m.kind = io::LabKind::rolling;
-  m.particle = "Ball";
-  m.surface = "Body";
-  m.value = distance;
-  m.setup["ramp_angle"] = 30.0 * 3.14159265358979323846 / 180.0;
-  m.setup["release_distance"] = 0.05;
-  lab.measurements.push_back(m);
-  return lab;
+  return test::ball_lab(io::LabKind::rolling, "Body", distance,
+                        {{"ramp_angle", 30.0 * std::numbers::pi / 180.0}, {"release_distance", 0.05}});
 }
 
 /// A solve of the Balls' rolling friction in 0 .. `upper` on the roll above. `sized`: the Ball's
