@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "deck_xml_internal.hpp"
+#include "value_range.hpp"
 #include "demcal/io/atomic_file.hpp"
 #include "demcal/io/deck_xml.hpp"
 #include "demcal/io/model_catalog.hpp"
@@ -35,19 +36,11 @@ constexpr std::size_t kMaxDeckBytes = 64u << 20;
 
 std::string quote(std::string_view s) { return quote_found(s); }
 
-/// Inclusive/exclusive bounds of a value and the words for its message.
-struct Range {
-  double lo = -INFINITY, hi = INFINITY;
-  bool lo_open = false, hi_open = false;
-  const char* text = nullptr;  ///< e.g. "> 0"; nullptr = any finite value
-  bool contains(double v) const {
-    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
-};
-constexpr Range kAny{};
-constexpr Range kPositive{0.0, INFINITY, true, false, "a value > 0"};
-constexpr Range kNonNegative{0.0, INFINITY, false, false, "a value >= 0"};
-constexpr Range kPoisson{0.0, 0.5, false, true, "0 <= poisson < 0.5"};
+using detail::kAny;
+using detail::kNonNegative;
+using detail::kPoisson;
+using detail::kPositive;
+using detail::Range;
 constexpr Range kRestitution{0.0, 1.0, true, false, "0 < restitution <= 1"};
 constexpr Range kFraction{0.0, 1.0, true, false, "a fraction in (0, 1] (e.g. 20 %)"};
 constexpr Range kPercent{0.0, 1.0, false, false, "a percentage in [0, 100]"};

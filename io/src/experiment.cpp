@@ -23,13 +23,10 @@ namespace demcal::io {
 
 namespace experiment_detail {
 
-namespace {
-constexpr double kHalfPi = std::numbers::pi / 2;
-constexpr Range kPositive{0.0, INFINITY, true, false, "a value > 0"};
-constexpr Range kNonNegative{0.0, INFINITY, false, false, "a value >= 0"};
-constexpr Range kAcuteAngle{0.0, kHalfPi, true, true, "an angle between 0 and 90 deg"};
-constexpr Range kStartAngle{0.0, kHalfPi, false, true, "an angle in [0, 90) deg"};
-}  // namespace
+using detail::kAcuteAngle;
+using detail::kNonNegative;
+using detail::kPositive;
+using detail::kStartAngle;
 
 const std::vector<KindSpec>& kind_specs() {
   static const std::vector<KindSpec> specs = {

@@ -11,25 +11,12 @@
 #include <vector>
 
 #include "demcal/io/experiment.hpp"
+#include "value_range.hpp"
 
 namespace demcal::io::experiment_detail {
 
-/// An accepted interval of a set-up value, with the text a diagnostic shows as expected.
-struct Range {
-  double lo = -INFINITY, hi = INFINITY;
-  bool lo_open = false, hi_open = false;
-  const char* text = nullptr;
-  bool contains(double v) const {
-    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
-};
-
-/// A set-up value a kind takes: its name, dimension and range.
-struct SetupSpec {
-  const char* name;
-  Dimension dimension;
-  Range range;
-};
+using detail::Range;
+using detail::SetupSpec;
 
 /// A column of a kind's recording.
 struct ColumnSpec {

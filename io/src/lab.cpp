@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "deck_xml_internal.hpp"
+#include "value_range.hpp"
 #include "demcal/io/units.hpp"
 
 namespace demcal::io {
@@ -67,38 +68,23 @@ namespace {
 using tinyxml2::XMLAttribute;
 using tinyxml2::XMLElement;
 
-constexpr double kHalfPi = std::numbers::pi / 2;
 /// Blend fractions must sum to 1 within this (0.5 %): fractions written to 3 digits still pass.
 constexpr double kBlendSumTolerance = 0.005;
 
-struct Range {
-  double lo = -INFINITY, hi = INFINITY;
-  bool lo_open = false, hi_open = false;
-  const char* text = nullptr;
-  bool contains(double v) const {
-    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
-};
-constexpr Range kPositive{0.0, INFINITY, true, false, "a value > 0"};
-constexpr Range kNonNegative{0.0, INFINITY, false, false, "a value >= 0"};
-constexpr Range kPoisson{0.0, 0.5, false, true, "0 <= poisson < 0.5"};
-constexpr Range kUnitFraction{0.0, 1.0, false, false, "a fraction in [0, 100] %"};
+using detail::kAcuteAngle;
+using detail::kNonNegative;
+using detail::kPoisson;
+using detail::kPositive;
+using detail::kStartAngle;
+using detail::kUnitFraction;
+using detail::Range;
+using detail::SetupSpec;
 constexpr Range kBlendFraction{0.0, 1.0, true, false, "a fraction in (0, 1] (or (0, 100] %)"};
-constexpr Range kAcuteAngle{0.0, kHalfPi, true, true, "an angle between 0 and 90 deg"};
-constexpr Range kStartAngle{0.0, kHalfPi, false, true, "an angle in [0, 90) deg"};
-
-/// A set-up value a kind has: its name, dimension and range.
-struct SetupSpec {
-  const char* name;
-  Dimension dimension;
-  Range range;
-};
 
 /// How a cluster board was laid (a bulk surface; nothing on a plate): the lattice pitch over the
-/// pieces' volume-equivalent diameter, and the share of pieces glued at random rather than flat.
-/// The pitch is bounded: below half a diameter the pieces overlap past recognition (and their
-/// count, and a run's cost, grows as 1 / pitch^2); above 4 a piece meets one board piece at most.
-constexpr Range kBoardPitchRange{0.5, 4.0, false, false, "a pitch in [0.5, 4] (times the pieces' equivalent diameter)"};
+/// pieces' volume-equivalent diameter (bounded, lab.hpp), and the share of pieces glued at random
+/// rather than flat.
+constexpr Range kBoardPitchRange{kBoardPitchMin, kBoardPitchMax, false, false, "a pitch in [0.5, 4] (times the pieces' equivalent diameter)"};
 constexpr SetupSpec kBoardPitch{"board_pitch", Dimension::dimensionless, kBoardPitchRange};
 constexpr SetupSpec kBoardRandomShare{"board_random_share", Dimension::fraction, kUnitFraction};
 

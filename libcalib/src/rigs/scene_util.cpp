@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "demcal/io/lab.hpp"
 #include "demcal/io/mass_properties.hpp"
 #include "demcal/io/size_sampling.hpp"
 
@@ -341,10 +342,11 @@ ClusterBoardOptions lab_board_options(const io::Deck& deck, const Rig& rig, cons
   ClusterBoardOptions o = lab_board_options(deck, spec.surface);
   const double pitch = setup_value(rig, spec, "board_pitch");
   const double share = setup_value(rig, spec, "board_random_share");
-  // As the lab file's range (io/src/lab.cpp): a tiny pitch would multiply the board's pieces.
-  if (!(pitch >= 0.5 && pitch <= 4.0))
-    throw std::invalid_argument(fmt::format(
-        "{}: board_pitch must be in 0.5 .. 4 (times the pieces' equivalent diameter), got {}", spec.kind, pitch));
+  // The lab file's range: a tiny pitch would multiply the board's pieces.
+  if (!(pitch >= io::kBoardPitchMin && pitch <= io::kBoardPitchMax))
+    throw std::invalid_argument(fmt::format("{}: board_pitch must be in {:g} .. {:g} (times the pieces' equivalent "
+                                            "diameter), got {}",
+                                            spec.kind, io::kBoardPitchMin, io::kBoardPitchMax, pitch));
   if (!(share >= 0.0 && share <= 1.0))
     throw std::invalid_argument(
         fmt::format("{}: board_random_share must be in 0 .. 100 %, got {:g} %", spec.kind, 100.0 * share));

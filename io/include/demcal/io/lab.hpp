@@ -67,13 +67,21 @@ struct LabMeasurement {
   int trials = 0;
   /// Set-up of the rig, SI, by the experiment format's names: sliding start_angle (rad), tilt_rate
   /// (rad/s); rolling ramp_angle (rad), release_distance (m); drop drop_height (m); repose mass
-  /// (kg), lift_speed (m/s). A name left out takes the virtual test's default.
+  /// (kg), lift_speed (m/s); on a cluster board (sliding, rolling, drop) board_pitch (times the
+  /// pieces' equivalent diameter, kBoardPitchMin .. kBoardPitchMax) and board_random_share (0 .. 1).
+  /// A name left out takes the virtual test's default.
   std::map<std::string, double> setup;
   /// Free text from the file (where in the source the value comes from, caveats).
   std::string note;
   SourceLine source;
   bool operator==(const LabMeasurement&) const = default;
 };
+
+/// The range of a cluster board's `board_pitch`, the lattice pitch over the pieces' equivalent
+/// diameter. Below half a diameter the pieces overlap past recognition (and their count, and a
+/// run's cost, grows as 1 / pitch^2); above 4 a piece meets one board piece at most.
+inline constexpr double kBoardPitchMin = 0.5;
+inline constexpr double kBoardPitchMax = 4.0;
 
 /// One axis of a measured size distribution (e.g. 50 pieces measured with a caliper).
 struct LabSize {
