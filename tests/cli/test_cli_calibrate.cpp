@@ -24,12 +24,13 @@ namespace {
 const std::string kCampaign = std::string(DEMCAL_TEST_DATA_DIR) + "/campaign-run/drop-campaign.xml";
 
 /// results.json without what legitimately differs between two runs of the same campaign: wall
-/// times and how many simulations came from the store.
+/// times, how many simulations came from the store, and what the simulations cost (a repeat run
+/// again after a kill takes its own time).
 nlohmann::json stable(nlohmann::json j) {
   if (j.is_object()) {
     nlohmann::json out = nlohmann::json::object();
     for (auto& [k, v] : j.items())
-      if (k != "wall_time" && k != "reused") out[k] = stable(v);
+      if (k != "wall_time" && k != "reused" && k != "simulation_seconds") out[k] = stable(v);
     return out;
   }
   if (j.is_array()) {
@@ -77,6 +78,13 @@ TEST_CASE("demcal calibrate: every method on one campaign, outputs a reviewer ca
   CHECK(r.err.find("  interaction:Chicken:PMMA:static_friction 0.308 -> ") != std::string::npos);
   CHECK(r.err.find("stage 6/6 check: ok, ") != std::string::npos);
   CHECK(j["stages"][0]["reused"] == 0);
+  // What the simulations cost: the stages' sum, and on 2 jobs at most twice the run's wall time.
+  double stage_seconds = 0;
+  for (const auto& s : j["stages"]) stage_seconds += s["simulation_seconds"].get<double>();
+  CHECK(j["simulation_seconds"].get<double>() == Approx(stage_seconds).epsilon(1e-12));
+  CHECK(j["simulation_seconds"].get<double>() > 0);
+  CHECK(j["simulation_seconds"].get<double>() <= 2.0 * j["wall_time"].get<double>());
+  CHECK(html.find("simulation time") != std::string::npos);
   CHECK(html.find("standard error") != std::string::npos);  // next to every simulated mean
 
   SECTION("a second run into the same folder needs --resume, and then simulates nothing") {
@@ -89,6 +97,12 @@ TEST_CASE("demcal calibrate: every method on one campaign, outputs a reviewer ca
     CHECK(rj["reused"] == rj["simulations"]);
     for (const auto& s : rj["stages"]) CHECK(s["reused"] == s["simulations"]);
     CHECK(results(dir) == stable(j));
+    // Nothing ran, yet the cost is the first run's to the last bit: each stored repeat keeps its time.
+    CHECK(rj["simulation_seconds"] == j["simulation_seconds"]);
+    REQUIRE(rj["stages"].size() == j["stages"].size());
+    for (std::size_t i = 0; i < j["stages"].size(); ++i)
+      CHECK(rj["stages"][i]["simulation_seconds"] == j["stages"][i]["simulation_seconds"]);
+    CHECK(rj["wall_time"].get<double>() < j["wall_time"].get<double>());
   }
 }
 

@@ -42,6 +42,7 @@ std::string stage_header(const CampaignResult& r, const StageOutcome& s, std::si
   if (s.failed_simulations > 0)
     f.push_back({"failed simulations", fmt::format("{}: {}", s.failed_simulations, s.failures_text())});
   f.push_back({"wall time", fmt::format("{:.1f} s", s.wall_time)});
+  f.push_back({"simulation time", simulation_time_text(s.simulation_seconds)});
   o += facts(f);
   if (!s.set.empty()) {
     Table t;
@@ -139,6 +140,9 @@ std::string campaign_report_html(const CampaignResult& result) {
                                 : fmt::format("{} ({} failed)", result.stages.size(), result.failed_stages)},
                  {"simulations", fmt::format("{} ({} found in the store)", result.simulations, result.reused)},
                  {"wall time", fmt::format("{:.1f} s", result.wall_time)},
+                 {"simulation time", simulation_time_text(result.simulation_seconds) +
+                                         " (what the campaign costs: each simulation's own time, those found in "
+                                         "the store as they ran)"},
                  {"output folder", result.output_dir}});
   body += "<nav>\n<ol>\n";
   for (std::size_t i = 0; i < result.stages.size(); ++i) {

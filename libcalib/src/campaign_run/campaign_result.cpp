@@ -101,6 +101,12 @@ std::string StageOutcome::failures_text(std::size_t shown) const {
   return t;
 }
 
+std::string simulation_time_text(double seconds) {
+  if (seconds < 120.0) return fmt::format("{:.1f} s on one core", seconds);
+  if (seconds < 7200.0) return fmt::format("{:.1f} min on one core", seconds / 60.0);
+  return fmt::format("{:.3g} h on one core", seconds / 3600.0);
+}
+
 std::string StageOutcome::summary() const {
   std::string t = fmt::format("{}: {}, {} ({} simulations, {} from the store, {:.1f} s)\n", stage->name,
                               ok ? "ok" : "FAILED", message, simulations, reused, wall_time);
@@ -146,8 +152,8 @@ std::string CampaignResult::text() const {
                        r.simulated.value * f, r.simulated.std_error * f, r.simulated.display_unit, 100 * r.relative_error,
                        verdict);
     }
-  s += fmt::format("{} simulations ({} reused from the store), wall time {:.1f} s; outputs in {}\n", simulations, reused,
-                   wall_time, output_dir);
+  s += fmt::format("{} simulations ({} reused from the store), wall time {:.1f} s, simulation time {}; outputs in {}\n",
+                   simulations, reused, wall_time, simulation_time_text(simulation_seconds), output_dir);
   return s;
 }
 
@@ -159,6 +165,7 @@ std::string CampaignResult::json() const {
   j["reused"] = reused;
   j["failed_stages"] = failed_stages;
   j["wall_time"] = wall_time;
+  j["simulation_seconds"] = simulation_seconds;
   if (!liggghts_executable.empty()) j["liggghts"] = liggghts_executable;
   j["changes"] = ordered_json::object();
   for (const auto& [path, v] : changes()) j["changes"][path] = {{"initial_si", v.first}, {"calibrated_si", v.second}};
@@ -179,6 +186,7 @@ std::string CampaignResult::json() const {
     sj["failures"] = ordered_json::array();
     for (const auto& [reason, n] : o.failure_reasons) sj["failures"].push_back({{"reason", reason}, {"count", n}});
     sj["wall_time"] = o.wall_time;
+    sj["simulation_seconds"] = o.simulation_seconds;
     if (!o.sweeps.empty()) {
       sj["sweeps"] = ordered_json::array();
       for (const SweepResult& s : o.sweeps) sj["sweeps"].push_back(ordered_json::parse(s.json()));

@@ -77,7 +77,8 @@ std::string check_engines(const CampaignFile& campaign, const CampaignOptions& o
 
 /// The failed repeats of every test the stage simulated, by reason (an optimize stage's comparison
 /// repeats its kept confirmation and is not counted twice).
-void record_failures(StageOutcome& o) {
+/// The stage's failed repeats by reason, and what its repeats cost (a stored one, when it ran).
+void record_repeats(StageOutcome& o) {
   std::vector<const Measurement*> ms;
   for (const SweepResult& s : o.sweeps)
     for (const SweepPoint& p : s.points) ms.push_back(&p.measurement);
@@ -88,8 +89,10 @@ void record_failures(StageOutcome& o) {
   if (o.stage->method != StageMethod::optimize)
     for (const ComparisonRow& c : o.comparisons) ms.push_back(&c.simulated);
   for (const Measurement* m : ms)
-    for (const RepeatResult& r : m->repeats)
+    for (const RepeatResult& r : m->repeats) {
       if (!r.ok) o.add_failure(r.failure);
+      o.simulation_seconds += r.wall_time;
+    }
 }
 
 /// The stage's plots (each sweep, a solve's search) as DIR/plots/STAGE[-K].svg.
@@ -163,7 +166,7 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
       out.ok = false;
       out.message = e.what();
     }
-    record_failures(out);
+    record_repeats(out);
     if (!out.ok) {
       working = before;  // a failed stage changes nothing
       out.set.clear();
@@ -174,6 +177,7 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
     out.reused = store->hits() - hits_before;
     result.simulations += out.simulations;
     result.reused += out.reused;
+    result.simulation_seconds += out.simulation_seconds;
     result.stages.push_back(std::move(out));
     result.final_deck = working;
     result.wall_time = seconds_since(t0);

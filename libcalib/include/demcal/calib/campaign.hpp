@@ -150,6 +150,10 @@ struct StageOutcome {
   int failed_simulations = 0;
   std::vector<std::pair<std::string, int>> failure_reasons;
   double wall_time = 0.0;                  ///< s
+  /// s: what its simulations cost, each on one core, summed (a repeat found in the store counts
+  /// what it cost when it ran). On a run that found nothing in the store, about `jobs` times
+  /// wall_time; on a resumed one, what the stage costs uninterrupted.
+  double simulation_seconds = 0.0;
 
   /// Counts one failed repeat under its reason (trailing white space dropped: an engine's log line
   /// may end in a newline). Reasons that differ only in their numbers are one reason, written
@@ -168,6 +172,10 @@ struct StageOutcome {
 /// "LIGGGHTS, 2 MPI ranks".
 std::string stage_engine_text(const CampaignStage& s);
 
+/// How summaries and the report write a simulation time (StageOutcome::simulation_seconds):
+/// "42.0 s", "12.5 min" or "3.91 h", then " on one core".
+std::string simulation_time_text(double seconds);
+
 struct CampaignResult {
   CampaignFile campaign;            ///< as run (preset applied)
   io::Deck initial_deck, final_deck;
@@ -176,6 +184,7 @@ struct CampaignResult {
   int reused = 0;                   ///< simulations found in the store (not simulated again)
   int failed_stages = 0;
   double wall_time = 0.0;           ///< s
+  double simulation_seconds = 0.0;  ///< s, over all stages (StageOutcome::simulation_seconds)
   std::string output_dir;
   /// The LIGGGHTS executable the liggghts stages ran (resolved path); empty when none did.
   std::string liggghts_executable;
