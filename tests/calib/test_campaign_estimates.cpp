@@ -36,18 +36,47 @@ calib::CampaignResult run_drop_campaign(const std::string& values, double lab_re
   return test::run_campaign_text(text, test::campaign_ball_deck(), test::ball_drop_lab(lab_rebound), "estimates");
 }
 
-calib::CampaignResult run_drop_solve(double lower, double upper, double lab_rebound) {
-  const std::string text = fmt::format(R"(<campaign format="demcal-campaign" version="1" name="impossible">
+/// A campaign of one solve of `path` in lower .. upper on the Ball's `kind` test on `surface`.
+std::string solve_campaign(const std::string& path, double lower, double upper, const char* kind, const char* surface,
+                           int repeats) {
+  return fmt::format(R"(<campaign format="demcal-campaign" version="1" name="impossible">
   <deck href="deck.xml"/>
   <lab href="lab.xml"/>
-  <defaults repeats="1" seed="1"/>
+  <defaults repeats="{}" seed="1"/>
   <stage name="e" method="solve">
-    <parameter path="interaction:Body:Plate:restitution" min="{}" max="{}"/>
-    <measurement kind="drop" particle="Ball" surface="Plate"/>
+    <parameter path="{}" min="{}" max="{}"/>
+    <measurement kind="{}" particle="Ball" surface="{}"/>
   </stage>
 </campaign>
-)", lower, upper);
-  return test::run_campaign_text(text, test::campaign_ball_deck(), test::ball_drop_lab(lab_rebound), "estimates");
+)", repeats, path, lower, upper, kind, surface);
+}
+
+calib::CampaignResult run_drop_solve(double lower, double upper, double lab_rebound) {
+  return test::run_campaign_text(solve_campaign("interaction:Body:Plate:restitution", lower, upper, "drop", "Plate", 1),
+                                 test::campaign_ball_deck(), test::ball_drop_lab(lab_rebound), "estimates");
+}
+
+/// A lab with one roll of the Ball down a 30 deg ramp from 50 mm onto a board of Balls, rolling
+/// `distance` m on it.
+io::LabData ball_roll_lab(double distance) {
+  return test::ball_lab(io::LabKind::rolling, "Body", distance,
+                        {{"ramp_angle", 30.0 * std::numbers::pi / 180.0}, {"release_distance", 0.05}});
+}
+
+/// A solve of the Balls' rolling friction in 0 .. `upper` on the roll above, the Ball's scale
+/// drawn from N(1, 0.1) in 0.8 .. 1.2 so that the repeats scatter.
+calib::CampaignResult run_roll_solve(double upper, int repeats, double lab_distance) {
+  io::Deck d = test::campaign_ball_deck();
+  d.interactions[1].rolling_friction = 0.1;  // Body:Body, what a failed stage leaves
+  auto& z = d.particle_types[0].size;
+  z.kind = io::SizeDistributionKind::normal;
+  z.mean = 1.0;
+  z.std = 0.1;
+  z.min = 0.8;
+  z.max = 1.2;
+  return test::run_campaign_text(
+      solve_campaign("interaction:Body:Body:rolling_friction", 0.0, upper, "rolling", "Body", repeats), d,
+      ball_roll_lab(lab_distance), "lower-bound");
 }
 
 }  // namespace
@@ -134,43 +163,6 @@ TEST_CASE("campaign: a solve whose closer bound is the parameter's own bound tak
   CHECK(short_of.final_deck.interactions[0].restitution == 0.5);
 }
 
-namespace {
-
-/// A lab with one roll of the Ball down a 30 deg ramp from 50 mm onto a board of Balls, rolling
-/// `distance` m on it.
-io::LabData ball_roll_lab(double distance) {
-  return test::ball_lab(io::LabKind::rolling, "Body", distance,
-                        {{"ramp_angle", 30.0 * std::numbers::pi / 180.0}, {"release_distance", 0.05}});
-}
-
-/// A solve of the Balls' rolling friction in 0 .. `upper` on the roll above. `sized`: the Ball's
-/// scale drawn from N(1, 0.1) in 0.8 .. 1.2, so the repeats scatter.
-calib::CampaignResult run_roll_solve(double upper, int repeats, double lab_distance, bool sized = false) {
-  const std::string text = fmt::format(R"(<campaign format="demcal-campaign" version="1" name="lower">
-  <deck href="deck.xml"/>
-  <lab href="lab.xml"/>
-  <defaults repeats="{}" seed="1"/>
-  <stage name="rf" method="solve">
-    <parameter path="interaction:Body:Body:rolling_friction" min="0" max="{}"/>
-    <measurement kind="rolling" particle="Ball" surface="Body"/>
-  </stage>
-</campaign>
-)", repeats, upper);
-  io::Deck d = test::campaign_ball_deck();
-  d.interactions[1].rolling_friction = 0.1;  // Body:Body, what a failed stage leaves
-  if (sized) {
-    auto& z = d.particle_types[0].size;
-    z.kind = io::SizeDistributionKind::normal;
-    z.mean = 1.0;
-    z.std = 0.1;
-    z.min = 0.8;
-    z.max = 1.2;
-  }
-  return test::run_campaign_text(text, d, ball_roll_lab(lab_distance), "lower-bound");
-}
-
-}  // namespace
-
 TEST_CASE("campaign: a solve whose closer bound is rolling friction's 0 takes it, unless within the noise",
           "[campaign][estimate]") {
   // Balls of drawn sizes (scale 0.8 .. 1.2) roll off a ramp onto a board of Balls; the lab says
@@ -178,7 +170,7 @@ TEST_CASE("campaign: a solve whose closer bound is rolling friction's 0 takes it
   // repeats: 75 +- 5.5 mm at mu_r = 0). Solved in 0 .. 0.3 (43.8 +- 2.3 mm at 0.3), 0 is the
   // closer end by 31 mm, more than 2 standard errors of the difference (12 mm), and no rolling
   // friction lies below it: the stage takes 0.
-  const calib::CampaignResult r = run_roll_solve(0.3, 5, 0.15, true);
+  const calib::CampaignResult r = run_roll_solve(0.3, 5, 0.15);
   REQUIRE(r.stages.size() == 1);
   INFO(r.stages[0].message);
   REQUIRE(r.stages[0].solve);
@@ -189,7 +181,7 @@ TEST_CASE("campaign: a solve whose closer bound is rolling friction's 0 takes it
   CHECK(r.stages[0].solve->evaluations[0].measurement.value == Approx(0.075).margin(0.002));
   // In 0 .. 0.02 the ends read 75 +- 5.5 and 69 +- 5.1 mm: 0 is closer, but by less than the noise
   // (15 mm), so it is not known to be the closest: the stage fails and the deck keeps 0.1.
-  const calib::CampaignResult near = run_roll_solve(0.02, 5, 0.15, true);
+  const calib::CampaignResult near = run_roll_solve(0.02, 5, 0.15);
   INFO(near.stages[0].message);
   CHECK_FALSE(near.stages[0].ok);
   CHECK_THAT(near.stages[0].message, Catch::Contains("do not bracket"));
