@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "campaign_test_support.hpp"
 #include "demcal/calib/campaign.hpp"
 
@@ -36,6 +38,23 @@ std::string campaign_text(const std::string& stages) {
   <lab href="lab.xml"/>
   <defaults repeats="1" seed="1"/>)" +
          stages + "</campaign>\n";
+}
+
+/// The ball deck with a second ball, Ball2 (radius 4 mm), of the same Body.
+io::Deck two_ball_deck() {
+  io::Deck deck = test::campaign_ball_deck();
+  deck.particle_types.push_back(test::sphere_type("Ball2", "Body", 4e-3));
+  return deck;
+}
+
+/// Drops from 0.3 m on the Plate: the Ball rebounds 75 mm (e = 0.5), Ball2 `ball2_rebound` m.
+io::LabData two_ball_lab(double ball2_rebound) {
+  io::LabData lab = test::ball_drop_lab(0.075);
+  io::LabMeasurement ball2 = lab.measurements.at(0);
+  ball2.particle = "Ball2";
+  ball2.value = ball2_rebound;
+  lab.measurements.push_back(ball2);
+  return lab;
 }
 
 }  // namespace
@@ -86,13 +105,8 @@ TEST_CASE("campaign: a solve with way-of solves on the way the pick-closer kept"
   // 400 mm, more than any restitution gives (the line reads e = 1.35: no estimate). So the pick
   // keeps its second measurement, the Ball, and the solve must solve on that one: e = 0.5. Solved
   // on the first (Ball2) it would find no bracket in [0.3, 0.9].
-  io::Deck deck = test::campaign_ball_deck();
-  deck.particle_types.push_back(test::sphere_type("Ball2", "Body", 4e-3));
-  io::LabData lab = test::ball_drop_lab(0.075);
-  io::LabMeasurement ball2 = lab.measurements.at(0);
-  ball2.particle = "Ball2";
-  ball2.value = 0.4;
-  lab.measurements.push_back(ball2);
+  const io::Deck deck = two_ball_deck();
+  const io::LabData lab = two_ball_lab(0.4);
 
   const calib::CampaignResult r = test::run_campaign_text(campaign_text(std::string(kStages) + kValidation), deck, lab, "way-of");
   REQUIRE(r.stages.size() == 3);
@@ -126,4 +140,40 @@ TEST_CASE("campaign: a solve with way-of solves on the way the pick-closer kept"
   CHECK(v.message ==
         "1 of 2 within tolerance (1 of the fails in a way a pick-closer did not keep: one coefficient serves both "
         "ways); largest relative error 81.2 %");
+}
+
+TEST_CASE("campaign: a failed validation row names the stage that set its parameter from another test",
+          "[campaign][way-of]") {
+  // Body:Plate's restitution is set from Ball2's drop (lab 48 mm from 0.3 m: e = 0.4); the Ball's
+  // drop on the same pair (lab 75 mm: e = 0.5) then rebounds 48 mm, 36 % short. The row says that
+  // another test chose its restitution; the Ball2 row, whose own test set it, says nothing more.
+  const io::Deck deck = two_ball_deck();
+  const io::LabData lab = two_ball_lab(0.048);
+  const std::string stages = R"(
+  <stage name="e-ball2" method="solve" tolerance="0.5 %">
+    <parameter path="interaction:Plate:Body:restitution" min="0.3" max="0.9"/>
+    <measurement kind="drop" particle="Ball2" surface="Plate"/>
+  </stage>)" + std::string(kValidation);
+  const calib::CampaignResult r = test::run_campaign_text(campaign_text(stages), deck, lab, "set-by");
+  REQUIRE(r.stages.size() == 2);
+  INFO(r.stages[0].message);
+  REQUIRE(r.stages[0].ok);
+  const auto& v = r.stages[1];
+  REQUIRE(v.comparisons.size() == 2);
+  const calib::ComparisonRow& own = v.comparisons[0];
+  CHECK(own.verdict == calib::ComparisonRow::Verdict::pass);
+  CHECK(own.set_by.empty());
+  const calib::ComparisonRow& other = v.comparisons[1];
+  CHECK(other.ref.text() == "drop Ball on Plate");
+  CHECK(other.verdict == calib::ComparisonRow::Verdict::fail);
+  CHECK(other.set_by == "e-ball2");
+  CHECK(other.verdict_text() ==
+        "FAIL; interaction:Plate:Body:restitution was set by e-ball2 from drop Ball2 on Plate");
+  CHECK(other.set_path == "interaction:Plate:Body:restitution");
+  // results.json carries it on the row.
+  const nlohmann::json j = nlohmann::json::parse(r.json());
+  const auto& row = j["stages"][1]["comparisons"][1];
+  CHECK(row["set_by"]["stage"] == "e-ball2");
+  CHECK(row["set_by"]["measurement"] == "drop Ball2 on Plate");
+  CHECK_FALSE(j["stages"][1]["comparisons"][0].contains("set_by"));
 }

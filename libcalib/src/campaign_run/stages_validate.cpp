@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "demcal/calib/param_path.hpp"
 #include "stage_context.hpp"
 
 namespace demcal::calib {
@@ -30,6 +31,57 @@ void mark_way_not_kept(const StageContext& c, ComparisonRow& row) {
   }
 }
 
+/// The interaction field a kind of board test reads most directly; nullptr for a pile (every pair
+/// of a pile plays, none most directly).
+const char* direct_field(const std::string& kind) {
+  if (kind == "sliding") return "static_friction";
+  if (kind == "rolling") return "rolling_friction";
+  if (kind == "drop") return "restitution";
+  return nullptr;
+}
+
+bool same_test(const TestSpec& spec, const MeasurementRef& ref) {
+  return spec.kind == io::lab_kind_name(ref.kind) && spec.particle == ref.particle && spec.surface == ref.surface;
+}
+
+/// The tests an earlier stage ran for the value it set: a solve's, the kept alternative of a
+/// pick-closer, a sweep's.
+std::vector<TestSpec> tests_of(const StageOutcome& o) {
+  if (o.solve) return {o.solve->spec};
+  if (o.chosen && *o.chosen >= 0 && static_cast<std::size_t>(*o.chosen) < o.sweeps.size())
+    return {o.sweeps[static_cast<std::size_t>(*o.chosen)].spec};
+  std::vector<TestSpec> out;
+  for (const SweepResult& s : o.sweeps) out.push_back(s.spec);
+  return out;
+}
+
+/// The last earlier stage that set the row's direct pair parameter, if it ran another test for it.
+void mark_set_elsewhere(const StageContext& c, const io::Deck& deck, ComparisonRow& row) {
+  const char* field = direct_field(std::string(io::lab_kind_name(row.ref.kind)));
+  if (!field || row.ref.particle.empty() || !row.way_not_kept_by.empty()) return;  // that one is said already
+  std::string material;
+  for (const io::ParticleType& t : deck.particle_types)
+    if (t.name == row.ref.particle) material = t.material;
+  if (material.empty()) return;
+  for (auto it = c.done.rbegin(); it != c.done.rend(); ++it) {
+    for (const auto& [path, value] : it->set) {
+      (void)value;
+      const ParameterPath p = parse_parameter_path(path);
+      const bool pair = (p.a == material && p.b == row.ref.surface) || (p.b == material && p.a == row.ref.surface);
+      if (p.kind != ParameterPath::Kind::interaction || p.field != field || !pair) continue;
+      const std::vector<TestSpec> tests = tests_of(*it);
+      for (const TestSpec& t : tests)
+        if (same_test(t, row.ref)) return;  // set from this very test
+      if (tests.empty()) return;
+      row.set_path = path;
+      row.set_by = it->stage->name;
+      const TestSpec& t = tests.front();
+      row.set_from = t.kind + " " + (t.particle.empty() ? "blend" : t.particle) + " on " + t.surface;
+      return;
+    }
+  }
+}
+
 /// One row judged from its measurement (the tolerance resolved against its lab value).
 ComparisonRow judged_row(const StageContext& c, const CampaignStage& s, std::size_t i, const io::LabMeasurement& lab,
                          const Measurement& m) {
@@ -37,6 +89,7 @@ ComparisonRow judged_row(const StageContext& c, const CampaignStage& s, std::siz
   row.stage = s.name;
   row.ref = s.measurements[i];
   mark_way_not_kept(c, row);
+  mark_set_elsewhere(c, c.deck, row);
   row.lab = &lab;
   row.simulated = m;
   row.relative_error = relative_error(m, lab);
@@ -150,7 +203,9 @@ std::string ComparisonRow::verdict_text() const {
       way_not_kept_by.empty() ? "" : fmt::format("; the way not kept ({} kept {})", way_not_kept_by, way_kept);
   switch (verdict) {
     case Verdict::pass: return "pass" + way;
-    case Verdict::fail: return "FAIL" + way;
+    case Verdict::fail:
+      return "FAIL" + way +
+             (set_by.empty() ? "" : fmt::format("; {} was set by {} from {}", set_path, set_by, set_from));
     case Verdict::report_only: return "report only" + way;
     case Verdict::undecided: break;
   }
