@@ -84,6 +84,7 @@ constexpr Range kBlendFraction{0.0, 1.0, true, false, "a fraction in (0, 1] (or 
 /// How a cluster board was laid (a bulk surface; nothing on a plate): the lattice pitch over the
 /// pieces' volume-equivalent diameter (bounded, lab.hpp), and the share of pieces glued at random
 /// rather than flat.
+// The text repeats kBoardPitchMin .. kBoardPitchMax (a constexpr text cannot be formatted).
 constexpr Range kBoardPitchRange{kBoardPitchMin, kBoardPitchMax, false, false, "a pitch in [0.5, 4] (times the pieces' equivalent diameter)"};
 constexpr SetupSpec kBoardPitch{"board_pitch", Dimension::dimensionless, kBoardPitchRange};
 constexpr SetupSpec kBoardRandomShare{"board_random_share", Dimension::fraction, kUnitFraction};

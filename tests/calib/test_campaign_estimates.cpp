@@ -67,7 +67,7 @@ io::LabData ball_roll_lab(double distance) {
 /// drawn from N(1, 0.1) in 0.8 .. 1.2 so that the repeats scatter.
 calib::CampaignResult run_roll_solve(double upper, int repeats, double lab_distance) {
   io::Deck d = test::campaign_ball_deck();
-  d.interactions[1].rolling_friction = 0.1;  // Body:Body, what a failed stage leaves
+  d.interactions[1].rolling_friction = 0.1;  // Body:Body's start value, which a failed stage keeps
   auto& z = d.particle_types[0].size;
   z.kind = io::SizeDistributionKind::normal;
   z.mean = 1.0;

@@ -153,9 +153,16 @@ TEST_CASE("campaign: a failed validation row names the stage that set its parame
   <stage name="e-ball2" method="solve" tolerance="0.5 %">
     <parameter path="interaction:Plate:Body:restitution" min="0.3" max="0.9"/>
     <measurement kind="drop" particle="Ball2" surface="Plate"/>
-  </stage>)" + std::string(kValidation);
+  </stage>)" + std::string(kValidation) + R"(
+  <stage name="loose" method="validate" tolerance="50 %">
+    <measurement kind="drop" particle="Ball" surface="Plate"/>
+  </stage>
+  <stage name="own-set" method="validate" tolerance="5 %">
+    <set path="interaction:Body:Plate:restitution" value="0.45"/>
+    <measurement kind="drop" particle="Ball" surface="Plate"/>
+  </stage>)";
   const calib::CampaignResult r = test::run_campaign_text(campaign_text(stages), deck, lab, "set-by");
-  REQUIRE(r.stages.size() == 2);
+  REQUIRE(r.stages.size() == 4);
   INFO(r.stages[0].message);
   REQUIRE(r.stages[0].ok);
   const auto& v = r.stages[1];
@@ -176,4 +183,13 @@ TEST_CASE("campaign: a failed validation row names the stage that set its parame
   CHECK(row["set_by"]["stage"] == "e-ball2");
   CHECK(row["set_by"]["measurement"] == "drop Ball2 on Plate");
   CHECK_FALSE(j["stages"][1]["comparisons"][0].contains("set_by"));
+  // Only a fail is explained: within a loose tolerance the same row says nothing more.
+  REQUIRE(r.stages[2].comparisons.size() == 1);
+  CHECK(r.stages[2].comparisons[0].verdict == calib::ComparisonRow::Verdict::pass);
+  CHECK(r.stages[2].comparisons[0].set_by.empty());
+  // A validation that <set>s the parameter itself (e 0.45: 61 mm against 75) ran on its own value.
+  REQUIRE(r.stages[3].comparisons.size() == 1);
+  CHECK(r.stages[3].comparisons[0].verdict == calib::ComparisonRow::Verdict::fail);
+  CHECK(r.stages[3].comparisons[0].set_by.empty());
+  CHECK(r.stages[3].comparisons[0].verdict_text() == "FAIL");
 }

@@ -86,6 +86,32 @@ TEST_CASE("repeat cache: entries round-trip exactly, NaN included", "[sweep][cac
   CHECK_THROWS(calib::repeat_from_json("{\"seed\": 1}"));
 }
 
+TEST_CASE("repeat cache: what the distinct repeats it served cost, each once", "[sweep][cache]") {
+  const std::string dir = temp_dir("cache_seconds");
+  calib::RepeatResult r;
+  r.ok = true;
+  r.result.value = 1.0;
+  {
+    calib::DirectoryRepeatCache store(dir);
+    r.wall_time = 0.25;
+    store.store("a", r);
+    r.wall_time = 0.5;
+    store.store("b", r);
+    REQUIRE(store.find("a"));  // asked for again in the same run: counted once
+    REQUIRE(store.find("a"));
+    CHECK_FALSE(store.find("c"));
+    CHECK(store.distinct_seconds() == 0.75);
+  }
+  // A later run that finds both counts the times they took when they ran.
+  calib::DirectoryRepeatCache again(dir);
+  CHECK(again.distinct_seconds() == 0.0);
+  REQUIRE(again.find("b"));
+  CHECK(again.distinct_seconds() == 0.5);
+  REQUIRE(again.find("a"));
+  CHECK(again.distinct_seconds() == 0.75);
+  CHECK(again.hits() == 2);
+}
+
 TEST_CASE("repeat cache: keys follow every input that changes a result", "[sweep][cache]") {
   const io::Deck d = ball_deck();
   const calib::TestSpec s = drop_spec();

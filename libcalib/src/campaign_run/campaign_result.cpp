@@ -105,7 +105,7 @@ std::string StageOutcome::failures_text(std::size_t shown) const {
 std::string simulation_time_text(double seconds) {
   if (seconds < 120.0) return fmt::format("{:.1f} s on one core", seconds);
   if (seconds < 7200.0) return fmt::format("{:.1f} min on one core", seconds / 60.0);
-  return fmt::format("{:.3g} h on one core", seconds / 3600.0);
+  return fmt::format("{:.{}f} h on one core", seconds / 3600.0, seconds < 36000.0 ? 2 : 1);
 }
 
 std::string StageOutcome::summary() const {

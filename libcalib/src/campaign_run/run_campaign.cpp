@@ -77,8 +77,7 @@ std::string check_engines(const CampaignFile& campaign, const CampaignOptions& o
 
 /// The failed repeats of every test the stage simulated, by reason (an optimize stage's comparison
 /// repeats its kept confirmation and is not counted twice).
-/// The stage's failed repeats by reason, and what its repeats cost (a stored one, when it ran).
-void record_repeats(StageOutcome& o) {
+void record_failures(StageOutcome& o) {
   std::vector<const Measurement*> ms;
   for (const SweepResult& s : o.sweeps)
     for (const SweepPoint& p : s.points) ms.push_back(&p.measurement);
@@ -89,10 +88,8 @@ void record_repeats(StageOutcome& o) {
   if (o.stage->method != StageMethod::optimize)
     for (const ComparisonRow& c : o.comparisons) ms.push_back(&c.simulated);
   for (const Measurement* m : ms)
-    for (const RepeatResult& r : m->repeats) {
+    for (const RepeatResult& r : m->repeats)
       if (!r.ok) o.add_failure(r.failure);
-      o.simulation_seconds += r.wall_time;
-    }
 }
 
 /// The stage's plots (each sweep, a solve's search) as DIR/plots/STAGE[-K].svg.
@@ -149,6 +146,7 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
     const CampaignStage& stage = campaign.stages[i];
     const auto ts = Clock::now();
     const int hits_before = store->hits();
+    const double seconds_before = store->distinct_seconds();
     campaign_run::StageContext c{campaign, lab, working, {}, result.stages};
     c.test.jobs = options.jobs;
     c.test.cache = store;
@@ -166,7 +164,7 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
       out.ok = false;
       out.message = e.what();
     }
-    record_repeats(out);
+    record_failures(out);
     if (!out.ok) {
       working = before;  // a failed stage changes nothing
       out.set.clear();
@@ -175,6 +173,9 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
     }
     out.wall_time = seconds_since(ts);
     out.reused = store->hits() - hits_before;
+    // A LIGGGHTS repeat's time is its N ranks' elapsed time: N cores' worth.
+    out.simulation_seconds = (store->distinct_seconds() - seconds_before) *
+                             (stage.engine == "liggghts" ? std::max(1, stage.mpi_ranks) : 1);
     result.simulations += out.simulations;
     result.reused += out.reused;
     result.simulation_seconds += out.simulation_seconds;

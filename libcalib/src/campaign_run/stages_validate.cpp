@@ -40,46 +40,61 @@ const char* direct_field(const std::string& kind) {
   return nullptr;
 }
 
-bool same_test(const TestSpec& spec, const MeasurementRef& ref) {
-  return spec.kind == io::lab_kind_name(ref.kind) && spec.particle == ref.particle && spec.surface == ref.surface;
+/// A test as the campaign file names it ("repose Chicken+Peanut+Scallion on PMMA").
+MeasurementRef ref_of(const TestSpec& t) {
+  MeasurementRef r;
+  if (const auto k = io::parse_lab_kind(t.kind)) r.kind = *k;
+  r.particle = t.particle;
+  for (const BlendComponent& b : t.blend) r.blend.push_back(b.type);
+  r.surface = t.surface;
+  r.funnel = t.funnel;
+  return r;
 }
 
-/// The tests an earlier stage ran for the value it set: a solve's, the kept alternative of a
-/// pick-closer, a sweep's.
+/// The tests an earlier stage ran for the values it set: a solve's, the kept alternative of a
+/// pick-closer, a sweep's, the kept step of an ascent or candidate of an optimize stage.
 std::vector<TestSpec> tests_of(const StageOutcome& o) {
   if (o.solve) return {o.solve->spec};
   if (o.chosen && *o.chosen >= 0 && static_cast<std::size_t>(*o.chosen) < o.sweeps.size())
     return {o.sweeps[static_cast<std::size_t>(*o.chosen)].spec};
   std::vector<TestSpec> out;
   for (const SweepResult& s : o.sweeps) out.push_back(s.spec);
+  const std::vector<DesignRun>& runs = o.confirmations.empty() ? o.runs : o.confirmations;
+  if (o.best_run && *o.best_run >= 0 && static_cast<std::size_t>(*o.best_run) < runs.size())
+    out.push_back(runs[static_cast<std::size_t>(*o.best_run)].simulated.spec);
   return out;
 }
 
-/// The last earlier stage that set the row's direct pair parameter, if it ran another test for it.
-void mark_set_elsewhere(const StageContext& c, const io::Deck& deck, ComparisonRow& row) {
-  const char* field = direct_field(std::string(io::lab_kind_name(row.ref.kind)));
-  if (!field || row.ref.particle.empty() || !row.way_not_kept_by.empty()) return;  // that one is said already
+/// A failed row's direct pair parameter (its lab measurement's particle and surface), when the
+/// last earlier stage to set it ran another test for it, and this stage did not <set> it itself.
+void mark_set_elsewhere(const StageContext& c, const CampaignStage& s, ComparisonRow& row) {
+  const io::LabMeasurement& lab = *row.lab;
+  const char* field = direct_field(std::string(io::lab_kind_name(lab.kind)));
+  if (!field || lab.particle.empty() || !row.way_not_kept_by.empty()) return;  // that one is said already
   std::string material;
-  for (const io::ParticleType& t : deck.particle_types)
-    if (t.name == row.ref.particle) material = t.material;
+  for (const io::ParticleType& t : c.deck.particle_types)
+    if (t.name == lab.particle) material = t.material;
   if (material.empty()) return;
-  for (auto it = c.done.rbegin(); it != c.done.rend(); ++it) {
-    for (const auto& [path, value] : it->set) {
-      (void)value;
-      const ParameterPath p = parse_parameter_path(path);
-      const bool pair = (p.a == material && p.b == row.ref.surface) || (p.b == material && p.a == row.ref.surface);
-      if (p.kind != ParameterPath::Kind::interaction || p.field != field || !pair) continue;
+  const auto is_direct = [&](const std::string& path) {
+    const ParameterPath p = parse_parameter_path(path);
+    return p.kind == ParameterPath::Kind::interaction && p.field == field &&
+           ((p.a == material && p.b == lab.surface) || (p.b == material && p.a == lab.surface));
+  };
+  for (const ParameterSetting& own : s.settings)
+    if (is_direct(own.path)) return;
+  for (auto it = c.done.rbegin(); it != c.done.rend(); ++it)
+    for (const auto& entry : it->set) {
+      if (!is_direct(entry.first)) continue;
       const std::vector<TestSpec> tests = tests_of(*it);
       for (const TestSpec& t : tests)
-        if (same_test(t, row.ref)) return;  // set from this very test
+        if (t.kind == io::lab_kind_name(lab.kind) && t.particle == lab.particle && t.surface == lab.surface)
+          return;  // set from this very test
       if (tests.empty()) return;
-      row.set_path = path;
+      row.set_path = entry.first;
       row.set_by = it->stage->name;
-      const TestSpec& t = tests.front();
-      row.set_from = t.kind + " " + (t.particle.empty() ? "blend" : t.particle) + " on " + t.surface;
+      row.set_from = ref_of(tests.front()).text();
       return;
     }
-  }
 }
 
 /// One row judged from its measurement (the tolerance resolved against its lab value).
@@ -89,7 +104,6 @@ ComparisonRow judged_row(const StageContext& c, const CampaignStage& s, std::siz
   row.stage = s.name;
   row.ref = s.measurements[i];
   mark_way_not_kept(c, row);
-  mark_set_elsewhere(c, c.deck, row);
   row.lab = &lab;
   row.simulated = m;
   row.relative_error = relative_error(m, lab);
@@ -101,6 +115,7 @@ ComparisonRow judged_row(const StageContext& c, const CampaignStage& s, std::siz
   const double miss = m.repeats_ok > 0 ? std::abs(m.value - lab.value) : NAN;
   row.verdict = judge_comparison(miss, row.uncertainty, *row.tolerance);
   row.within_tolerance = miss <= *row.tolerance;
+  if (row.verdict == ComparisonRow::Verdict::fail) mark_set_elsewhere(c, s, row);
   return row;
 }
 

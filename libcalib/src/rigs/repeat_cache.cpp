@@ -136,6 +136,7 @@ std::optional<RepeatResult> DirectoryRepeatCache::find(const std::string& key) {
     RepeatResult r = repeat_from_json(io::read_file(file.string()));
     const std::lock_guard<std::mutex> lock(mutex_);
     ++hits_;
+    count_once(key, r.wall_time);
     return r;
   } catch (const std::exception&) {
     return std::nullopt;  // damaged or foreign entry: simulate again and overwrite it
@@ -145,6 +146,18 @@ std::optional<RepeatResult> DirectoryRepeatCache::find(const std::string& key) {
 void DirectoryRepeatCache::store(const std::string& key, const RepeatResult& result) {
   const std::filesystem::path file = std::filesystem::path(directory_) / (key + ".json");
   io::write_file_atomic(file.string(), repeat_to_json(result));
+  const std::lock_guard<std::mutex> lock(mutex_);
+  count_once(key, result.wall_time);
+}
+
+void DirectoryRepeatCache::count_once(const std::string& key, double wall_time) {
+  if (seen_.insert(key).second && std::isfinite(wall_time) && wall_time > 0)
+    seen_nanoseconds_ += std::llround(wall_time * 1e9);
+}
+
+double DirectoryRepeatCache::distinct_seconds() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return static_cast<double>(seen_nanoseconds_) * 1e-9;
 }
 
 }  // namespace demcal::calib

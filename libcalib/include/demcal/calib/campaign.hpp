@@ -156,9 +156,12 @@ struct StageOutcome {
   int failed_simulations = 0;
   std::vector<std::pair<std::string, int>> failure_reasons;
   double wall_time = 0.0;                  ///< s
-  /// s: what its simulations cost, each on one core, summed (a repeat found in the store counts
-  /// what it cost when it ran). On a run that found nothing in the store, about `jobs` times
-  /// wall_time; on a resumed one, what the stage costs uninterrupted.
+  /// s: what the simulations this stage was the first of the run to need cost, each on one core
+  /// (a LIGGGHTS repeat on N ranks counts N times its run time), summed; a repeat found in the
+  /// store counts what it cost when it ran. A repeat an earlier stage of the run already used
+  /// is not counted again, so the stages add up to the campaign's cost: on a run that found
+  /// nothing in the store about `jobs` times its wall time, on a resumed one what the run costs
+  /// uninterrupted.
   double simulation_seconds = 0.0;
 
   /// Counts one failed repeat under its reason (trailing white space dropped: an engine's log line

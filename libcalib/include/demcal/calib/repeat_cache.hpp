@@ -18,6 +18,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <unordered_set>
 
 #include "demcal/calib/virtual_test.hpp"
 
@@ -61,10 +62,20 @@ class DirectoryRepeatCache : public RepeatCache {
   std::optional<RepeatResult> find(const std::string& key) override;
   void store(const std::string& key, const RepeatResult& result) override;
   const std::string& directory() const { return directory_; }
+  /// What the distinct repeats this store has answered or kept since construction cost to
+  /// simulate, s: each repeat's own run time (RepeatResult::wall_time; a stored one's from when it
+  /// ran), each key once however often it is asked for. A run that finds everything in the store
+  /// reports what its simulations cost when they ran.
+  double distinct_seconds() const;
 
  private:
+  /// Counts a key's time the first time it is seen. Caller holds mutex_.
+  void count_once(const std::string& key, double wall_time);
   std::string directory_;
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
+  std::unordered_set<std::string> seen_;
+  /// Nanoseconds, an integer: the sum is the same in whatever order threads add to it.
+  long long seen_nanoseconds_ = 0;
 };
 
 /// JSON text of a repeat and back (the cache's entry format); from_json throws std::runtime_error
