@@ -36,9 +36,10 @@ calib::CampaignResult run_drop_campaign(const std::string& values, double lab_re
   return test::run_campaign_text(text, test::campaign_ball_deck(), test::ball_drop_lab(lab_rebound), "estimates");
 }
 
-/// A campaign of one solve of `path` in lower .. upper on the Ball's `kind` test on `surface`.
+/// A campaign of one solve of `path` in lower .. upper on the Ball's `kind` test on `surface`,
+/// then `more` stages.
 std::string solve_campaign(const std::string& path, double lower, double upper, const char* kind, const char* surface,
-                           int repeats) {
+                           int repeats, const std::string& more = "") {
   return fmt::format(R"(<campaign format="demcal-campaign" version="1" name="impossible">
   <deck href="deck.xml"/>
   <lab href="lab.xml"/>
@@ -46,9 +47,9 @@ std::string solve_campaign(const std::string& path, double lower, double upper, 
   <stage name="e" method="solve">
     <parameter path="{}" min="{}" max="{}"/>
     <measurement kind="{}" particle="Ball" surface="{}"/>
-  </stage>
+  </stage>{}
 </campaign>
-)", repeats, path, lower, upper, kind, surface);
+)", repeats, path, lower, upper, kind, surface, more);
 }
 
 calib::CampaignResult run_drop_solve(double lower, double upper, double lab_rebound) {
@@ -65,7 +66,7 @@ io::LabData ball_roll_lab(double distance) {
 
 /// A solve of the Balls' rolling friction in 0 .. `upper` on the roll above, the Ball's scale
 /// drawn from N(1, 0.1) in 0.8 .. 1.2 so that the repeats scatter.
-calib::CampaignResult run_roll_solve(double upper, int repeats, double lab_distance) {
+calib::CampaignResult run_roll_solve(double upper, int repeats, double lab_distance, const std::string& more = "") {
   io::Deck d = test::campaign_ball_deck();
   d.interactions[1].rolling_friction = 0.1;  // Body:Body's start value, which a failed stage keeps
   auto& z = d.particle_types[0].size;
@@ -75,7 +76,7 @@ calib::CampaignResult run_roll_solve(double upper, int repeats, double lab_dista
   z.min = 0.8;
   z.max = 1.2;
   return test::run_campaign_text(
-      solve_campaign("interaction:Body:Body:rolling_friction", 0.0, upper, "rolling", "Body", repeats), d,
+      solve_campaign("interaction:Body:Body:rolling_friction", 0.0, upper, "rolling", "Body", repeats, more), d,
       ball_roll_lab(lab_distance), "lower-bound");
 }
 
@@ -170,8 +171,11 @@ TEST_CASE("campaign: a solve whose closer bound is rolling friction's 0 takes it
   // repeats: 75 +- 5.5 mm at mu_r = 0). Solved in 0 .. 0.3 (43.8 +- 2.3 mm at 0.3), 0 is the
   // closer end by 31 mm, more than 2 standard errors of the difference (12 mm), and no rolling
   // friction lies below it: the stage takes 0.
-  const calib::CampaignResult r = run_roll_solve(0.3, 5, 0.15);
-  REQUIRE(r.stages.size() == 1);
+  const calib::CampaignResult r = run_roll_solve(0.3, 5, 0.15, R"(
+  <stage name="check" method="validate" tolerance="5 %">
+    <measurement kind="rolling" particle="Ball" surface="Body"/>
+  </stage>)");
+  REQUIRE(r.stages.size() == 2);
   INFO(r.stages[0].message);
   REQUIRE(r.stages[0].solve);
   CHECK(r.stages[0].ok);
@@ -179,6 +183,13 @@ TEST_CASE("campaign: a solve whose closer bound is rolling friction's 0 takes it
   CHECK(r.final_deck.interactions[1].rolling_friction == 0.0);
   REQUIRE(r.stages[0].solve->evaluations.size() == 2);
   CHECK(r.stages[0].solve->evaluations[0].measurement.value == Approx(0.075).margin(0.002));
+  // Its validation misses by half and says the parameter can come no closer.
+  REQUIRE(r.stages[1].comparisons.size() == 1);
+  const calib::ComparisonRow& row = r.stages[1].comparisons[0];
+  CHECK(row.verdict == calib::ComparisonRow::Verdict::fail);
+  CHECK(row.at_bound);
+  CHECK(row.set_from.empty());
+  CHECK(row.verdict_text() == "FAIL; interaction:Body:Body:rolling_friction is at its bound 0, set by e");
   // In 0 .. 0.02 the ends read 75 +- 5.5 and 69 +- 5.1 mm: 0 is closer, but by less than the noise
   // (15 mm), so it is not known to be the closest: the stage fails and the deck keeps 0.1.
   const calib::CampaignResult near = run_roll_solve(0.02, 5, 0.15);

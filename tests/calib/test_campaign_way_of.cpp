@@ -174,6 +174,7 @@ TEST_CASE("campaign: a failed validation row names the stage that set its parame
   CHECK(other.ref.text() == "drop Ball on Plate");
   CHECK(other.verdict == calib::ComparisonRow::Verdict::fail);
   CHECK(other.set_by == "e-ball2");
+  CHECK_FALSE(other.at_bound);  // 0.4 is inside restitution's range
   CHECK(other.verdict_text() ==
         "FAIL; interaction:Plate:Body:restitution was set by e-ball2 from drop Ball2 on Plate");
   CHECK(other.set_path == "interaction:Plate:Body:restitution");

@@ -47,7 +47,12 @@ ordered_json comparison_json(const ComparisonRow& r) {
   j["verdict"] = r.verdict_name();
   j["repeats_for_tolerance"] = r.repeats_for_tolerance();
   j["way_not_kept_by"] = r.way_not_kept_by.empty() ? ordered_json(nullptr) : ordered_json(r.way_not_kept_by);
-  if (!r.set_by.empty()) j["set_by"] = {{"path", r.set_path}, {"stage", r.set_by}, {"measurement", r.set_from}};
+  if (!r.set_by.empty())
+    j["set_by"] = {{"path", r.set_path},
+                   {"stage", r.set_by},
+                   {"measurement", r.set_from.empty() ? ordered_json(nullptr) : ordered_json(r.set_from)},
+                   {"value_si", number(r.set_value)},
+                   {"at_bound", r.at_bound}};
   j["repeats_ok"] = r.simulated.repeats_ok;
   j["repeats_failed"] = r.simulated.repeats_failed;
   return j;

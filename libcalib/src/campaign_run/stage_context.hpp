@@ -33,6 +33,10 @@ double relative_error(const Measurement& m, const io::LabMeasurement& lab);
 /// The value in the test's display unit (deg, mm).
 double display(const Measurement& m, double si);
 
+/// Whether the parameter refuses values just past `end` on the side of `beyond`: then `end` is
+/// its own bound (a surface energy of 0, a restitution of 1), not merely a sweep's last value.
+bool is_bound(const io::Deck& deck, const std::string& path, double end, double beyond);
+
 /// Set `path` to `value` in the working deck and record before/after in the outcome.
 void set_result(StageContext& c, StageOutcome& out, const std::string& path, double value);
 

@@ -41,23 +41,6 @@ std::optional<double> estimate_of(const SweepResult& r, std::string* why) {
   return r.estimate_si;
 }
 
-/// Whether the parameter refuses values just past `end` on the side of `beyond`: then `end` is
-/// its own bound (a surface energy of 0, a restitution of 1), not merely the sweep's last value.
-bool is_bound(const io::Deck& deck, const std::string& path, double end, double beyond) {
-  const double step = 1e-9 * std::max(1.0, std::abs(end));
-  io::Deck probe = deck;
-  try {
-    set_parameter(probe, path, end);
-  } catch (const std::exception&) {
-    return false;
-  }
-  try {
-    set_parameter(probe, path, beyond < end ? end - step : end + step);
-  } catch (const std::exception&) {
-    return true;
-  }
-  return false;
-}
 
 /// The response curve (x = parameter; the monotone regression when the estimate is read there)
 /// misses the lab value over the swept range, on the side of a swept end that is the parameter's
@@ -155,6 +138,22 @@ double closed_form(const io::LabMeasurement& lab) {
 }
 
 }  // namespace
+
+bool is_bound(const io::Deck& deck, const std::string& path, double end, double beyond) {
+  const double step = 1e-9 * std::max(1.0, std::abs(end));
+  io::Deck probe = deck;
+  try {
+    set_parameter(probe, path, end);
+  } catch (const std::exception&) {
+    return false;
+  }
+  try {
+    set_parameter(probe, path, beyond < end ? end - step : end + step);
+  } catch (const std::exception&) {
+    return true;
+  }
+  return false;
+}
 
 void run_sweep_stage(StageContext& c, StageOutcome& out) {
   const CampaignStage& s = *out.stage;

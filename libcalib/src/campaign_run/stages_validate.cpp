@@ -66,7 +66,8 @@ std::vector<TestSpec> tests_of(const StageOutcome& o) {
 }
 
 /// A failed row's direct pair parameter (its lab measurement's particle and surface), when the
-/// last earlier stage to set it ran another test for it, and this stage did not <set> it itself.
+/// last earlier stage to set it ran another test for it or left it at its own bound, and this
+/// stage did not <set> it itself.
 void mark_set_elsewhere(const StageContext& c, const CampaignStage& s, ComparisonRow& row) {
   const io::LabMeasurement& lab = *row.lab;
   const char* field = direct_field(std::string(io::lab_kind_name(lab.kind)));
@@ -83,16 +84,19 @@ void mark_set_elsewhere(const StageContext& c, const CampaignStage& s, Compariso
   for (const ParameterSetting& own : s.settings)
     if (is_direct(own.path)) return;
   for (auto it = c.done.rbegin(); it != c.done.rend(); ++it)
-    for (const auto& entry : it->set) {
-      if (!is_direct(entry.first)) continue;
+    for (const auto& [path, value] : it->set) {
+      if (!is_direct(path)) continue;
       const std::vector<TestSpec> tests = tests_of(*it);
-      for (const TestSpec& t : tests)
-        if (t.kind == io::lab_kind_name(lab.kind) && t.particle == lab.particle && t.surface == lab.surface)
-          return;  // set from this very test
       if (tests.empty()) return;
-      row.set_path = entry.first;
+      bool own = false;
+      for (const TestSpec& t : tests)
+        own = own || (t.kind == io::lab_kind_name(lab.kind) && t.particle == lab.particle && t.surface == lab.surface);
+      row.at_bound = own && (is_bound(c.deck, path, value, value - 1.0) || is_bound(c.deck, path, value, value + 1.0));
+      if (own && !row.at_bound) return;  // set from this very test, inside its range
+      row.set_path = path;
       row.set_by = it->stage->name;
-      row.set_from = ref_of(tests.front()).text();
+      row.set_from = own ? "" : ref_of(tests.front()).text();
+      row.set_value = value;
       return;
     }
 }
@@ -219,8 +223,9 @@ std::string ComparisonRow::verdict_text() const {
   switch (verdict) {
     case Verdict::pass: return "pass" + way;
     case Verdict::fail:
-      return "FAIL" + way +
-             (set_by.empty() ? "" : fmt::format("; {} was set by {} from {}", set_path, set_by, set_from));
+      if (set_by.empty()) return "FAIL" + way;
+      if (at_bound) return fmt::format("FAIL{}; {} is at its bound {:.4g}, set by {}", way, set_path, set_value, set_by);
+      return fmt::format("FAIL{}; {} was set by {} from {}", way, set_path, set_by, set_from);
     case Verdict::report_only: return "report only" + way;
     case Verdict::undecided: break;
   }

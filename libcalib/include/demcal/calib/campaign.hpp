@@ -103,17 +103,21 @@ struct ComparisonRow {
   /// "undecided: mean known to +- 3.92 deg, tolerance 0.5 deg (about 123 repeats would know it to
   /// the tolerance)"; a row in the way a pick-closer did not keep adds "; the way not kept
   /// (STAGE kept MEASUREMENT)", and a fail whose parameter another test set adds "; PATH was set
-  /// by STAGE from MEASUREMENT". The report's table and the console summary both print it.
+  /// by STAGE from MEASUREMENT" (at its bound: "; PATH is at its bound 0, set by STAGE"). The
+  /// report's table and the console summary both print it.
   std::string verdict_text() const;
   /// A cross pair's measurement in the way a pick-closer stage did not keep (validate): that
   /// stage's name and the measurement it kept; empty otherwise. One coefficient serves both ways,
   /// so this way's lab value need not be reproduced (the paper's Tables 2-3 show the same).
   std::string way_not_kept_by, way_kept;
-  /// The pair parameter this test reads most directly (a slide's static friction, a roll's rolling
-  /// friction, a rebound's restitution), when the last stage to set it did so from another test:
-  /// the path, that stage's name and the measurement it ran (validate; empty otherwise). A miss
-  /// then says the two tests ask different values of one parameter, not that a stage went wrong.
+  /// A failed row's pair parameter that this test reads most directly (a slide's static friction,
+  /// a roll's rolling friction, a rebound's restitution), when the last stage to set it did so
+  /// from another test (set_from, that measurement: the two tests ask different values of one
+  /// parameter), or from this one but at the parameter's own bound (set_from empty, at_bound: the
+  /// parameter cannot come closer). The path and that stage's name; empty otherwise.
   std::string set_path, set_by, set_from;
+  bool at_bound = false;
+  double set_value = 0.0;  ///< SI, what that stage set
   /// Undecided: the repeats that would know the mean to the tolerance, n (uncertainty /
   /// tolerance)^2 rounded up (the spread taken as measured); 0 otherwise.
   int repeats_for_tolerance() const;
