@@ -41,7 +41,6 @@ std::optional<double> estimate_of(const SweepResult& r, std::string* why) {
   return r.estimate_si;
 }
 
-
 /// The response curve (x = parameter; the monotone regression when the estimate is read there)
 /// misses the lab value over the swept range, on the side of a swept end that is the parameter's
 /// own bound, with the curve running away from the lab value into the range: the curve reaches
