@@ -653,8 +653,9 @@
        Table 8's ANOVA (NOTES.md). Our mixture piles scatter by about 7 deg between seeds (five seeds
        at the ascent's second step: 27.4, 33.3, 26.0, 37.1, 43.4 deg), about as much as the paper's
        Table 7 spans, so one pile per run may not resolve the surface: the stage's ANOVA says so
-       (model not significant) rather than hide it. Three piles per run would cost 34 more piles,
-       about 20 minutes on 2 cores. -->
+       (model not significant) rather than hide it. In the full run it did: the centre's five piles
+       (0.2 / 0.6 / 0.2 J/m2) stood at 24.0-34.3 deg (SD 4.1), R^2 0.66, model p 0.305. Three piles
+       per run would cost 34 more piles, about 20 minutes on 2 cores. -->
   <stage name="bbd" method="box-behnken" repeats="1" centre-points="5" model="quadratic" response="relative-error"
          note="4.3, Tables 6-8">
     <factor path="jkr:Chicken:Peanut:surface_energy" from="ascent"/>
@@ -670,13 +671,15 @@
   <!-- ==== Validation: the final deck against every pile of the lab ================================
        The mixture was the paper's only validation (0.05 %); the single-material piles check that the
        cross-pair energies did not undo the same-material ones. -->
-  <!-- Fresh seeds (101-110): the optimum stage kept the candidate whose 10 confirmation piles (seeds
-       1-10) came closest to the lab, so those same piles would flatter it. A mixture pile scatters by
-       7 deg between seeds (five seeds at the ascent's second step, 16 views each), so a mean of 10
-       has a standard error of about 2.3 deg: the row is undecided against 1 deg (its 95 % half-width
-       is 4.5 deg) unless it misses by more than 5.5 deg, and says how many piles would decide it
-       (about 200, two hours on 2 cores). -->
-  <stage name="validation" method="validate" repeats="10" seed="101" tolerance="1 deg" note="4.3.2, Figure 14">
+  <!-- Fresh seeds (101-110 and on): the optimum stage kept the candidate whose 10 confirmation piles
+       (seeds 1-10) came closest to the lab, so those same piles would flatter it. A mixture pile
+       scatters by 3.4 to 6.5 deg between seeds (the standard deviations of the full run's 10-pile
+       means at the five candidate optima and at this validation), so 10 piles know the mean to
+       +- 2.1 to 4 deg (95 %), worse than the 1 deg: the row is undecided and runs the piles its spread
+       asks for, up to 60 (about 75 s each on one core: at most 65 more minutes on one core). With
+       4-6 deg between piles, 60 know the mean to +- 1.0 to 1.5 deg. The peanut pile (27.42 +- 0.60 deg
+       from 10 in the full run) decides at 10; were it undecided, it too would run up to 60, at 3 minutes each. -->
+  <stage name="validation" method="validate" repeats="10" max-repeats="60" seed="101" tolerance="1 deg" note="4.3.2, Figure 14">
     <measurement kind="repose" blend="Chicken Peanut Scallion" surface="PMMA"/>
     <measurement kind="repose" particle="Peanut" surface="PMMA"/>
   </stage>

@@ -157,6 +157,7 @@ TEST_CASE("the sample's stages are the paper's procedure", "[campaign]") {
 
   const auto& v = stage(c, "validation");
   CHECK(v.measurements.size() == 2);  // the mixture and peanut piles; chicken's and scallion's apart
+  CHECK(v.max_repeats == 60);  // the mixture pile scatters by 4-7 deg: 10 piles leave it undecided
   CHECK(stage(c, "validation-scallion-pile").max_repeats == 80);
   REQUIRE(v.tolerance);
   CHECK_FALSE(v.tolerance->relative);  // the 1 deg on every angle of repose
