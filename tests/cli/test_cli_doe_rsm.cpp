@@ -150,3 +150,70 @@ TEST_CASE("demcal rsm on the seed paper's Table 7 reproduces its Table 8", "[cli
   }
   CHECK(j["anova"]["lack_of_fit"]["p"].get<double>() == Approx(0.9836).margin(0.002));
 }
+
+TEST_CASE("demcal rsm --factors A,B,C --coded-levels: a table printed in coded levels, its equation in actual units",
+          "[cli][rsm]") {
+  const std::string table7 = std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/table7-box-behnken.csv";
+  const std::string levels = " --coded-levels X1=0.4:0.8,X2=0.9:1.5,X3=0.6:1.4";
+  auto r = run_demcal("rsm \"" + table7 + "\" --factors X1,X2,X3" + levels + " --response error --json");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto coded_levels = nlohmann::json::parse(r.out);
+  // The same runs written in actual units by hand (Table 6's levels), fitted with their ranges.
+  const auto dir = demcal::test::fresh_temp_dir("rsm-coded");
+  const std::string actual = dir + "/table7-actual.csv";
+  {
+    std::ifstream in(table7);
+    std::ofstream out(actual);
+    const double mid[] = {0.6, 1.2, 1.0}, half[] = {0.2, 0.3, 0.4};
+    bool header = true;
+    for (std::string line; std::getline(in, line);) {
+      if (line.empty() || line[0] == '#' || header) {
+        out << line << "\n";
+        header = header && (line.empty() || line[0] == '#');
+        continue;
+      }
+      std::stringstream cells(line);
+      std::vector<std::string> c;
+      for (std::string s; std::getline(cells, s, ',');) c.push_back(s);
+      REQUIRE(c.size() == 5);
+      out << c[0];
+      for (int k = 0; k < 3; ++k) out << "," << mid[k] + std::stod(c[k + 1]) * half[k];
+      out << "," << c[4] << "\n";
+    }
+  }
+  r = run_demcal("rsm \"" + actual + "\" --factor X1=0.4:0.8 X2=0.9:1.5 X3=0.6:1.4 --response error --json");
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto by_hand = nlohmann::json::parse(r.out);
+  REQUIRE(coded_levels["actual_terms"].size() == 10);
+  REQUIRE(by_hand["actual_terms"].size() == 10);
+  for (std::size_t t = 0; t < 10; ++t) {
+    INFO(by_hand["actual_terms"][t]["term"]);
+    CHECK(coded_levels["actual_terms"][t]["coefficient"].get<double>() ==
+          Approx(by_hand["actual_terms"][t]["coefficient"].get<double>()).epsilon(1e-9));
+  }
+  // Not the coded equation: expanding b1 c1 + b11 c1^2 + b12 c1 c2 + b13 c1 c3 with c = (x - mid) / half
+  // gives X1's actual coefficient b1/h1 - 2 b11 m1/h1^2 - b12 m2/(h1 h2) - b13 m3/(h1 h3); the F
+  // values stay the coded table's (Table 8's X1: 298.62).
+  const auto& b = coded_levels["terms"];  // Intercept, X1, X2, X3, X1*X2, X1*X3, X2*X3, X1^2, X2^2, X3^2
+  REQUIRE(b[4]["term"] == "X1*X2");
+  REQUIRE(b[7]["term"] == "X1^2");
+  const double x1 = b[1]["coefficient"].get<double>() / 0.2 - 2 * b[7]["coefficient"].get<double>() * 0.6 / 0.04 -
+                    b[4]["coefficient"].get<double>() * 1.2 / 0.06 - b[5]["coefficient"].get<double>() * 1.0 / 0.08;
+  CHECK(coded_levels["actual_terms"][1]["coefficient"].get<double>() == Approx(x1).epsilon(1e-9));
+  CHECK(x1 == Approx(-1.3166).margin(1e-4));
+  CHECK(coded_levels["anova"]["terms"][0]["f"].get<double>() == Approx(298.62).epsilon(0.02));
+  CHECK(coded_levels["factors"][2]["high"].get<double>() == 1.4);
+
+  // A column that is not coded, and a level for a column that is not a factor: exit 2, named.
+  r = run_demcal("rsm \"" + table7 + "\" --factors run,X2 --coded-levels run=0:1 --response error");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("table7-box-behnken.csv:8: column run holds 2") != std::string::npos);
+  r = run_demcal("rsm \"" + table7 + "\" --factors X1,X2 --coded-levels X3=0:1 --response error");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("X3 is not one of the factors") != std::string::npos);
+  r = run_demcal("rsm \"" + table7 + "\" --response error");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("--factors") != std::string::npos);
+}

@@ -1,7 +1,8 @@
-// demcal rsm DATA.csv --factor NAME[=LO:HI] ... --response COL [--order 1|2fi|2] [--terms "A,B,A*B"]
-//   [--eliminate P] [--no-hierarchy] [--minimize | --maximize | --target T] [--lower L] [--upper U]
-//   [--solutions N] [--seed S] [--json]
+// demcal rsm DATA.csv (--factors A,B,C | --factor NAME[=LO:HI] ...) --response COL
+//   [--coded-levels NAME=LO:HI,...] [--order 1|2fi|2] [--terms "A,B,A*B"] [--eliminate P] [--no-hierarchy]
+//   [--minimize | --maximize | --target T] [--lower L] [--upper U] [--solutions N] [--seed S] [--json]
 #include <cmath>
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -19,7 +20,7 @@ namespace {
 
 struct Args {
   std::string data, response, order = "2", terms;
-  std::vector<std::string> factors;
+  std::vector<std::string> factors, coded_levels;
   double eliminate = 0, lower = NAN, upper = NAN;
   std::optional<double> target;
   bool no_hierarchy = false, minimize = false, maximize = false, json = false;
@@ -28,7 +29,7 @@ struct Args {
 };
 
 /// "NAME" (range from the data) or "NAME=LO:HI" (the coding range given).
-std::pair<std::string, calib::Factor> parse_factor(const std::string& text) {
+std::pair<std::string, calib::Factor> parse_factor(const std::string& text, const char* option = "--factor") {
   const auto eq = text.rfind('=');
   calib::Factor range{"", 0.0, 0.0, ""};  // low >= high: "from the data"
   if (eq == std::string::npos) return {text, range};
@@ -41,10 +42,48 @@ std::pair<std::string, calib::Factor> parse_factor(const std::string& text) {
     range.high = std::stod(spec.substr(colon + 1), &u2);
     if (u1 != colon || u2 != spec.size() - colon - 1) throw std::invalid_argument("trailing text");
   } catch (const std::exception&) {
-    throw UsageError(fmt::format("--factor '{}': expected NAME or NAME=LO:HI", text));
+    throw UsageError(fmt::format("{} '{}': expected NAME or NAME=LO:HI", option, text));
   }
-  if (!(range.low < range.high)) throw UsageError(fmt::format("--factor '{}': low must be below high", text));
+  if (!(range.low < range.high)) throw UsageError(fmt::format("{} '{}': low must be below high", option, text));
   return {name, range};
+}
+
+/// The file line of data row r (0-based; after '#' comments, blank lines and the header row).
+int data_row_line(const std::string& path, Eigen::Index r) {
+  std::ifstream in(path);
+  int line_no = 0;
+  Eigen::Index rows = -1;  // the header is row -1
+  for (std::string line; std::getline(in, line);) {
+    ++line_no;
+    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
+    if (rows++ == r) return line_no;
+  }
+  return line_no;
+}
+
+/// --coded-levels NAME=LO:HI: the column holds coded levels -1 .. +1 (as a published design table
+/// prints them) and LO, HI are the actual values at -1 and +1, so the equation comes out in actual
+/// units too. The data is mapped to actual values once; the fit then codes them back exactly.
+void apply_coded_levels(const std::vector<std::string>& specs, const std::string& path, calib::RsmData& d) {
+  for (const auto& spec : specs) {
+    auto [name, levels] = parse_factor(spec, "--coded-levels");
+    if (!(levels.low < levels.high))
+      throw UsageError(fmt::format("--coded-levels '{}': expected NAME=LO:HI (the actual values at -1 and +1)", spec));
+    std::size_t i = 0;
+    while (i < d.factors.size() && d.factors[i].name != name) ++i;
+    if (i == d.factors.size())
+      throw UsageError(fmt::format("--coded-levels '{}': {} is not one of the factors", spec, name));
+    const double mid = 0.5 * (levels.low + levels.high), half = 0.5 * (levels.high - levels.low);
+    for (Eigen::Index r = 0; r < d.actual.rows(); ++r) {
+      const double c = d.actual(r, static_cast<Eigen::Index>(i));
+      if (!(std::abs(c) <= 1.0 + 1e-9))
+        throw UsageError(fmt::format("{}:{}: column {} holds {}; --coded-levels expects coded levels between -1 "
+                                     "and +1", path, data_row_line(path, r), name, c));
+      d.actual(r, static_cast<Eigen::Index>(i)) = mid + c * half;
+    }
+    d.factors[i].low = levels.low;
+    d.factors[i].high = levels.high;
+  }
 }
 
 calib::RsmOptions options_from(const Args& a) {
@@ -78,7 +117,12 @@ void add_rsm(CLI::App& app) {
       "multiple starts) within the coded box [-1, 1] and the best distinct settings are listed, ranked,\n"
       "in actual units, for confirmation by simulation.");
   app.add_option("data", args->data, "CSV file with a header row")->required();
-  app.add_option("--factor", args->factors, "Factor column NAME or NAME=LO:HI (repeat, in order)")->required();
+  app.add_option("--factor", args->factors, "Factor column NAME or NAME=LO:HI (repeat, in order)");
+  app.add_option("--factors", args->factors, "The factor columns in one list, e.g. A,B,C (each NAME or NAME=LO:HI)")
+      ->delimiter(',');
+  app.add_option("--coded-levels", args->coded_levels,
+                 "NAME=LO:HI,...: the column holds coded levels -1..+1; LO, HI are the actual values at -1, +1")
+      ->delimiter(',');
   app.add_option("--response", args->response, "Response column (name or 1-based number)")->required();
   app.add_option("--order", args->order, "Model: 1 (linear), 2fi (with interactions), 2 (quadratic)")
       ->capture_default_str();
@@ -98,6 +142,7 @@ void add_rsm(CLI::App& app) {
   app.add_flag("--json", args->json, "Print the fit (and the solutions) as JSON");
   app.callback([args] {
     const auto& a = *args;
+    if (a.factors.empty()) throw UsageError("no factors: give the factor columns, --factors A,B,C");
     const calib::RsmOptions options = options_from(a);
     std::vector<std::string> columns;
     std::vector<calib::Factor> ranges;
@@ -106,7 +151,14 @@ void add_rsm(CLI::App& app) {
       columns.push_back(name);
       ranges.push_back(range);
     }
-    const calib::RsmData d = calib::read_rsm_csv(a.data, columns, a.response, ranges);
+    // A coded column is read over -1 .. +1 whatever levels it happens to hold.
+    for (const auto& spec : a.coded_levels) {
+      const std::string name = spec.substr(0, spec.rfind('='));
+      for (std::size_t i = 0; i < columns.size(); ++i)
+        if (columns[i] == name) ranges[i] = calib::Factor{"", -1.0, 1.0, ""};
+    }
+    calib::RsmData d = calib::read_rsm_csv(a.data, columns, a.response, ranges);
+    apply_coded_levels(a.coded_levels, a.data, d);
     const calib::RsmFit fit = calib::fit_rsm(d.factors, d.actual, d.y, options, d.response);
     std::optional<calib::SurfaceOptimum> best;
     if (a.minimize || a.maximize || a.target) {
