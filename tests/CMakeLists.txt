@@ -25,8 +25,11 @@ endfunction()
 demcal_test_suite(demcal_io_tests io demcal_io fmt::fmt nlohmann_json::nlohmann_json)
 demcal_test_suite(demcal_refsolver_tests refsolver demcal_refsolver demcal_io fmt::fmt)
 demcal_test_suite(demcal_calib_tests calib demcal_calib demcal_refsolver demcal_io fmt::fmt nlohmann_json::nlohmann_json)
-demcal_test_suite(demcal_cli_tests cli fmt::fmt nlohmann_json::nlohmann_json)
+demcal_test_suite(demcal_cli_tests cli demcal_calib fmt::fmt nlohmann_json::nlohmann_json)
 add_dependencies(demcal_cli_tests demcal)
+# The command's progress display, tested in-process (its lines in a log depend on wall time).
+target_sources(demcal_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/demcal/progress.cpp)
+target_include_directories(demcal_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/demcal)
 
 # The installed-package door: install into a temporary prefix, build samples/consumer against it, run it.
 add_test(NAME consumer_against_installed_package

@@ -1,6 +1,7 @@
 // Progress of a batch of jobs on stderr, shared by every command that runs several simulations.
 #pragma once
 
+#include <cstdio>
 #include <string>
 
 #include "demcal/calib/virtual_test.hpp"  // JobProgress
@@ -13,9 +14,10 @@ namespace demcal::cli {
 /// batch of one job, and during the first second (a batch that quick needs no progress).
 class JobProgressBar {
  public:
-  /// `label` starts each line, e.g. "drop".
-  explicit JobProgressBar(std::string label, bool enabled = true);
-  /// Call with every progress report (from run_jobs' callback; never concurrently).
+  /// `label` starts each line, e.g. "drop". `out` is stderr but in tests.
+  explicit JobProgressBar(std::string label, bool enabled = true, std::FILE* out = stderr);
+  /// Call with every progress report (from run_jobs' callback; never concurrently). Reports may
+  /// come from several batches in turn (a stage's rounds of repeats): each starts its clock at 0.
   void update(const calib::JobProgress& p);
   /// Ends the bar's line on a terminal.
   void finish();
@@ -23,6 +25,7 @@ class JobProgressBar {
  private:
   std::string label_;
   bool enabled_;
+  std::FILE* out_;
   bool tty_;
   bool shown_ = false;
   double last_line_ = -1e300;  // s, elapsed at the last plain line
