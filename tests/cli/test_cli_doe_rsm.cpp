@@ -216,4 +216,19 @@ TEST_CASE("demcal rsm --factors A,B,C --coded-levels: a table printed in coded l
   r = run_demcal("rsm \"" + table7 + "\" --response error");
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("--factors") != std::string::npos);
+  // A level given twice, a range given twice, the two spellings of the list mixed: exit 2, named.
+  r = run_demcal("rsm \"" + table7 + "\" --factors X1,X2,X3 --coded-levels X1=0.4:0.8,X1=0.4:0.8 --response error");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("X1 is given twice") != std::string::npos);
+  r = run_demcal("rsm \"" + table7 + "\" --factors X1=0:2,X2,X3 --coded-levels X1=0.4:0.8 --response error");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("a range already") != std::string::npos);
+  r = run_demcal("rsm \"" + table7 + "\" --factor X1 --factors X2,X3 --response error");
+  CHECK(r.exit_code == 2);
+  // The line of a bad row counts what the reader skips: a blank line and an indented comment.
+  const std::string odd = dir + "/odd.csv";
+  std::ofstream(odd) << "# runs\nA,B,y\n\n  # an indented note\n-1,0,1\n1,0,2\n0,3,3\n0,-1,4\n";
+  r = run_demcal("rsm \"" + odd + "\" --factors A,B --coded-levels B=0:1 --response y --order 1");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("odd.csv:7: column B holds 3") != std::string::npos);
 }

@@ -2,7 +2,6 @@
 //   [--coded-levels NAME=LO:HI,...] [--order 1|2fi|2] [--terms "A,B,A*B"] [--eliminate P] [--no-hierarchy]
 //   [--minimize | --maximize | --target T] [--lower L] [--upper U] [--solutions N] [--seed S] [--json]
 #include <cmath>
-#include <fstream>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -20,7 +19,7 @@ namespace {
 
 struct Args {
   std::string data, response, order = "2", terms;
-  std::vector<std::string> factors, coded_levels;
+  std::vector<std::string> factors, factor_list, coded_levels;
   double eliminate = 0, lower = NAN, upper = NAN;
   std::optional<double> target;
   bool no_hierarchy = false, minimize = false, maximize = false, json = false;
@@ -48,37 +47,31 @@ std::pair<std::string, calib::Factor> parse_factor(const std::string& text, cons
   return {name, range};
 }
 
-/// The file line of data row r (0-based; after '#' comments, blank lines and the header row).
-int data_row_line(const std::string& path, Eigen::Index r) {
-  std::ifstream in(path);
-  int line_no = 0;
-  Eigen::Index rows = -1;  // the header is row -1
-  for (std::string line; std::getline(in, line);) {
-    ++line_no;
-    if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') continue;
-    if (rows++ == r) return line_no;
-  }
-  return line_no;
-}
-
 /// --coded-levels NAME=LO:HI: the column holds coded levels -1 .. +1 (as a published design table
 /// prints them) and LO, HI are the actual values at -1 and +1, so the equation comes out in actual
 /// units too. The data is mapped to actual values once; the fit then codes them back exactly.
-void apply_coded_levels(const std::vector<std::string>& specs, const std::string& path, calib::RsmData& d) {
+/// NAME is the factor as given (`columns`) or its header name; `ranged[i]` says --factor gave a range.
+void apply_coded_levels(const std::vector<std::string>& specs, const std::vector<std::string>& columns,
+                        const std::vector<bool>& ranged, const std::string& path, calib::RsmData& d) {
+  std::vector<bool> done(d.factors.size(), false);
   for (const auto& spec : specs) {
     auto [name, levels] = parse_factor(spec, "--coded-levels");
     if (!(levels.low < levels.high))
       throw UsageError(fmt::format("--coded-levels '{}': expected NAME=LO:HI (the actual values at -1 and +1)", spec));
     std::size_t i = 0;
-    while (i < d.factors.size() && d.factors[i].name != name) ++i;
+    while (i < d.factors.size() && d.factors[i].name != name && columns[i] != name) ++i;
     if (i == d.factors.size())
       throw UsageError(fmt::format("--coded-levels '{}': {} is not one of the factors", spec, name));
+    if (done[i]) throw UsageError(fmt::format("--coded-levels: {} is given twice", name));
+    if (ranged[i])
+      throw UsageError(fmt::format("--coded-levels '{}': --factor gives {} a range already; give it once", spec, name));
+    done[i] = true;
     const double mid = 0.5 * (levels.low + levels.high), half = 0.5 * (levels.high - levels.low);
     for (Eigen::Index r = 0; r < d.actual.rows(); ++r) {
       const double c = d.actual(r, static_cast<Eigen::Index>(i));
       if (!(std::abs(c) <= 1.0 + 1e-9))
         throw UsageError(fmt::format("{}:{}: column {} holds {}; --coded-levels expects coded levels between -1 "
-                                     "and +1", path, data_row_line(path, r), name, c));
+                                     "and +1", path, d.lines.at(static_cast<std::size_t>(r)), name, c));
       d.actual(r, static_cast<Eigen::Index>(i)) = mid + c * half;
     }
     d.factors[i].low = levels.low;
@@ -117,9 +110,11 @@ void add_rsm(CLI::App& app) {
       "multiple starts) within the coded box [-1, 1] and the best distinct settings are listed, ranked,\n"
       "in actual units, for confirmation by simulation.");
   app.add_option("data", args->data, "CSV file with a header row")->required();
-  app.add_option("--factor", args->factors, "Factor column NAME or NAME=LO:HI (repeat, in order)");
-  app.add_option("--factors", args->factors, "The factor columns in one list, e.g. A,B,C (each NAME or NAME=LO:HI)")
-      ->delimiter(',');
+  // Two spellings of one list; CLI11 refills an option's vector, so they may not share one.
+  auto* one = app.add_option("--factor", args->factors, "Factor column NAME or NAME=LO:HI (repeat, in order)");
+  app.add_option("--factors", args->factor_list, "The factor columns in one list, e.g. A,B,C (each NAME or NAME=LO:HI)")
+      ->delimiter(',')
+      ->excludes(one);
   app.add_option("--coded-levels", args->coded_levels,
                  "NAME=LO:HI,...: the column holds coded levels -1..+1; LO, HI are the actual values at -1, +1")
       ->delimiter(',');
@@ -141,7 +136,8 @@ void add_rsm(CLI::App& app) {
   app.add_option("--seed", args->seed, "Seed of the optimiser's random starts")->capture_default_str();
   app.add_flag("--json", args->json, "Print the fit (and the solutions) as JSON");
   app.callback([args] {
-    const auto& a = *args;
+    auto& a = *args;
+    a.factors.insert(a.factors.end(), a.factor_list.begin(), a.factor_list.end());
     if (a.factors.empty()) throw UsageError("no factors: give the factor columns, --factors A,B,C");
     const calib::RsmOptions options = options_from(a);
     std::vector<std::string> columns;
@@ -151,14 +147,10 @@ void add_rsm(CLI::App& app) {
       columns.push_back(name);
       ranges.push_back(range);
     }
-    // A coded column is read over -1 .. +1 whatever levels it happens to hold.
-    for (const auto& spec : a.coded_levels) {
-      const std::string name = spec.substr(0, spec.rfind('='));
-      for (std::size_t i = 0; i < columns.size(); ++i)
-        if (columns[i] == name) ranges[i] = calib::Factor{"", -1.0, 1.0, ""};
-    }
+    std::vector<bool> ranged;
+    for (const auto& r : ranges) ranged.push_back(r.low < r.high);
     calib::RsmData d = calib::read_rsm_csv(a.data, columns, a.response, ranges);
-    apply_coded_levels(a.coded_levels, a.data, d);
+    apply_coded_levels(a.coded_levels, columns, ranged, a.data, d);
     const calib::RsmFit fit = calib::fit_rsm(d.factors, d.actual, d.y, options, d.response);
     std::optional<calib::SurfaceOptimum> best;
     if (a.minimize || a.maximize || a.target) {

@@ -20,6 +20,7 @@ RsmData read_rsm_csv(const std::string& path, const std::vector<std::string>& fa
       d.actual.resize(static_cast<Eigen::Index>(xy.x.size()), static_cast<Eigen::Index>(factor_columns.size()));
       d.y = Eigen::Map<const Eigen::VectorXd>(xy.y.data(), static_cast<Eigen::Index>(xy.y.size()));
       d.response = xy.y_name;
+      d.lines = xy.lines;
     }
     for (std::size_t i = 0; i < xy.x.size(); ++i) d.actual(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = xy.x[i];
     Factor f;

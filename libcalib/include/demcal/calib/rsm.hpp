@@ -162,6 +162,7 @@ struct RsmData {
   Eigen::MatrixXd actual;       ///< n x k
   Eigen::VectorXd y;
   std::string response;         ///< response column name (without unit)
+  std::vector<int> lines;       ///< 1-based file line of each run, for messages about a row
 };
 
 /// Read factor columns and a response column from a CSV file with a header row (the format of
