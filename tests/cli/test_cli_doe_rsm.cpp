@@ -15,6 +15,14 @@ namespace {
 
 const char* kPaperFactors = "--factor X1=0.4:0.8:J/m2 --factor X2=0.9:1.5:J/m2 --factor X3=0.6:1.4:J/m2";
 
+/// The comma-separated cells of one CSV line.
+std::vector<std::string> cells_of(const std::string& line) {
+  std::stringstream cells(line);
+  std::vector<std::string> c;
+  for (std::string s; std::getline(cells, s, ',');) c.push_back(s);
+  return c;
+}
+
 /// The design file with a response column appended: y = f(coded X1, X2, X3) from the data rows.
 std::string add_response(const std::string& csv_path, const std::string& out_path) {
   std::ifstream in(csv_path);
@@ -31,9 +39,7 @@ std::string add_response(const std::string& csv_path, const std::string& out_pat
       header = false;
       continue;
     }
-    std::stringstream cells(line);
-    std::vector<std::string> c;
-    for (std::string s; std::getline(cells, s, ',');) c.push_back(s);
+    const std::vector<std::string> c = cells_of(line);
     const double a = std::stod(c[3]), b = std::stod(c[4]), d = std::stod(c[5]);
     // A bowl with its minimum at coded (0.25, -0.2, 0.1), no noise.
     const double y = 0.02 + 0.05 * std::pow(a - 0.25, 2) + 0.03 * std::pow(b + 0.2, 2) + 0.04 * std::pow(d - 0.1, 2) +
@@ -173,9 +179,7 @@ TEST_CASE("demcal rsm --factors A,B,C --coded-levels: a table printed in coded l
         header = header && (line.empty() || line[0] == '#');
         continue;
       }
-      std::stringstream cells(line);
-      std::vector<std::string> c;
-      for (std::string s; std::getline(cells, s, ',');) c.push_back(s);
+      const std::vector<std::string> c = cells_of(line);
       REQUIRE(c.size() == 5);
       out << c[0];
       for (int k = 0; k < 3; ++k) out << "," << mid[k] + std::stod(c[k + 1]) * half[k];

@@ -50,9 +50,9 @@ std::pair<std::string, calib::Factor> parse_factor(const std::string& text, cons
 /// --coded-levels NAME=LO:HI: the column holds coded levels -1 .. +1 (as a published design table
 /// prints them) and LO, HI are the actual values at -1 and +1, so the equation comes out in actual
 /// units too. The data is mapped to actual values once; the fit then codes them back exactly.
-/// NAME is the factor as given (`columns`) or its header name; `ranged[i]` says --factor gave a range.
+/// NAME is the factor as given (`columns`) or its header name; `ranges` are --factor's (low >= high: none).
 void apply_coded_levels(const std::vector<std::string>& specs, const std::vector<std::string>& columns,
-                        const std::vector<bool>& ranged, const std::string& path, calib::RsmData& d) {
+                        const std::vector<calib::Factor>& ranges, const std::string& path, calib::RsmData& d) {
   std::vector<bool> done(d.factors.size(), false);
   for (const auto& spec : specs) {
     auto [name, levels] = parse_factor(spec, "--coded-levels");
@@ -63,7 +63,7 @@ void apply_coded_levels(const std::vector<std::string>& specs, const std::vector
     if (i == d.factors.size())
       throw UsageError(fmt::format("--coded-levels '{}': {} is not one of the factors", spec, name));
     if (done[i]) throw UsageError(fmt::format("--coded-levels: {} is given twice", name));
-    if (ranged[i])
+    if (ranges[i].low < ranges[i].high)
       throw UsageError(fmt::format("--coded-levels '{}': --factor gives {} a range already; give it once", spec, name));
     done[i] = true;
     const double mid = 0.5 * (levels.low + levels.high), half = 0.5 * (levels.high - levels.low);
@@ -136,21 +136,20 @@ void add_rsm(CLI::App& app) {
   app.add_option("--seed", args->seed, "Seed of the optimiser's random starts")->capture_default_str();
   app.add_flag("--json", args->json, "Print the fit (and the solutions) as JSON");
   app.callback([args] {
-    auto& a = *args;
-    a.factors.insert(a.factors.end(), a.factor_list.begin(), a.factor_list.end());
-    if (a.factors.empty()) throw UsageError("no factors: give the factor columns, --factors A,B,C");
+    const auto& a = *args;
+    std::vector<std::string> factors = a.factors;  // --factor, or else --factors (they exclude each other)
+    factors.insert(factors.end(), a.factor_list.begin(), a.factor_list.end());
+    if (factors.empty()) throw UsageError("no factors: give the factor columns, --factors A,B,C");
     const calib::RsmOptions options = options_from(a);
     std::vector<std::string> columns;
     std::vector<calib::Factor> ranges;
-    for (const auto& f : a.factors) {
+    for (const auto& f : factors) {
       auto [name, range] = parse_factor(f);
       columns.push_back(name);
       ranges.push_back(range);
     }
-    std::vector<bool> ranged;
-    for (const auto& r : ranges) ranged.push_back(r.low < r.high);
     calib::RsmData d = calib::read_rsm_csv(a.data, columns, a.response, ranges);
-    apply_coded_levels(a.coded_levels, columns, ranged, a.data, d);
+    apply_coded_levels(a.coded_levels, columns, ranges, a.data, d);
     const calib::RsmFit fit = calib::fit_rsm(d.factors, d.actual, d.y, options, d.response);
     std::optional<calib::SurfaceOptimum> best;
     if (a.minimize || a.maximize || a.target) {
