@@ -14,8 +14,8 @@
   and 3 x 2 x 100 = 600 cross-checks; restitution 3 x 9 x 200 = 5400 drops on PMMA, 6 x 9 x 100 =
   5400 on boards; their second pass on PMMA, root searches of 4-9 x 400 and 4-9 x 1000 runs, and on
   the cluster boards, of 4-9 x 200 (rolling) and 4-9 x 1000-1500 (drops), and a third pass of the boards' rolling, 4-8 x 200 each;
-  surface energy 11 x 20 chicken piles (2 s each) and 2 x 11 x 3 = 66 peanut and scallion piles,
-  then up to 5 x 3 + 17 + 5 x 10 = 82 mixture piles, 20-500 chicken and 10-80 scallion
+  surface energy 11 x 20 chicken piles (2 s each), 11 x 3 = 33 peanut and 7 x 8 = 56 scallion piles,
+  then up to 5 x 3 + 17 x 3 + 5 x 10 = 116 mixture piles (and 10-60 to validate), 20-500 chicken and 10-80 scallion
   validation piles and 2 x 10 others. The peanut piles dominate (1100 small stiff peanuts on a 9 us
   step: 2.5-3.5 minutes each on one core); a mixture pile costs about 75 s, a scallion pile 40 s. The preset "quick" runs 2 repeats, 5 points
   per sweep, 2 centre points and 2 candidate optima instead: about a tenth of the simulations.
@@ -574,12 +574,13 @@
   </stage>
   <!-- ==== 4.1 Same-material surface energy: single-material piles on PMMA ========================
        "Contact energies ... approximately within 2 J/m2, tested at intervals of 0.2 J/m2", in EDEM:
-       0 .. 2.0 here, 11 points (0 added: no cohesion at all). Where the angle follows the energy
+       0 .. 2.0 here, 11 points (0 added: no cohesion at all), for the chicken (0 .. 3.0) and the
+       peanut (0 .. 1.0) as below; the scallion's sweep is narrower. Where the angle follows the energy
        depends on the friction found before: with the deck's start values a scallion pile (one
        seed) is 30.4 deg at 0, 32.5 at 0.2, 43.0 at 0.5 J/m2 and stands as a 20 cm column at the
        paper's 1.66; with the calibrated board values (chicken on chicken mu 0.55, mu_r 0.02) a
        chicken pile is 23-30 deg all over 0 .. 0.9 J/m2 (lab 33.0). The paper gives neither the
-       fitted model nor the repeats of these runs; here 3 piles per point (a pile is the costliest
+       fitted model nor the repeats of these runs; here 3 to 20 piles per point (a pile is the costliest
        test; the lab's 10 piles per material set the spread to beat). A pile's angle scatters by
        degrees (250 g is only 74 chicken dice: one pile's angle scatters by 3-12 deg), so, as for the
        board tests, the angle is fitted as a function of the energy and inverted (x="parameter"),
@@ -626,8 +627,15 @@
     <measurement kind="repose" particle="Peanut" surface="PMMA"/>
     <fit model="linear" x="parameter" points="complete" trend="rising"/>
   </stage>
-  <stage name="jkr-scallion" method="sweep" repeats="3" note="4.1, Figure 12: 1.66 J/m2 in EDEM">
-    <parameter path="jkr:Scallion:Scallion:surface_energy" values="0:2.0:0.2 J/m2"/>
+  <!-- The scallion's sweep runs 0 .. 0.6 J/m2 by 0.1, 8 piles per value (56 piles, about 40 s each
+       on one core). Over 0 .. 2.0 by 0.2 with 3 piles per value, as the peanut's, the full run's
+       means were 30.6, 36.1, 36.6, 41.9, 31.9, 38.4, 34.0, 35.7, 45.9, 39.3, 38.1 deg: the pile
+       rises from 30.6 deg at 0 to 36-39 by 0.2-0.6 J/m2 and then stays, so the straight line over
+       the whole range (33.4 + 4.3 x) was too flat where the lab's 35.9 deg lies and read 0.59 J/m2,
+       where 58 fresh piles stood at 39.0 +- 0.6 deg, 3 deg above the lab. The line is fitted
+       where the rise is. -->
+  <stage name="jkr-scallion" method="sweep" repeats="8" note="4.1, Figure 12: 1.66 J/m2 in EDEM">
+    <parameter path="jkr:Scallion:Scallion:surface_energy" values="0:0.6:0.1 J/m2"/>
     <measurement kind="repose" particle="Scallion" surface="PMMA"/>
     <fit model="linear" x="parameter" points="complete" trend="rising"/>
   </stage>
@@ -649,14 +657,14 @@
   <!-- ==== 4.3 Box-Behnken design around the best step, second-order surface =======================
        Tables 6-7: levels -1 / 0 / +1 = the steps either side of the best one (0.4 / 0.6 / 0.8,
        0.9 / 1.2 / 1.5, 0.6 / 1.0 / 1.4 in the paper); 12 edge runs + 5 centre runs = 17; one pile per
-       run (the centre replicates give the pure error of Table 8). Response: the relative error, as
-       Table 8's ANOVA (NOTES.md). Our mixture piles scatter by about 7 deg between seeds (five seeds
-       at the ascent's second step: 27.4, 33.3, 26.0, 37.1, 43.4 deg), about as much as the paper's
-       Table 7 spans, so one pile per run may not resolve the surface: the stage's ANOVA says so
-       (model not significant) rather than hide it. In the full run it did: the centre's five piles
-       (0.2 / 0.6 / 0.2 J/m2) stood at 24.0-34.3 deg (SD 4.1), R^2 0.66, model p 0.305. Three piles
-       per run would cost 34 more piles, about 20 minutes on 2 cores. -->
-  <stage name="bbd" method="box-behnken" repeats="1" centre-points="5" model="quadratic" response="relative-error"
+       run in the paper (the centre replicates give the pure error of Table 8), three here. Response:
+       the relative error, as Table 8's ANOVA (NOTES.md). Our mixture piles scatter by about 4-7 deg
+       between seeds (five seeds at the ascent's second step: 27.4, 33.3, 26.0, 37.1, 43.4 deg),
+       about as much as the paper's Table 7 spans. With one pile per run the full run's surface was
+       not significant: the centre's five piles (0.2 / 0.6 / 0.2 J/m2) stood at 24.0-34.3 deg
+       (SD 4.1), R^2 0.66, model p 0.305. A run's response is the mean of its three piles (51 piles,
+       about 32 minutes on 2 cores); the ANOVA still says so if that does not resolve it. -->
+  <stage name="bbd" method="box-behnken" repeats="3" centre-points="5" model="quadratic" response="relative-error"
          note="4.3, Tables 6-8">
     <factor path="jkr:Chicken:Peanut:surface_energy" from="ascent"/>
     <factor path="jkr:Chicken:Scallion:surface_energy" from="ascent"/>

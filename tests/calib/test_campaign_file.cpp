@@ -98,8 +98,13 @@ TEST_CASE("the sample's stages are the paper's procedure", "[campaign]") {
   CHECK(stage(c, "rf-peanut-scallion").closer == calib::CloserRule::cross_check);
   CHECK(*stage(c, "rf-chicken-pmma").fit.model == calib::CurveModel::exponential);
 
-  // 4.1: surface energy 0 .. 2.0 J/m2 by 0.2 (11 values, SI = J/m2), 3 piles per point; the
-  // peanut's 0 .. 1.0 by 0.1 (above it a peanut fill plugs the funnel).
+  // 4.1: surface energy; the peanut's 0 .. 1.0 by 0.1 (above it a peanut fill plugs the funnel),
+  // 3 piles per point; the scallion's 0 .. 0.6 by 0.1, 8 piles (its pile levels off above, where a
+  // line over 0 .. 2.0 read 3 deg too high).
+  const auto& scallion = stage(c, "jkr-scallion");
+  REQUIRE(scallion.parameter->values.size() == 7);
+  CHECK(scallion.parameter->values.back() == Approx(0.6));
+  CHECK(scallion.repeats == 8);
   const auto& peanut = stage(c, "jkr-peanut");
   REQUIRE(peanut.parameter->values.size() == 11);
   CHECK(peanut.parameter->values[1] == Approx(0.1));
@@ -132,6 +137,7 @@ TEST_CASE("the sample's stages are the paper's procedure", "[campaign]") {
   const auto& bbd = stage(c, "bbd");
   CHECK(bbd.method == StageMethod::box_behnken);
   CHECK(bbd.centre_points == 5);
+  CHECK(bbd.repeats == 3);  // a mixture pile scatters by 4-7 deg: one pile per run left the surface not significant
   CHECK(bbd.model == calib::SurfaceModel::quadratic);
   for (const auto& f : bbd.factors) CHECK(f.from_stage == "ascent");
   const auto& opt = stage(c, "optimum");
@@ -170,7 +176,7 @@ TEST_CASE("the quick preset caps repeats and thins sweeps, keeping both ends", "
   REQUIRE(q.stages.size() == c.stages.size());
   CHECK(stage(q, "sf-chicken-pmma").repeats == 2);
   CHECK(stage(q, "jkr-chicken").repeats == 2);  // min(20, 2)
-  CHECK(stage(q, "bbd").repeats == 1);          // min(1, 2): a cap never raises
+  CHECK(stage(q, "bbd").repeats == 2);          // min(3, 2)
   CHECK(stage(q, "bbd").centre_points == 2);
   CHECK(stage(q, "optimum").solutions == 2);
   // 9 values -> indices 0, 2, 4, 6, 8.
@@ -443,6 +449,7 @@ TEST_CASE("the example of docs/campaign-format.md reads and validates", "[campai
   const auto& val = stage(c, "validation");
   CHECK(val.measurements[1].tolerance->value == Approx(0.5 * kDeg));
   CHECK(calib::apply_preset(c, "quick").stages[3].steps == 4);  // ascent: min(5, 4)
+  CHECK(stage(calib::apply_preset(c, "quick"), "bbd").repeats == 1);  // min(1, 2): a cap never raises
 }
 
 TEST_CASE("a preset may run a subset of the stages, never one without what it builds on", "[campaign]") {
