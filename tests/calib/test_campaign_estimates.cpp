@@ -10,6 +10,7 @@
 #include <string>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "campaign_test_support.hpp"
 #include "demcal/calib/campaign.hpp"
@@ -100,6 +101,59 @@ TEST_CASE("campaign: a fit that reads an impossible value leaves the deck and sa
   CHECK(r.final_deck.interactions[0].restitution == 0.5);
   REQUIRE(r.stages[1].comparisons.size() == 1);
   CHECK(r.stages[1].comparisons[0].simulated.value == Approx(0.075).epsilon(0.02));
+  // No later stage sets the restitution: the failure stands (demcal calibrate exits 1).
+  CHECK(r.failed_stages == 1);
+  CHECK(r.superseded_stages == 0);
+  CHECK(e.superseded_by.empty());
+}
+
+TEST_CASE("campaign: a failed stage whose parameter a later stage sets is superseded", "[campaign][estimate]") {
+  // The failing sweep above (its line reads e = 1.35 for the lab's 400 mm), then a solve of the
+  // same restitution in 0.4 .. 1.0, which takes the bound 1, and a sweep of another parameter.
+  const std::string text = R"(<campaign format="demcal-campaign" version="1" name="superseded">
+  <deck href="deck.xml"/>
+  <lab href="lab.xml"/>
+  <defaults repeats="1" seed="1"/>
+  <stage name="e" method="sweep">
+    <parameter path="interaction:Body:Plate:restitution" values="0.3:0.9:0.3"/>
+    <measurement kind="drop" particle="Ball" surface="Plate"/>
+    <fit model="linear" x="parameter"/>
+  </stage>
+  <stage name="other" method="sweep">
+    <parameter path="interaction:Body:Body:restitution" values="0.3:0.9:0.3"/>
+    <measurement kind="drop" particle="Ball" surface="Plate"/>
+    <fit model="linear" x="parameter"/>
+  </stage>
+  <stage name="e-2" method="solve">
+    <parameter path="interaction:Body:Plate:restitution" min="0.4" max="1.0"/>
+    <measurement kind="drop" particle="Ball" surface="Plate"/>
+  </stage>
+</campaign>
+)";
+  const calib::CampaignResult r =
+      test::run_campaign_text(text, test::campaign_ball_deck(), test::ball_drop_lab(0.4), "superseded");
+  REQUIRE(r.stages.size() == 3);
+  INFO(r.text());
+  CHECK_FALSE(r.stages[0].ok);
+  // A drop on the Plate does not touch Body:Body: its line is flat, and that sweep fails too,
+  // with nothing after it to set its parameter.
+  CHECK_FALSE(r.stages[1].ok);
+  REQUIRE(r.stages[2].ok);
+  CHECK(r.final_deck.interactions[0].restitution == 1.0);
+  CHECK(r.failed_stages == 2);
+  CHECK(r.superseded_stages == 1);
+  CHECK(r.stages[0].superseded_by == "e-2");
+  CHECK(r.stages[1].superseded_by.empty());
+  CHECK_THAT(r.text(), Catch::Contains("2 failed (1 of them superseded: later stages set what they would have)"));
+  CHECK_THAT(r.text(), Catch::Contains("superseded: e-2 set what it would have"));
+  const nlohmann::json j = nlohmann::json::parse(r.json());
+  CHECK(j["superseded_stages"] == 1);
+  CHECK(j["stages"][0]["superseded_by"] == "e-2");
+  CHECK(j["stages"][1]["superseded_by"] == "");
+  CHECK_FALSE(j["stages"][2].contains("superseded_by"));  // an ok stage has none
+  const std::string html = calib::campaign_report_html(r);
+  CHECK_THAT(html, Catch::Contains("3 (2 failed, 1 of them superseded by later stages)"));
+  CHECK_THAT(html, Catch::Contains("Superseded: e-2 set what this stage would have"));
 }
 
 TEST_CASE("campaign: a fit that reads past a swept bound of the parameter takes the bound", "[campaign][estimate]") {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <fcntl.h>
@@ -161,4 +162,42 @@ TEST_CASE("demcal calibrate: a folder another run is writing into is refused, na
   close(fd);
   CHECK(run_demcal("calibrate " + kCampaign + " -o " + dir + " --resume").exit_code == 0);
   CHECK(fs::exists(dir + "/results.json"));
+}
+
+TEST_CASE("demcal calibrate: a failed stage a later stage supersedes does not fail the run", "[cli][calibrate]") {
+  // The peanut's restitution on PMMA swept over 0.05 .. 0.15 only: the lab's rebound needs about
+  // 0.4, farther than the line may be read past its data, so the sweep has no estimate and fails.
+  const std::string dir = demcal::test::fresh_temp_dir("superseded");
+  const std::string sample = std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/";
+  auto campaign = [&](const std::string& name, bool with_solve) {
+    const std::string path = dir + "/" + name + ".xml";
+    std::ofstream(path) << R"(<campaign format="demcal-campaign" version="1" name=")" << name << R"(">
+  <deck href=")" << sample << R"(deck.xml"/>
+  <lab href=")" << sample << R"(lab.xml"/>
+  <defaults repeats="2" seed="1"/>
+  <stage name="e-first" method="sweep">
+    <parameter path="interaction:Peanut:PMMA:restitution" values="0.05:0.15:0.05"/>
+    <measurement kind="drop" particle="Peanut" surface="PMMA"/>
+    <fit model="linear" x="parameter"/>
+  </stage>
+)" << (with_solve ? R"(  <stage name="e-second" method="solve" tolerance="2 %" max-evaluations="10">
+    <parameter path="interaction:Peanut:PMMA:restitution" min="0.2" max="0.8"/>
+    <measurement kind="drop" particle="Peanut" surface="PMMA"/>
+  </stage>
+)" : "") << "</campaign>\n";
+    return path;
+  };
+  const auto alone = run_demcal("calibrate " + campaign("alone", false) + " -o " + dir + "/alone --no-report");
+  INFO(alone.out << alone.err);
+  CHECK(alone.exit_code == 1);
+  CHECK(alone.err.find("1 stage(s) failed (see the summary") != std::string::npos);
+  const auto solved = run_demcal("calibrate " + campaign("solved", true) + " -o " + dir + "/solved --no-report");
+  INFO(solved.out << solved.err);
+  CHECK(solved.exit_code == 0);
+  CHECK(solved.out.find("1 failed (1 of them superseded") != std::string::npos);
+  CHECK(solved.out.find("superseded: e-second set what it would have") != std::string::npos);
+  const auto j = nlohmann::json::parse(slurp(dir + "/solved/results.json"));
+  CHECK(j["superseded_stages"] == 1);
+  CHECK(j["stages"][0]["superseded_by"] == "e-second");
+  CHECK(j["stages"][1]["ok"] == true);
 }

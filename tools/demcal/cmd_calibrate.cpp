@@ -29,8 +29,9 @@ void add_calibrate(CLI::App& app) {
       "is printed as it ends). Every finished simulation is kept in DIR/simulations/: after a crash or a\n"
       "kill, the same command with --resume simulates only what is missing and gives the same\n"
       "results. A failed simulation or stage is recorded and the campaign goes on; the exit code is\n"
-      "1 when a stage failed, 2 for a bad campaign, deck or lab file. A validation outside its\n"
-      "tolerance is reported (FAIL), not a failure: the stages ran as written. One run per folder:\n"
+      "1 when a stage failed that no later stage superseded (set every parameter it would have, as\n"
+      "a solve after a first-pass sweep does), 2 for a bad campaign, deck or lab file. A validation\n"
+      "outside its tolerance is reported (FAIL), not a failure: the stages ran as written. One run per folder:\n"
       "a second run into DIR while the first is running exits 2 naming the first one's pid.");
   app.add_option("campaign", a->campaign, "Campaign file (XML)")->required();
   app.add_option("-o,--output", a->out, "Output folder")->required();
@@ -74,9 +75,16 @@ void add_calibrate(CLI::App& app) {
     const calib::CampaignResult r = calib::run_campaign(*in.campaign, *in.deck, *in.lab, o);
     if (bar) bar->finish();
     print_result(a->json ? r.json() : r.text());
-    if (r.failed_stages > 0)
-      throw std::runtime_error(fmt::format("{} stage(s) failed (see the summary and {}/{})", r.failed_stages, a->out,
-                                           a->no_report ? "results.json" : "report.html"));
+    // A stage whose parameters later stages set leaves the calibrated deck complete: the summary
+    // says so, and the run succeeds.
+    if (r.failed_stages > r.superseded_stages)
+      throw std::runtime_error(fmt::format("{} stage(s) failed{} (see the summary and {}/{})",
+                                           r.failed_stages - r.superseded_stages,
+                                           r.superseded_stages == 0
+                                               ? ""
+                                               : fmt::format(", and {} more that later stages superseded",
+                                                             r.superseded_stages),
+                                           a->out, a->no_report ? "results.json" : "report.html"));
   });
 }
 

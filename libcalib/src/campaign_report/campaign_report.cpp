@@ -26,6 +26,9 @@ std::string stage_header(const CampaignResult& r, const StageOutcome& s, std::si
                   (s.ok ? "<span class=\"status ok\">ok</span>" : "<span class=\"status failed\">FAILED</span>") +
                   "</h2>\n";
   if (!s.message.empty()) o += "<p class=\"message\">" + escape(s.message) + "</p>\n";
+  if (!s.superseded_by.empty())
+    o += "<p class=\"message\">Superseded: " + escape(s.superseded_by) +
+         " set what this stage would have; the calibrated deck misses nothing it failed to find.</p>\n";
   if (s.stage && !s.stage->note.empty()) o += "<p>" + escape(s.stage->note) + "</p>\n";
   std::vector<std::pair<std::string, std::string>> f;
   if (s.stage) {
@@ -137,7 +140,11 @@ std::string campaign_report_html(const CampaignResult& result) {
                                 ? fmt::format("{} of {} finished when this report was written ({} failed); it is "
                                               "rewritten as stages end, and a stopped run continues with --resume",
                                               result.stages.size(), result.campaign.stages.size(), result.failed_stages)
-                                : fmt::format("{} ({} failed)", result.stages.size(), result.failed_stages)},
+                                : fmt::format("{} ({} failed{})", result.stages.size(), result.failed_stages,
+                                              result.superseded_stages == 0
+                                                  ? ""
+                                                  : fmt::format(", {} of them superseded by later stages",
+                                                                result.superseded_stages))},
                  {"simulations", fmt::format("{} ({} found in the store)", result.simulations, result.reused)},
                  {"wall time", fmt::format("{:.1f} s", result.wall_time)},
                  {"simulation time", simulation_time_text(result.simulation_seconds) +
@@ -147,7 +154,8 @@ std::string campaign_report_html(const CampaignResult& result) {
   body += "<nav>\n<ol>\n";
   for (std::size_t i = 0; i < result.stages.size(); ++i) {
     const StageOutcome& s = result.stages[i];
-    body += "<li><a href=\"#" + anchor(i) + "\">" + escape(stage_title(s, i)) + "</a> " + (s.ok ? "ok" : "FAILED") + "</li>\n";
+    const char* status = s.ok ? "ok" : s.superseded_by.empty() ? "FAILED" : "FAILED, superseded";
+    body += "<li><a href=\"#" + anchor(i) + "\">" + escape(stage_title(s, i)) + "</a> " + status + "</li>\n";
   }
   body += std::string("<li><a href=\"#final\">") + final_title(result) + "</a></li>\n</ol>\n</nav>\n";
   for (std::size_t i = 0; i < result.stages.size(); ++i) {

@@ -133,12 +133,18 @@ std::map<std::string, std::pair<double, double>> CampaignResult::changes() const
 }
 
 std::string CampaignResult::text() const {
-  std::string s = fmt::format("campaign {}: {} stages, {} failed\n", campaign.name, stages.size(), failed_stages);
+  std::string s = fmt::format("campaign {}: {} stages, {} failed{}\n", campaign.name, stages.size(), failed_stages,
+                              superseded_stages == 0
+                                  ? ""
+                                  : fmt::format(" ({} of them superseded: later stages set what they would have)",
+                                                superseded_stages));
   for (const StageOutcome& o : stages) {
     // The engine is said only where it is not the bundled one: a bundled campaign reads as before.
     const std::string engine = o.stage->engine == "bundled" ? "" : fmt::format("[{}] ", stage_engine_text(*o.stage));
     s += fmt::format("  {:<24} {:<16} {:<6} {}{}\n", o.stage->name, stage_method_name(o.stage->method),
                      o.ok ? "ok" : "FAILED", engine, o.message);
+    if (!o.superseded_by.empty())
+      s += fmt::format("  {:<24} superseded: {} set what it would have\n", "", o.superseded_by);
     if (o.failed_simulations > 0)
       s += fmt::format("  {:<24} {} of {} simulations failed: {}\n", "", o.failed_simulations, o.simulations,
                        o.failures_text());
@@ -170,6 +176,7 @@ std::string CampaignResult::json() const {
   j["simulations"] = simulations;
   j["reused"] = reused;
   j["failed_stages"] = failed_stages;
+  j["superseded_stages"] = superseded_stages;
   j["wall_time"] = wall_time;
   j["simulation_seconds"] = simulation_seconds;
   if (!liggghts_executable.empty()) j["liggghts"] = liggghts_executable;
@@ -182,6 +189,7 @@ std::string CampaignResult::json() const {
     sj["method"] = std::string(stage_method_name(o.stage->method));
     sj["ok"] = o.ok;
     sj["message"] = o.message;
+    if (!o.ok) sj["superseded_by"] = o.superseded_by;
     sj["set_si"] = ordered_json::object();
     for (const auto& [p, v] : o.set) sj["set_si"][p] = {{"before", number(o.before.at(p))}, {"after", number(v)}};
     sj["engine"] = o.stage->engine;

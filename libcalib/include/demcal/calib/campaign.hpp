@@ -167,6 +167,10 @@ struct StageOutcome {
   /// nothing in the store about `jobs` times its wall time, on a resumed one what the run costs
   /// uninterrupted.
   double simulation_seconds = 0.0;
+  /// A failed stage whose every parameter later stages set (its next pass, a solve of the same
+  /// coefficient): those stages' names, ", "-joined; empty otherwise. The calibrated deck misses
+  /// nothing this stage failed to find, so `demcal calibrate` does not exit 1 for it.
+  std::string superseded_by;
 
   /// Counts one failed repeat under its reason (trailing white space dropped: an engine's log line
   /// may end in a newline). Reasons that differ only in their numbers are one reason, written
@@ -196,6 +200,7 @@ struct CampaignResult {
   int simulations = 0;              ///< over all stages
   int reused = 0;                   ///< simulations found in the store (not simulated again)
   int failed_stages = 0;
+  int superseded_stages = 0;        ///< of failed_stages, those a later stage superseded (superseded_by)
   double wall_time = 0.0;           ///< s
   double simulation_seconds = 0.0;  ///< s, over all stages (StageOutcome::simulation_seconds)
   std::string output_dir;
