@@ -107,15 +107,27 @@ TEST_CASE("campaign: a fit that reads an impossible value leaves the deck and sa
   CHECK(e.superseded_by.empty());
 }
 
-TEST_CASE("campaign: a failed stage whose parameter a later stage sets is superseded", "[campaign][estimate]") {
-  // The failing sweep above (its line reads e = 1.35 for the lab's 400 mm), then a solve of the
-  // same restitution in 0.4 .. 1.0, which takes the bound 1, and a sweep of another parameter.
-  const std::string text = R"(<campaign format="demcal-campaign" version="1" name="superseded">
+TEST_CASE("campaign: a failed stage is superseded when a later stage calibrates its parameter from its test",
+          "[campaign][estimate]") {
+  // Two balls of Body dropped on the Plate from 0.3 m: the 5 mm Ball rebounds 150 mm in the lab
+  // (e = 0.707), the 10 mm Big 120 mm (e = 0.632). The sweep of e over 0.3 .. 0.4 may be read
+  // 0.2 .. 0.5 at most, so it has no estimate and fails. A solve on Big's drop sets the same
+  // restitution from another test; a solve on the Ball's drop (the path written the other way
+  // round) finds 0.707 from the sweep's own test and supersedes it. A sweep of Body:Body, which
+  // a drop on the Plate does not touch, fails with nothing to supersede it.
+  io::Deck deck = test::campaign_ball_deck();
+  deck.particle_types.push_back(test::sphere_type("Big", "Body", 10e-3));
+  io::LabData lab = test::ball_drop_lab(0.15);
+  lab.measurements.push_back(lab.measurements[0]);
+  lab.measurements[1].particle = "Big";
+  lab.measurements[1].value = 0.12;
+  auto campaign = [](bool with_own_solve) {
+    return std::string(R"(<campaign format="demcal-campaign" version="1" name="superseded">
   <deck href="deck.xml"/>
   <lab href="lab.xml"/>
   <defaults repeats="1" seed="1"/>
   <stage name="e" method="sweep">
-    <parameter path="interaction:Body:Plate:restitution" values="0.3:0.9:0.3"/>
+    <parameter path="interaction:Body:Plate:restitution" values="0.3:0.4:0.05"/>
     <measurement kind="drop" particle="Ball" surface="Plate"/>
     <fit model="linear" x="parameter"/>
   </stage>
@@ -124,36 +136,49 @@ TEST_CASE("campaign: a failed stage whose parameter a later stage sets is supers
     <measurement kind="drop" particle="Ball" surface="Plate"/>
     <fit model="linear" x="parameter"/>
   </stage>
-  <stage name="e-2" method="solve">
+  <stage name="e-big" method="solve">
     <parameter path="interaction:Body:Plate:restitution" min="0.4" max="1.0"/>
+    <measurement kind="drop" particle="Big" surface="Plate"/>
+  </stage>
+)") + (with_own_solve ? R"(  <stage name="e-2" method="solve">
+    <parameter path="interaction:Plate:Body:restitution" min="0.4" max="1.0"/>
     <measurement kind="drop" particle="Ball" surface="Plate"/>
   </stage>
-</campaign>
-)";
-  const calib::CampaignResult r =
-      test::run_campaign_text(text, test::campaign_ball_deck(), test::ball_drop_lab(0.4), "superseded");
-  REQUIRE(r.stages.size() == 3);
+)"
+                        : "") +
+           "</campaign>\n";
+  };
+  const calib::CampaignResult r = test::run_campaign_text(campaign(true), deck, lab, "superseded");
+  REQUIRE(r.stages.size() == 4);
   INFO(r.text());
   CHECK_FALSE(r.stages[0].ok);
-  // A drop on the Plate does not touch Body:Body: its line is flat, and that sweep fails too,
-  // with nothing after it to set its parameter.
+  CHECK_THAT(r.stages[0].message, Catch::Contains("no estimate"));
   CHECK_FALSE(r.stages[1].ok);
   REQUIRE(r.stages[2].ok);
-  CHECK(r.final_deck.interactions[0].restitution == 1.0);
+  REQUIRE(r.stages[3].ok);
+  CHECK(r.final_deck.interactions[0].restitution == Approx(std::sqrt(0.5)).epsilon(0.02));
   CHECK(r.failed_stages == 2);
   CHECK(r.superseded_stages == 1);
-  CHECK(r.stages[0].superseded_by == "e-2");
+  CHECK(r.stages[0].superseded_by == "e-2");  // not e-big: it calibrated from Big's drop
   CHECK(r.stages[1].superseded_by.empty());
-  CHECK_THAT(r.text(), Catch::Contains("2 failed (1 of them superseded: later stages set what they would have)"));
-  CHECK_THAT(r.text(), Catch::Contains("superseded: e-2 set what it would have"));
+  CHECK_THAT(r.text(), Catch::Contains("2 failed (1 of them superseded: later stages calibrated"));
+  CHECK_THAT(r.text(), Catch::Contains("superseded: e-2 calibrated what it would have, from the same test"));
   const nlohmann::json j = nlohmann::json::parse(r.json());
   CHECK(j["superseded_stages"] == 1);
   CHECK(j["stages"][0]["superseded_by"] == "e-2");
   CHECK(j["stages"][1]["superseded_by"] == "");
   CHECK_FALSE(j["stages"][2].contains("superseded_by"));  // an ok stage has none
   const std::string html = calib::campaign_report_html(r);
-  CHECK_THAT(html, Catch::Contains("3 (2 failed, 1 of them superseded by later stages)"));
-  CHECK_THAT(html, Catch::Contains("Superseded: e-2 set what this stage would have"));
+  CHECK_THAT(html, Catch::Contains("4 (2 failed, 1 of them superseded by later stages)"));
+  CHECK_THAT(html, Catch::Contains("Superseded: e-2 later calibrated what this stage would have"));
+
+  // Without the Ball's own solve, the restitution Big's drop set does not supersede the sweep.
+  const calib::CampaignResult without = test::run_campaign_text(campaign(false), deck, lab, "superseded");
+  REQUIRE(without.stages.size() == 3);
+  CHECK(without.stages[2].ok);
+  CHECK(without.failed_stages == 2);
+  CHECK(without.superseded_stages == 0);
+  CHECK(without.stages[0].superseded_by.empty());
 }
 
 TEST_CASE("campaign: a fit that reads past a swept bound of the parameter takes the bound", "[campaign][estimate]") {

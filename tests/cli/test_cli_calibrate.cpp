@@ -169,7 +169,7 @@ TEST_CASE("demcal calibrate: a failed stage a later stage supersedes does not fa
   // 0.4, farther than the line may be read past its data, so the sweep has no estimate and fails.
   const std::string dir = demcal::test::fresh_temp_dir("superseded");
   const std::string sample = std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/";
-  auto campaign = [&](const std::string& name, bool with_solve) {
+  auto campaign = [&](const std::string& name, bool with_solve, bool chicken_too = false) {
     const std::string path = dir + "/" + name + ".xml";
     std::ofstream(path) << R"(<campaign format="demcal-campaign" version="1" name=")" << name << R"(">
   <deck href=")" << sample << R"(deck.xml"/>
@@ -184,6 +184,11 @@ TEST_CASE("demcal calibrate: a failed stage a later stage supersedes does not fa
     <parameter path="interaction:Peanut:PMMA:restitution" min="0.2" max="0.8"/>
     <measurement kind="drop" particle="Peanut" surface="PMMA"/>
   </stage>
+)" : "") << (chicken_too ? R"(  <stage name="e-chicken" method="sweep">
+    <parameter path="interaction:Chicken:PMMA:restitution" values="0.05:0.15:0.05"/>
+    <measurement kind="drop" particle="Chicken" surface="PMMA"/>
+    <fit model="linear" x="parameter"/>
+  </stage>
 )" : "") << "</campaign>\n";
     return path;
   };
@@ -195,9 +200,15 @@ TEST_CASE("demcal calibrate: a failed stage a later stage supersedes does not fa
   INFO(solved.out << solved.err);
   CHECK(solved.exit_code == 0);
   CHECK(solved.out.find("1 failed (1 of them superseded") != std::string::npos);
-  CHECK(solved.out.find("superseded: e-second set what it would have") != std::string::npos);
+  CHECK(solved.out.find("superseded: e-second calibrated what it would have, from the same test") !=
+        std::string::npos);
   const auto j = nlohmann::json::parse(slurp(dir + "/solved/results.json"));
   CHECK(j["superseded_stages"] == 1);
   CHECK(j["stages"][0]["superseded_by"] == "e-second");
   CHECK(j["stages"][1]["ok"] == true);
+  // The chicken's sweep fails the same way, with nothing after it: the run fails for it alone.
+  const auto mixed = run_demcal("calibrate " + campaign("mixed", true, true) + " -o " + dir + "/mixed --no-report");
+  INFO(mixed.out << mixed.err);
+  CHECK(mixed.exit_code == 1);
+  CHECK(mixed.err.find("1 stage(s) failed, and 1 more that later stages superseded") != std::string::npos);
 }

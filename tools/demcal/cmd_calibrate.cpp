@@ -29,10 +29,11 @@ void add_calibrate(CLI::App& app) {
       "is printed as it ends). Every finished simulation is kept in DIR/simulations/: after a crash or a\n"
       "kill, the same command with --resume simulates only what is missing and gives the same\n"
       "results. A failed simulation or stage is recorded and the campaign goes on; the exit code is\n"
-      "1 when a stage failed that no later stage superseded (set every parameter it would have, as\n"
-      "a solve after a first-pass sweep does), 2 for a bad campaign, deck or lab file. A validation\n"
-      "outside its tolerance is reported (FAIL), not a failure: the stages ran as written. One run per folder:\n"
-      "a second run into DIR while the first is running exits 2 naming the first one's pid.");
+      "1 when a stage failed that no later stage superseded (calibrated every parameter it would\n"
+      "have from the same test, as a solve after a first-pass sweep does), 2 for a bad campaign,\n"
+      "deck or lab file. A validation outside its tolerance is reported (FAIL), not a failure: the\n"
+      "stages ran as written. One run per folder: a second run into DIR while the first is running\n"
+      "exits 2 naming the first one's pid.");
   app.add_option("campaign", a->campaign, "Campaign file (XML)")->required();
   app.add_option("-o,--output", a->out, "Output folder")->required();
   app.add_option("--preset", a->preset, "A preset of the campaign file, e.g. quick (fewer repeats and points)");

@@ -28,7 +28,7 @@ std::string stage_header(const CampaignResult& r, const StageOutcome& s, std::si
   if (!s.message.empty()) o += "<p class=\"message\">" + escape(s.message) + "</p>\n";
   if (!s.superseded_by.empty())
     o += "<p class=\"message\">Superseded: " + escape(s.superseded_by) +
-         " set what this stage would have; the calibrated deck misses nothing it failed to find.</p>\n";
+         " later calibrated what this stage would have, from the same test.</p>\n";
   if (s.stage && !s.stage->note.empty()) o += "<p>" + escape(s.stage->note) + "</p>\n";
   std::vector<std::pair<std::string, std::string>> f;
   if (s.stage) {
@@ -133,18 +133,20 @@ std::string final_section(const CampaignResult& r) {
 std::string campaign_report_html(const CampaignResult& result) {
   const std::string name = result.campaign.name.empty() ? result.campaign.file : result.campaign.name;
   std::string body = "<h1>Calibration campaign " + escape(name) + "</h1>\n";
+  const std::string superseded =
+      result.superseded_stages == 0
+          ? ""
+          : fmt::format(", {} of them superseded by later stages", result.superseded_stages);
   body += facts({{"campaign file", result.campaign.file},
                  {"deck", result.campaign.deck_path.empty() ? result.campaign.deck_href : result.campaign.deck_path},
                  {"lab data", result.campaign.lab_path.empty() ? result.campaign.lab_href : result.campaign.lab_path},
                  {"stages", partial(result)
-                                ? fmt::format("{} of {} finished when this report was written ({} failed); it is "
+                                ? fmt::format("{} of {} finished when this report was written ({} failed{}); it is "
                                               "rewritten as stages end, and a stopped run continues with --resume",
-                                              result.stages.size(), result.campaign.stages.size(), result.failed_stages)
+                                              result.stages.size(), result.campaign.stages.size(), result.failed_stages,
+                                              superseded)
                                 : fmt::format("{} ({} failed{})", result.stages.size(), result.failed_stages,
-                                              result.superseded_stages == 0
-                                                  ? ""
-                                                  : fmt::format(", {} of them superseded by later stages",
-                                                                result.superseded_stages))},
+                                              superseded)},
                  {"simulations", fmt::format("{} ({} found in the store)", result.simulations, result.reused)},
                  {"wall time", fmt::format("{:.1f} s", result.wall_time)},
                  {"simulation time", simulation_time_text(result.simulation_seconds) +

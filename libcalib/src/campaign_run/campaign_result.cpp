@@ -136,7 +136,8 @@ std::string CampaignResult::text() const {
   std::string s = fmt::format("campaign {}: {} stages, {} failed{}\n", campaign.name, stages.size(), failed_stages,
                               superseded_stages == 0
                                   ? ""
-                                  : fmt::format(" ({} of them superseded: later stages set what they would have)",
+                                  : fmt::format(" ({} of them superseded: later stages calibrated what they would "
+                                                "have, from the same test)",
                                                 superseded_stages));
   for (const StageOutcome& o : stages) {
     // The engine is said only where it is not the bundled one: a bundled campaign reads as before.
@@ -144,7 +145,8 @@ std::string CampaignResult::text() const {
     s += fmt::format("  {:<24} {:<16} {:<6} {}{}\n", o.stage->name, stage_method_name(o.stage->method),
                      o.ok ? "ok" : "FAILED", engine, o.message);
     if (!o.superseded_by.empty())
-      s += fmt::format("  {:<24} superseded: {} set what it would have\n", "", o.superseded_by);
+      s += fmt::format("  {:<24} superseded: {} calibrated what it would have, from the same test\n", "",
+                       o.superseded_by);
     if (o.failed_simulations > 0)
       s += fmt::format("  {:<24} {} of {} simulations failed: {}\n", "", o.failed_simulations, o.simulations,
                        o.failures_text());

@@ -7,7 +7,6 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include "demcal/calib/liggghts_engine.hpp"
 #include "demcal/calib/param_path.hpp"
@@ -74,45 +73,6 @@ std::string check_engines(const CampaignFile& campaign, const CampaignOptions& o
     }
   }
   return exe;
-}
-
-/// The parameters a stage calibrates: a sweep's, solve's or pick-closer's parameter, a design's
-/// factors, an optimize stage's surface's factors.
-std::vector<std::string> calibrated_paths(const CampaignFile& campaign, const CampaignStage& s) {
-  std::vector<std::string> paths;
-  if (s.parameter) paths.push_back(s.parameter->path);
-  const CampaignStage* design = &s;
-  if (s.method == StageMethod::optimize)
-    for (const CampaignStage& t : campaign.stages)
-      if (t.name == s.surface_stage) design = &t;
-  for (const StageFactor& f : design->factors) paths.push_back(f.path);
-  return paths;
-}
-
-/// Marks each failed stage whose every parameter a later stage that ran set (a first-pass sweep
-/// whose line read a negative rolling friction, solved by its second pass) and counts them.
-void mark_superseded(CampaignResult& result) {
-  result.superseded_stages = 0;
-  for (std::size_t i = 0; i < result.stages.size(); ++i) {
-    StageOutcome& failed = result.stages[i];
-    failed.superseded_by.clear();
-    if (failed.ok) continue;
-    const std::vector<std::string> paths = calibrated_paths(result.campaign, *failed.stage);
-    std::vector<std::string> by;
-    bool all = !paths.empty();
-    for (const std::string& path : paths) {
-      auto later = std::find_if(result.stages.begin() + static_cast<std::ptrdiff_t>(i) + 1, result.stages.end(),
-                                [&](const StageOutcome& o) { return o.ok && o.set.count(path); });
-      if (later == result.stages.end()) {
-        all = false;
-        break;
-      }
-      if (std::find(by.begin(), by.end(), later->stage->name) == by.end()) by.push_back(later->stage->name);
-    }
-    if (!all) continue;
-    failed.superseded_by = fmt::format("{}", fmt::join(by, ", "));
-    ++result.superseded_stages;
-  }
 }
 
 /// The failed repeats of every test the stage simulated, by reason (an optimize stage's comparison
@@ -220,7 +180,7 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
     result.reused += out.reused;
     result.simulation_seconds += out.simulation_seconds;
     result.stages.push_back(std::move(out));
-    mark_superseded(result);
+    campaign_run::mark_superseded(result);
     result.final_deck = working;
     result.wall_time = seconds_since(t0);
     // What is finished is on disk after every stage, not only at the end.

@@ -48,4 +48,8 @@ void run_design_stage(StageContext& c, StageOutcome& out);       // box-behnken,
 void run_optimize_stage(StageContext& c, StageOutcome& out);     // optimize
 void run_validate_stage(StageContext& c, StageOutcome& out);     // validate
 
+/// Marks each failed stage that later stages superseded (StageOutcome::superseded_by) and counts
+/// them (CampaignResult::superseded_stages), over the stages run so far.
+void mark_superseded(CampaignResult& result);
+
 }  // namespace demcal::calib::campaign_run

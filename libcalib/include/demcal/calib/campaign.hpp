@@ -167,9 +167,11 @@ struct StageOutcome {
   /// nothing in the store about `jobs` times its wall time, on a resumed one what the run costs
   /// uninterrupted.
   double simulation_seconds = 0.0;
-  /// A failed stage whose every parameter later stages set (its next pass, a solve of the same
-  /// coefficient): those stages' names, ", "-joined; empty otherwise. The calibrated deck misses
-  /// nothing this stage failed to find, so `demcal calibrate` does not exit 1 for it.
+  /// A failed stage whose every parameter later stages calibrated from the same test (its next
+  /// pass, a solve of the same coefficient on the same roll): those stages' names, ", "-joined;
+  /// empty otherwise, and for a stage whose every repeat failed. The calibrated deck holds a value
+  /// for each that matches this stage's test, so `demcal calibrate` does not exit 1 for it; the
+  /// stages in between ran on the value the deck had before.
   std::string superseded_by;
 
   /// Counts one failed repeat under its reason (trailing white space dropped: an engine's log line
