@@ -633,7 +633,8 @@
        rises from 30.6 deg at 0 to 36-39 by 0.2-0.6 J/m2 and then stays, so the straight line over
        the whole range (33.4 + 4.3 x) was too flat where the lab's 35.9 deg lies and read 0.59 J/m2,
        where 58 fresh piles stood at 39.0 +- 0.6 deg, 3 deg above the lab. The line is fitted
-       where the rise is. -->
+       where the rise is: 32.65 + 11.12 x (R^2 0.96) read 0.291 J/m2, where 30 fresh piles
+       (seeds 101-130) stood at 36.22 +- 0.49 deg against the lab's 35.89. -->
   <stage name="jkr-scallion" method="sweep" repeats="8" note="4.1, Figure 12: 1.66 J/m2 in EDEM">
     <parameter path="jkr:Scallion:Scallion:surface_energy" values="0:0.6:0.1 J/m2"/>
     <measurement kind="repose" particle="Scallion" surface="PMMA"/>
@@ -663,7 +664,9 @@
        about as much as the paper's Table 7 spans. With one pile per run the full run's surface was
        not significant: the centre's five piles (0.2 / 0.6 / 0.2 J/m2) stood at 24.0-34.3 deg
        (SD 4.1), R^2 0.66, model p 0.305. A run's response is the mean of its three piles (51 piles,
-       about 32 minutes on 2 cores); the ANOVA still says so if that does not resolve it. -->
+       about 32 minutes on 2 cores); the ANOVA still says so if that does not resolve it, as in
+       the full run it did: R^2 0.45, model p 0.74, the 17 run means at 25.2-35.0 deg, the centre's
+       five at 25.2-34.6 (the cross-pair energies move the pile less than its scatter here). -->
   <stage name="bbd" method="box-behnken" repeats="3" centre-points="5" model="quadratic" response="relative-error"
          note="4.3, Tables 6-8">
     <factor path="jkr:Chicken:Peanut:surface_energy" from="ascent"/>
