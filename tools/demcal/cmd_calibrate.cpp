@@ -76,8 +76,8 @@ void add_calibrate(CLI::App& app) {
     const calib::CampaignResult r = calib::run_campaign(*in.campaign, *in.deck, *in.lab, o);
     if (bar) bar->finish();
     print_result(a->json ? r.json() : r.text());
-    // A stage whose parameters later stages set leaves the calibrated deck complete: the summary
-    // says so, and the run succeeds.
+    // A stage whose parameters later stages calibrated from its own test (superseded) leaves no
+    // gap in the calibrated deck: the summary says so, and the run succeeds.
     if (r.failed_stages > r.superseded_stages)
       throw std::runtime_error(fmt::format("{} stage(s) failed{} (see the summary and {}/{})",
                                            r.failed_stages - r.superseded_stages,

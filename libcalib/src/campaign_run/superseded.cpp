@@ -18,18 +18,12 @@ namespace demcal::calib::campaign_run {
 
 namespace {
 
-const CampaignStage* find_stage(const CampaignFile& campaign, const std::string& name) {
-  for (const CampaignStage& t : campaign.stages)
-    if (t.name == name) return &t;
-  return nullptr;
-}
-
 /// The parameters a stage calibrates: a sweep's, solve's or pick-closer's parameter, a design's
 /// factors, an optimize stage's surface's factors.
 std::vector<std::string> calibrated_paths(const CampaignFile& campaign, const CampaignStage& s) {
   std::vector<std::string> paths;
   if (s.parameter) paths.push_back(s.parameter->path);
-  const CampaignStage* design = s.method == StageMethod::optimize ? find_stage(campaign, s.surface_stage) : &s;
+  const CampaignStage* design = s.method == StageMethod::optimize ? campaign.stage(s.surface_stage) : &s;
   if (design)
     for (const StageFactor& f : design->factors) paths.push_back(f.path);
   return paths;
@@ -39,8 +33,8 @@ std::vector<std::string> calibrated_paths(const CampaignFile& campaign, const Ca
 /// an optimize stage's its surface's.
 std::vector<MeasurementRef> calibrating_tests(const CampaignFile& campaign, const CampaignStage& s) {
   const CampaignStage* from = &s;
-  if (!s.way_of.empty()) from = find_stage(campaign, s.way_of);
-  if (s.method == StageMethod::optimize) from = find_stage(campaign, s.surface_stage);
+  if (!s.way_of.empty()) from = campaign.stage(s.way_of);
+  if (s.method == StageMethod::optimize) from = campaign.stage(s.surface_stage);
   return from ? from->measurements : std::vector<MeasurementRef>{};
 }
 
