@@ -37,6 +37,13 @@
                   rf-chicken-pmma-2 rf-peanut-pmma-2 rf-scallion-pmma-2 e-chicken-pmma-2 e-peanut-pmma-2 e-scallion-pmma-2
                   validation-sliding validation-pmma"/>
 
+  <!-- Every lab test re-run on a deck, as the validation stages measure them, and nothing
+       calibrated. Given with demcal calibrate's deck option (a run's DIR/calibrated-deck.xml, say;
+       README), it checks a finished run's deck again, or a deck calibrated elsewhere (EDEM's)
+       against this lab. Most of its cost is the piles' (about 2.5 core-hours on the final deck). -->
+  <preset name="validations"
+          stages="validation-sliding validation-pmma validation-boards-sliding validation-boards
+                  validation validation-scallion-pile validation-chicken-pile"/>
   <!-- The board tests of every pair (static friction, rolling friction, restitution; PMMA and
        cluster boards) with their validations, without the piles. -->
   <preset name="boards"

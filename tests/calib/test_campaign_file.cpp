@@ -488,6 +488,19 @@ TEST_CASE("a preset may run a subset of the stages, never one without what it bu
   for (const auto& s : boards.stages)
     for (const auto& m : s.measurements) CHECK(m.kind != io::LabKind::repose);
   CHECK(boards.stages.back().name == "validation-boards");
+  // Every lab test on a deck and nothing calibrated (run with --deck): exactly the validation
+  // stages, with their own repeats and sets, and together they measure every lab measurement.
+  const CampaignFile checks = calib::apply_preset(c, "validations");
+  std::size_t validate_stages = 0, measured = 0;
+  for (const auto& s : c.stages) validate_stages += s.method == StageMethod::validate;
+  CHECK(checks.stages.size() == validate_stages);
+  for (const auto& s : checks.stages) {
+    CHECK(s.method == StageMethod::validate);
+    measured += s.measurements.size();
+  }
+  CHECK(measured == sample().lab->measurements.size());
+  CHECK(stage(checks, "validation-chicken-pile").max_repeats == 500);
+  CHECK(stage(checks, "validation-boards-sliding").settings.size() == stage(c, "validation-boards-sliding").settings.size());
   // The sliding stages measure a body that cannot roll (their own <set>, not the deck's value).
   REQUIRE(first.stages[0].settings.size() == 1);
   CHECK(first.stages[0].settings[0].path == "interaction:Chicken:PMMA:rolling_friction");

@@ -212,3 +212,62 @@ TEST_CASE("demcal calibrate: a failed stage a later stage supersedes does not fa
   CHECK(mixed.exit_code == 1);
   CHECK(mixed.err.find("1 stage(s) failed, and 1 more that later stages superseded") != std::string::npos);
 }
+
+TEST_CASE("demcal calibrate --deck: the same stages on another deck, such as a calibrated one", "[cli][calibrate]") {
+  // A campaign whose preset runs only its validation, as the Kung Pao sample's `validations` does:
+  // with --deck it re-runs the lab test on that deck and calibrates nothing.
+  const std::string dir = demcal::test::fresh_temp_dir("deck-option");
+  const std::string sample = std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/";
+  const std::string campaign = dir + "/campaign.xml";
+  std::ofstream(campaign) << R"(<campaign format="demcal-campaign" version="1" name="deck option">
+  <deck href=")" << sample << R"(deck.xml"/>
+  <lab href=")" << sample << R"(lab.xml"/>
+  <defaults repeats="3" seed="1"/>
+  <preset name="check" stages="check"/>
+  <stage name="e" method="solve" tolerance="2 %" max-evaluations="10">
+    <parameter path="interaction:Peanut:PMMA:restitution" min="0.2" max="0.8"/>
+    <measurement kind="drop" particle="Peanut" surface="PMMA"/>
+  </stage>
+  <stage name="check" method="validate" tolerance="5 %">
+    <measurement kind="drop" particle="Peanut" surface="PMMA"/>
+  </stage>
+</campaign>
+)";
+  // The other deck: the sample with the peanut's restitution on PMMA at 0.6 instead of 0.252.
+  std::string xml = slurp(sample + "deck.xml");
+  const std::string row = R"(<interaction a="Peanut"   b="PMMA" restitution="0.252")";
+  const auto at = xml.find(row);
+  REQUIRE(at != std::string::npos);
+  xml.replace(at, row.size(), R"(<interaction a="Peanut"   b="PMMA" restitution="0.6")");
+  const std::string other = dir + "/lively-peanut.xml";
+  std::ofstream(other) << xml;
+
+  const auto own = run_demcal("calibrate " + campaign + " --preset check -o " + dir + "/own --no-report");
+  INFO(own.out << own.err);
+  REQUIRE(own.exit_code == 0);
+  const auto lively = run_demcal("calibrate " + campaign + " --preset check --deck " + other + " -o " + dir +
+                               "/lively --no-report");
+  INFO(lively.out << lively.err);
+  REQUIRE(lively.exit_code == 0);
+  const auto j_own = nlohmann::json::parse(slurp(dir + "/own/results.json"));
+  const auto j_lively = nlohmann::json::parse(slurp(dir + "/lively/results.json"));
+  CHECK(j_own["deck"].get<std::string>().find("samples/kung-pao/deck.xml") != std::string::npos);
+  CHECK(j_lively["deck"] == other);
+  CHECK(lively.out.find("on the deck " + other) != std::string::npos);
+  // Only the validation ran, and it calibrated nothing: the calibrated deck is the deck given.
+  REQUIRE(j_lively["stages"].size() == 1);
+  CHECK(j_lively["changes"].empty());
+  CHECK(slurp(dir + "/lively/calibrated-deck.xml").find("restitution=\"0.6\"") != std::string::npos);
+  // The rebound is the deck's: a peanut dropped from 300 mm on PMMA bounces 5.6 +- 2.2 mm at
+  // 0.252 and 57 +- 14 mm at 0.6 (3 drops each, `demcal test drop`).
+  const auto& row_own = j_own["stages"][0]["comparisons"][0];
+  const auto& row_lively = j_lively["stages"][0]["comparisons"][0];
+  CHECK(row_lively["simulated_si"].get<double>() > 4 * row_own["simulated_si"].get<double>());
+  CHECK(row_lively["simulated_si"].get<double>() == Approx(0.057).margin(0.015));
+
+  // A deck that does not exist: exit 2 naming it, and nothing written.
+  const auto missing = run_demcal("calibrate " + campaign + " --deck " + dir + "/none.xml -o " + dir + "/none");
+  CHECK(missing.exit_code == 2);
+  CHECK(missing.err.find(dir + "/none.xml") != std::string::npos);
+  CHECK(!fs::exists(dir + "/none/results.json"));
+}

@@ -1,4 +1,4 @@
-// demcal calibrate CAMPAIGN.xml -o DIR [--preset quick] [--jobs N] [--resume] [--liggghts PATH] [--no-report] [--json]
+// demcal calibrate CAMPAIGN.xml -o DIR [--preset quick] [--deck DECK] [--jobs N] [--resume] [--liggghts PATH] [--no-report] [--json]
 #include <cstdio>
 #include <memory>
 
@@ -13,7 +13,7 @@ namespace demcal::cli {
 
 void add_calibrate(CLI::App& app) {
   struct Args {
-    std::string campaign, out, preset;
+    std::string campaign, out, preset, deck;
     int jobs = 0;
     bool resume = false, no_report = false, json = false;
     std::string liggghts;
@@ -33,10 +33,17 @@ void add_calibrate(CLI::App& app) {
       "have from the same test, as a solve after a first-pass sweep does), 2 for a bad campaign,\n"
       "deck or lab file. A validation outside its tolerance is reported (FAIL), not a failure: the\n"
       "stages ran as written. One run per folder: a second run into DIR while the first is running\n"
-      "exits 2 naming the first one's pid.");
+      "exits 2 naming the first one's pid.\n"
+      "Re-running the lab tests on a calibrated deck: --deck runs the campaign on another deck than\n"
+      "the one it names, so the Kung Pao sample's validation stages alone on a run's result are\n"
+      "  demcal calibrate samples/kung-pao/campaign.xml --preset validations \\\n"
+      "      --deck DIR/calibrated-deck.xml -o DIR-check");
   app.add_option("campaign", a->campaign, "Campaign file (XML)")->required();
   app.add_option("-o,--output", a->out, "Output folder")->required();
   app.add_option("--preset", a->preset, "A preset of the campaign file, e.g. quick (fewer repeats and points)");
+  app.add_option("--deck", a->deck,
+                 "Run on this deck instead of the campaign's <deck href> (e.g. a calibrated deck, with a preset of "
+                 "validation stages)");
   app.add_option("--jobs", a->jobs, "Simulations at once (default 0 = all cores; results do not depend on it)")
       ->check(CLI::Range(0, 1024));
   app.add_flag("--resume", a->resume, "Continue a run in DIR, reusing its finished simulations");
@@ -45,7 +52,7 @@ void add_calibrate(CLI::App& app) {
   app.add_flag("--no-report", a->no_report, "Do not write report.html");
   app.add_flag("--json", a->json, "Print results.json instead of the summary");
   app.callback([a] {
-    calib::CampaignLoadResult in = calib::load_campaign(a->campaign);
+    calib::CampaignLoadResult in = calib::load_campaign(a->campaign, a->deck);
     if (!in.campaign) throw io::InputError(in.diagnostics);
     for (const auto& d : in.diagnostics.items) std::fprintf(stderr, "%s\n", d.format().c_str());
     calib::CampaignOptions o;

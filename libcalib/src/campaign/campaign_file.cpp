@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <tuple>
 #include <stdexcept>
+#include <string_view>
 
 #include "campaign/campaign_internal.hpp"
 #include "demcal/io/deck_xml.hpp"
@@ -229,17 +230,20 @@ CampaignFile apply_preset(const CampaignFile& campaign, const std::string& name)
   return out;
 }
 
-CampaignLoadResult load_campaign(const std::string& path) {
+CampaignLoadResult load_campaign(const std::string& path, const std::string& deck_path) {
   CampaignLoadResult r;
   CampaignReadResult c = read_campaign(path);
   r.diagnostics.append(c.diagnostics);
   if (!c.campaign) return r;
-  // A missing file is said on the campaign's line that names it, not only as "cannot open".
+  const bool deck_given = !deck_path.empty();
+  if (deck_given) c.campaign->deck_href = c.campaign->deck_path = deck_path;
+  // A missing file is said on the campaign's line that names it, not only as "cannot open"; a
+  // deck given instead of the campaign's is not on any line, and read_deck names it.
   bool missing = false;
   for (const auto& [href, file, source, what] :
        {std::tuple{c.campaign->deck_href, c.campaign->deck_path, c.campaign->deck_source, "deck"},
         std::tuple{c.campaign->lab_href, c.campaign->lab_path, c.campaign->lab_source, "lab"}}) {
-    if (std::filesystem::exists(file)) continue;
+    if (std::filesystem::exists(file) || (deck_given && std::string_view(what) == "deck")) continue;
     r.diagnostics.error(path, source.line, what, "href", campaign_detail::quote(href) + " (" + file +
                         " does not exist)", std::string("the path of the ") + what +
                         " file, relative to the campaign file's folder");

@@ -139,6 +139,7 @@ std::string CampaignResult::text() const {
                                   : fmt::format(" ({} of them superseded: later stages calibrated what they would "
                                                 "have, from the same test)",
                                                 superseded_stages));
+  if (!campaign.deck_path.empty()) s += fmt::format("  on the deck {}\n", campaign.deck_path);
   for (const StageOutcome& o : stages) {
     // The engine is said only where it is not the bundled one: a bundled campaign reads as before.
     const std::string engine = o.stage->engine == "bundled" ? "" : fmt::format("[{}] ", stage_engine_text(*o.stage));
@@ -175,6 +176,8 @@ std::string CampaignResult::json() const {
   ordered_json j;
   j["campaign"] = campaign.name;
   j["file"] = campaign.file;
+  j["deck"] = campaign.deck_path;  // the deck the stages started from (the command's --deck, when given)
+  j["lab"] = campaign.lab_path;
   j["simulations"] = simulations;
   j["reused"] = reused;
   j["failed_stages"] = failed_stages;

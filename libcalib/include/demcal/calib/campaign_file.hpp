@@ -304,7 +304,10 @@ struct CampaignLoadResult {
 
 /// read_campaign, then read_deck and read_lab of its hrefs, validate_lab_against_deck and
 /// validate_campaign: a campaign ready to run, or every reason it is not.
-CampaignLoadResult load_campaign(const std::string& path);
+/// `deck_path`, when not empty, is read instead of the campaign's <deck href> (as given, relative
+/// to the working folder; the command's --deck): the same stages on another deck, such as the
+/// validation stages on a calibrated one. The campaign's deck_href and deck_path then name it.
+CampaignLoadResult load_campaign(const std::string& path, const std::string& deck_path = {});
 
 /// The lab measurements `ref` selects (kind, particle or blend as a set, surface and funnel when
 /// given), in lab order. A valid campaign's references select exactly one.
