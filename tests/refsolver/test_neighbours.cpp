@@ -67,3 +67,39 @@ TEST_CASE("cell grid handles an exploded cloud and never pairs a body with itsel
   for (const auto& p : a) CHECK(c.group[p.i] != c.group[p.j]);
   CHECK(grid.cell_size() > 1.0);  // coarsened: at most 8 cells per sphere over a 2 km box
 }
+
+TEST_CASE("cell grid with fixed spheres (group -1): the same pairs as brute force, in order", "[neighbours]") {
+  // A board of fixed spheres (group -1, never paired with each other) under a few moving bodies,
+  // interleaved in index order so that a fixed sphere is sometimes i and sometimes j of a pair.
+  CellGrid grid;
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    Cloud c = random_cloud(900, 0.02, 0.4e-3, 1.0e-3, seed);
+    std::mt19937_64 g(seed);
+    int fixed = 0;
+    for (std::size_t i = 0; i < c.group.size(); ++i)
+      if (g() % 10 < (seed == 4 ? 10u : 8u)) {  // 80 % fixed; seed 4: all of them
+        c.group[i] = -1;
+        ++fixed;
+      }
+    for (double margin : {0.0, 0.5e-3}) {
+      std::vector<SpherePair> a, b;
+      grid.find_pairs(c.x, c.r, c.group, margin, a);
+      brute_force_pairs(c.x, c.r, c.group, margin, b);
+      INFO("seed " << seed << " margin " << margin << " fixed " << fixed);
+      REQUIRE(a.size() == b.size());
+      CHECK(a == b);
+      if (seed == 4) CHECK(a.empty());  // fixed spheres never pair with each other
+      if (seed == 1) {
+        CHECK(a.size() > 100);
+        // Some pairs have the fixed sphere first, some second: both orders are exercised.
+        int fixed_first = 0, fixed_second = 0;
+        for (const auto& p : a) {
+          fixed_first += c.group[p.i] == -1;
+          fixed_second += c.group[p.j] == -1;
+        }
+        CHECK(fixed_first > 10);
+        CHECK(fixed_second > 10);
+      }
+    }
+  }
+}

@@ -137,7 +137,7 @@ void System::Impl::rebuild() {
 void System::Impl::refresh_near_wall() {
   const std::size_t ns = st.sphere_count(), nw = walls.size();
   const auto& sc = st.sphere_constants;
-  near_wall.assign(ns, 0);
+  wall_spheres.clear();
   wall_ref_position = st.spheres.position;
   wall_ref_R.resize(nw);
   wall_ref_T.resize(nw);
@@ -170,7 +170,7 @@ void System::Impl::refresh_near_wall() {
       any = any || !hits.empty();
       if (wall_is_mesh[w]) {
         // The triangles within the skin: every one that can come within the range while the
-        // filter holds (same bound as near_wall's). Same tests as the query, at the larger range.
+        // filter holds (same bound as wall_spheres'). Same tests as the query, at the larger range.
         wall_tri_begin[k] = static_cast<std::uint32_t>(wall_tri.size());
         walls.mesh_candidates(static_cast<int>(w), p, cr + reach, wall_tri);
         wall_tri_end[k] = static_cast<std::uint32_t>(wall_tri.size());
@@ -181,7 +181,7 @@ void System::Impl::refresh_near_wall() {
         wall_near[k] = wall_is_plane[w] || !hits.empty();
       }
     }
-    near_wall[s] = any ? 1 : 0;
+    if (any) wall_spheres.push_back(static_cast<int>(s));
   }
   if (walls_static) return;
   // Lever arm of a wall rotation: the largest distance of a sphere from a wall's origin.
@@ -236,8 +236,8 @@ void System::Impl::wall_forces() {
   new_wall_contacts.clear();
   new_wall_history.clear();
   std::size_t o = 0;  // cursor in the previous step's contacts (sorted by sphere, key)
-  for (std::size_t s = 0; s < ns; ++s) {
-    if (!near_wall[s]) continue;
+  for (const int si : wall_spheres) {
+    const auto s = static_cast<std::size_t>(si);
     const double cr = sc.contact_radius[s];
     const Vec3& p = st.spheres.position[s];
     hits.clear();
@@ -358,8 +358,7 @@ void System::Impl::step() {
     }
     batched = 0;
   };
-  for (std::size_t i = 0; i < nb; ++i) {
-    if (any_fixed && is_fixed(i)) continue;
+  for_each_free_body(nb, [&](std::size_t i) {
     const Vec3 v = b.velocity[i] + (h * bc.inv_mass[i]) * b.force[i];
     b.velocity[i] = v;
     b.position[i] += dt * v;
@@ -371,7 +370,7 @@ void System::Impl::step() {
       L_world[i] = L;
       b.angular_velocity[i] = w;
       integrator::rotate_isotropic(b.orientation[i], w, dt);
-      continue;
+      return;
     }
     integrator::angular_kick(b.orientation[i], b.angular_momentum[i], b.torque[i], h);
     batch_q[batched] = &b.orientation[i];
@@ -379,7 +378,7 @@ void System::Impl::step() {
     batch_inv[batched] = &bc.inv_inertia[i];
     batch_body[batched] = static_cast<int>(i);
     if (++batched == kRotationBatch) finish_rotations();
-  }
+  });
   finish_rotations();
   ++steps;
   t = static_cast<double>(steps) * dt;
@@ -390,20 +389,19 @@ void System::Impl::step() {
   maybe_rebuild();
   compute_forces();
   // Second half kick with the new forces.
-  for (std::size_t i = 0; i < nb; ++i) {
-    if (any_fixed && is_fixed(i)) continue;
+  for_each_free_body(nb, [&](std::size_t i) {
     b.velocity[i] += (h * bc.inv_mass[i]) * b.force[i];
     if (isotropic[i]) {
       const Vec3 L = L_world[i] + h * b.torque[i];
       L_world[i] = L;
       b.angular_velocity[i] = L * bc.inv_inertia[i][0];
       b.angular_momentum[i] = integrator::rotate_to_body(b.orientation[i], L);
-      continue;
+      return;
     }
     integrator::angular_kick(b.orientation[i], b.angular_momentum[i], b.torque[i], h);
     b.angular_velocity[i] = integrator::world_angular_velocity(
         b.orientation[i], b.angular_momentum[i], bc.inv_inertia[i]);
-  }
+  });
   check_finite();
   if (steps % check_every == 0) check_energy();
 }
@@ -425,13 +423,9 @@ void System::Impl::check_finite() const {
   double sum = 0.0;
   // Fixed bodies are not integrated (a follower's pose comes from its geometry's, finite): the
   // sum runs over the others, listed at each rebuild (a static board is most of the bodies).
-  if (any_fixed && free_bodies_of == nb) {
-    for (const int i : free_bodies)
-      sum += st.bodies.position[i].sum() + st.bodies.velocity[i].sum() + st.bodies.angular_momentum[i].sum();
-  } else {
-    for (std::size_t i = 0; i < nb; ++i)
-      sum += st.bodies.position[i].sum() + st.bodies.velocity[i].sum() + st.bodies.angular_momentum[i].sum();
-  }
+  for_each_free_body(nb, [&](std::size_t i) {
+    sum += st.bodies.position[i].sum() + st.bodies.velocity[i].sum() + st.bodies.angular_momentum[i].sum();
+  });
   if (std::isfinite(sum)) return;
   for (std::size_t i = 0; i < nb; ++i) {
     const Vec3* fields[] = {&st.bodies.position[i], &st.bodies.velocity[i],

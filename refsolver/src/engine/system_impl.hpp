@@ -139,6 +139,17 @@ struct System::Impl {
   /// Bodies that are not fixed, listed at each rebuild for free_bodies_of bodies (check_finite).
   std::vector<int> free_bodies;
   std::size_t free_bodies_of = 0;
+  /// f(i) for every body that is not fixed, in index order: from free_bodies while it covers all
+  /// nb bodies (a static cluster board is most of a board test's bodies), else by checking each.
+  template <class F>
+  void for_each_free_body(std::size_t nb, F&& f) const {
+    if (any_fixed && free_bodies_of == nb) {
+      for (const int i : free_bodies) f(static_cast<std::size_t>(i));
+      return;
+    }
+    for (std::size_t i = 0; i < nb; ++i)
+      if (!any_fixed || !is_fixed(i)) f(i);
+  }
   std::vector<PairConst> pair_const;  // per pair, set at rebuild (engine/pairs.cpp)
   bool any_jkr_fast = false;          // some pair_const[k].jkr_fast (the blocked one-thread pass)
   // per pair, (c_i + c_j + range_ij)^2, m^2: beyond it the pair does not interact. Apart from
@@ -152,11 +163,13 @@ struct System::Impl {
   std::vector<double> scratch_cutoff2;
 
   // --- walls ---
-  // Near-wall filter (engine/step.cpp, refresh_near_wall): near_wall[s] = 1 when sphere s may
-  // touch a wall before the filter expires. It was built from the spheres at wall_ref_position
-  // and the walls at the poses wall_ref_R, wall_ref_T, with a reach of one skin; it stays valid
-  // while a sphere's motion plus a wall's motion, relative to each other, stays below the skin.
-  std::vector<unsigned char> near_wall;
+  // Near-wall filter (engine/step.cpp, refresh_near_wall): wall_spheres lists, in sphere order,
+  // the spheres that may touch a wall before the filter expires; wall_forces visits only those
+  // (a cluster board's fixed spheres, most of a board test's, ignore walls and are never in it).
+  // It was built from the spheres at wall_ref_position and the walls at the poses wall_ref_R,
+  // wall_ref_T, with a reach of one skin; it stays valid while a sphere's motion plus a wall's
+  // motion, relative to each other, stays below the skin.
+  std::vector<int> wall_spheres;
   // Per (sphere s, wall w), at s * walls.size() + w, set by the same refresh: wall_near says wall w
   // may touch sphere s before the filter expires (planes: always, being one-sided; boxes and
   // cylinders: a hit within the skin at the refresh; meshes: a triangle within the skin). For a
@@ -200,7 +213,7 @@ struct System::Impl {
   /// Rebuild the Verlet list if some sphere moved more than skin / 2; keeps history by key.
   void maybe_rebuild();
   void rebuild();
-  /// Recompute near_wall from the current spheres and walls (done by rebuild, and when the walls'
+  /// Recompute wall_spheres from the current spheres and walls (done by rebuild, and when the walls'
   /// motion since the last refresh uses up the skin).
   void refresh_near_wall();
   /// Upper bound on how far any sphere centre, seen in any moving wall's own frame, can have

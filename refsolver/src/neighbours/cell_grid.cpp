@@ -72,7 +72,15 @@ void CellGrid::find_pairs(std::span<const Eigen::Vector3d> centres, std::span<co
     scratch_.assign(cell_start_.begin(), cell_start_.end() - 1);
     for (int i = 0; i < n; ++i) sorted_[scratch_[cell_of_[i]]++] = i;
   }
+  // A sphere of group -1 is never the one scanned: its partners are of other groups, and each
+  // finds it from its own side, whatever the order of the two; so the pairs come out of order
+  // and are sorted at the end (only then: a list without -1 is ordered as it is built).
+  bool any_static = false;
   for (int i = 0; i < n; ++i) {
+    if (group[i] == -1) {
+      any_static = true;
+      continue;
+    }
     const long c = cell_of_[i];
     const long cx = c % dims[0], cy = (c / dims[0]) % dims[1], cz = c / (dims[0] * dims[1]);
     scratch_.clear();
@@ -82,14 +90,16 @@ void CellGrid::find_pairs(std::span<const Eigen::Vector3d> centres, std::span<co
           const long cc = (z * dims[1] + y) * dims[0] + x;
           for (int s = cell_start_[cc]; s < cell_start_[cc + 1]; ++s) {
             const int j = sorted_[s];
-            if (j > i && group[j] != group[i] &&
+            if ((j > i || group[j] == -1) && group[j] != group[i] &&
                 close(centres[i], centres[j], radius[i] + radius[j] + margin))
               scratch_.push_back(j);
           }
         }
     std::sort(scratch_.begin(), scratch_.end());
-    for (int j : scratch_) out.push_back({i, j});
+    for (int j : scratch_) out.push_back(j > i ? SpherePair{i, j} : SpherePair{j, i});
   }
+  if (any_static)
+    std::sort(out.begin(), out.end(), [](const SpherePair& a, const SpherePair& b) { return a.key() < b.key(); });
 }
 
 }  // namespace demcal::refsolver

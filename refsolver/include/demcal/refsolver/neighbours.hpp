@@ -40,6 +40,9 @@ class CellGrid {
   /// (contact radii), margin >= 0 in m, group = owning body. All spans have the same length and
   /// every centre must be finite. The grid cell edge is 2 max(radius) + margin, enlarged if the
   /// spheres' bounding box would need more than 8 cells per sphere (a sparse or exploded system).
+  /// Group -1 holds spheres that never pair with each other (the engine's fixed particles: a
+  /// cluster board's thousands of spheres): only the other spheres' cells are scanned, so a
+  /// search costs the moving spheres' neighbourhoods, not the board's. Same pairs, same order.
   void find_pairs(std::span<const Eigen::Vector3d> centres, std::span<const double> radius,
                   std::span<const int> group, double margin, std::vector<SpherePair>& out);
 
