@@ -2,11 +2,15 @@
 // the repeat cache that lets a campaign resume, and a known trend read from the monotone regression.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
 
+#include <fmt/format.h>
+
 #include "demcal/calib/param_path.hpp"
+#include "demcal/io/deck_xml.hpp"
 #include "demcal/calib/repeat_cache.hpp"
 #include "demcal/calib/solve.hpp"
 #include "demcal/calib/sweep.hpp"
@@ -203,6 +207,42 @@ TEST_CASE("solve: the restitution that gives a rebound height, and what it cost"
   CHECK(r.evaluations.size() <= 10);
   CHECK(r.bracket.first <= r.estimate);
   CHECK(r.bracket.second >= r.estimate);
+  CHECK_THAT(r.message, !Catch::Contains("know the mean"));  // one exact repeat: nothing to say
+}
+
+TEST_CASE("solve: a tolerance met on the seeds' mean but finer than the repeats know it says so",
+          "[solve]") {
+  // A Kung Pao chicken die dropped on PMMA bounces 50 +- 25 mm from one orientation to the next:
+  // 10 repeats know the mean to about +- 16 mm, yet on common seeds the search meets 0.5 mm.
+  const io::Deck deck = io::read_deck_or_throw(std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/deck.xml");
+  calib::TestSpec spec;
+  spec.kind = "drop";
+  spec.particle = "Chicken";
+  spec.surface = "PMMA";
+  spec.setup["drop_height"] = 0.3;
+  calib::SolveOptions o;
+  o.parameter = "interaction:Chicken:PMMA:restitution";
+  o.lower = 0.2;
+  o.upper = 0.8;
+  o.target = 0.0505;
+  o.tolerance = 0.0005;
+  o.test.repeats = 10;
+  o.test.jobs = 1;
+  const calib::SolveResult r = calib::solve_parameter(deck, spec, o);
+  INFO(r.text());
+  REQUIRE(r.converged);
+  REQUIRE(std::abs(r.residual) <= o.tolerance);
+  const auto at = std::find_if(r.evaluations.begin(), r.evaluations.end(),
+                               [&](const auto& e) { return e.parameter == r.estimate; });
+  REQUIRE(at != r.evaluations.end());
+  const double u95 = 1.959963984540054 * at->measurement.std_error;
+  REQUIRE(u95 > 10 * o.tolerance);  // the case is what it claims
+  CHECK_THAT(r.message, Catch::Contains("but its 10 repeats know the mean only to +- ") &&
+                            Catch::Contains(fmt::format("about {} repeats would know the mean to the tolerance",
+                                                        static_cast<long>(std::ceil(10 * std::pow(u95 / o.tolerance, 2))))));
+  // A tolerance wider than that: no such remark.
+  o.tolerance = 1.5 * u95;
+  CHECK_THAT(calib::solve_parameter(deck, spec, o).message, !Catch::Contains("know the mean"));
 }
 
 TEST_CASE("solve: bounds that do not bracket the target say which way to widen", "[solve][slow]") {

@@ -159,6 +159,17 @@ SolveResult solve_parameter(const io::Deck& deck, const TestSpec& spec, const So
     return std::abs(p.parameter - r.estimate) < std::abs(q.parameter - r.estimate);
   });
   r.estimate_std_error = slope != 0 ? at->measurement.std_error / std::abs(slope) : std::numeric_limits<double>::quiet_NaN();
+  // With common random numbers the response is smooth in the parameter, so the search meets a
+  // tolerance on its own seeds' mean even when those repeats know the true mean far less well (a
+  // roll on a cluster board scattering by 76 mm, 200 repeats, a 1.9 mm tolerance): say so, with
+  // the repeats that would know the mean to the tolerance, as a validation would ask for.
+  const Measurement& m = at->measurement;  // the best point, when the tolerance was met
+  const double u95 = 1.959963984540054 * m.std_error;
+  if (converged && m.repeats_ok > 1 && std::isfinite(u95) && u95 > r.tolerance && r.tolerance > 0)
+    end += fmt::format("; but its {} repeats know the mean only to +- {:.3g}{} (95 %): the target is met on these "
+                       "seeds, and about {} repeats would know the mean to the tolerance",
+                       m.repeats_ok, u95 / mf, unit,
+                       static_cast<long>(std::ceil(m.repeats_ok * (u95 / r.tolerance) * (u95 / r.tolerance))));
   return finish(converged, end);
 }
 
