@@ -164,12 +164,10 @@ SolveResult solve_parameter(const io::Deck& deck, const TestSpec& spec, const So
   // roll on a cluster board scattering by 76 mm, 200 repeats, a 1.9 mm tolerance): say so, with
   // the repeats that would know the mean to the tolerance, as a validation would ask for.
   const Measurement& m = at->measurement;  // the best point, when the tolerance was met
-  const double u95 = 1.959963984540054 * m.std_error;
-  if (converged && m.repeats_ok > 1 && std::isfinite(u95) && u95 > r.tolerance && r.tolerance > 0)
+  if (converged && r.tolerance > 0 && m.half_width_95() > r.tolerance)
     end += fmt::format("; but its {} repeats know the mean only to +- {:.3g}{} (95 %): the target is met on these "
                        "seeds, and about {} repeats would know the mean to the tolerance",
-                       m.repeats_ok, u95 / mf, unit,
-                       static_cast<long>(std::ceil(m.repeats_ok * (u95 / r.tolerance) * (u95 / r.tolerance))));
+                       m.repeats_ok, m.half_width_95() / mf, unit, m.repeats_for_half_width(r.tolerance));
   return finish(converged, end);
 }
 

@@ -8,10 +8,6 @@
 #include "stage_context.hpp"
 
 namespace demcal::calib {
-namespace {
-constexpr double kZ95 = 1.959963984540054;  // two-sided 95 % point of the normal distribution
-}  // namespace
-
 namespace campaign_run {
 
 namespace {
@@ -115,7 +111,7 @@ ComparisonRow judged_row(const StageContext& c, const CampaignStage& s, std::siz
   if (!tol) return row;
   row.tolerance = tol->relative ? tol->value * std::abs(lab.value) : tol->value;
   // One repeat gives no spread: its reading is taken at its word.
-  row.uncertainty = m.repeats_ok > 1 && std::isfinite(m.std_error) ? kZ95 * m.std_error : 0.0;
+  row.uncertainty = m.half_width_95();
   const double miss = m.repeats_ok > 0 ? std::abs(m.value - lab.value) : NAN;
   row.verdict = judge_comparison(miss, row.uncertainty, *row.tolerance);
   row.within_tolerance = miss <= *row.tolerance;
@@ -203,7 +199,7 @@ ComparisonRow::Verdict judge_comparison(double miss, double uncertainty, double 
 
 int ComparisonRow::repeats_for_tolerance() const {
   if (verdict != Verdict::undecided || !tolerance || !(*tolerance > 0)) return 0;
-  const double r = uncertainty / *tolerance;
+  const double r = uncertainty / *tolerance;  // the row's own half-width (a caller may set it)
   return static_cast<int>(std::ceil(simulated.repeats_ok * r * r));
 }
 

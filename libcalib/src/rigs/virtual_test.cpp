@@ -163,6 +163,16 @@ double setup_value(const Rig& rig, const TestSpec& spec, std::string_view name) 
 
 double Measurement::display_value() const { return value / io::display_factor(display_unit, dimension); }
 
+double Measurement::half_width_95() const {
+  constexpr double kZ95 = 1.959963984540054;  // two-sided 95 % point of the normal distribution
+  return repeats_ok > 1 && std::isfinite(std_error) ? kZ95 * std_error : 0.0;
+}
+
+int Measurement::repeats_for_half_width(double tolerance) const {
+  const double r = half_width_95() / tolerance;
+  return static_cast<int>(std::ceil(repeats_ok * r * r));
+}
+
 std::string Measurement::text() const {
   const double f = io::display_factor(display_unit, dimension);
   const std::string unit = display_unit.empty() ? "" : " " + display_unit;

@@ -147,6 +147,12 @@ struct Measurement {
 
   /// The value in the display unit (e.g. degrees).
   double display_value() const;
+  /// SI, the 95 % half-width of the mean, 1.96 x std_error (normal); 0 below two successful
+  /// repeats (one reading has no spread to judge by).
+  double half_width_95() const;
+  /// The repeats that would know the mean to +- `tolerance` (SI, > 0) at 95 %, the spread taken as
+  /// measured: n (half_width_95 / tolerance)^2, rounded up.
+  int repeats_for_half_width(double tolerance) const;
   std::string text() const;
   std::string json() const;
 };
