@@ -163,8 +163,11 @@ SolveResult solve_parameter(const io::Deck& deck, const TestSpec& spec, const So
   // tolerance on its own seeds' mean even when those repeats know the true mean far less well (a
   // roll on a cluster board scattering by 76 mm, 200 repeats, a 1.9 mm tolerance): say so, with
   // the repeats that would know the mean to the tolerance, as a validation would ask for.
-  const Measurement& m = at->measurement;  // the best point, when the tolerance was met
-  if (converged && r.tolerance > 0 && m.half_width_95() > r.tolerance)
+  // Only where the tolerance was met (a bracket that narrowed past xtol did not meet it, and its
+  // estimate is interpolated): there the point nearest the estimate is the one that met it.
+  const Measurement& m = at->measurement;
+  const bool met = converged && std::abs(r.residual) <= r.tolerance;
+  if (met && r.tolerance > 0 && m.half_width_95() > r.tolerance)
     end += fmt::format("; but its {} repeats know the mean only to +- {:.3g}{} (95 %): the target is met on these "
                        "seeds, and about {} repeats would know the mean to the tolerance",
                        m.repeats_ok, m.half_width_95() / mf, unit, m.repeats_for_half_width(r.tolerance));
