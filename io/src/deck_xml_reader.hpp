@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "deck_xml_internal.hpp"
+#include "diagnostics_internal.hpp"
 #include "value_range.hpp"
 #include "demcal/io/deck_xml.hpp"
 #include "demcal/io/units.hpp"
@@ -17,8 +18,6 @@ namespace demcal::io::detail {
 
 using tinyxml2::XMLAttribute;
 using tinyxml2::XMLElement;
-
-inline std::string quote(std::string_view s) { return quote_found(s); }
 
 class DeckReader {
  public:

@@ -82,8 +82,6 @@ using tinyxml2::XMLElement;
 /// Blend fractions must sum to 1 within this (0.5 %), as in lab files.
 constexpr double kBlendSumTolerance = 0.005;
 
-std::string quote(std::string_view s) { return quote_found(s); }
-
 /// Six significant digits: a sum of fractions as the user would write it (0.9, not 0.8999999999999999).
 std::string short_number(double v) {
   char buf[32];

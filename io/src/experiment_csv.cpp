@@ -12,8 +12,6 @@ namespace demcal::io::experiment_detail {
 
 namespace {
 
-std::string quote(std::string_view s) { return quote_found(s); }
-
 /// A cell without surrounding blanks, and without the double quotes a spreadsheet may put around it.
 std::string_view cell_text(std::string_view s) {
   s = trim(s);

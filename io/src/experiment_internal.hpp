@@ -11,10 +11,12 @@
 #include <vector>
 
 #include "demcal/io/experiment.hpp"
+#include "diagnostics_internal.hpp"
 #include "value_range.hpp"
 
 namespace demcal::io::experiment_detail {
 
+using detail::quote;
 using detail::Range;
 using detail::SetupSpec;
 

@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "deck_xml_internal.hpp"
+#include "diagnostics_internal.hpp"
 #include "value_range.hpp"
 #include "demcal/io/units.hpp"
 
@@ -77,6 +78,7 @@ using detail::kPoisson;
 using detail::kPositive;
 using detail::kStartAngle;
 using detail::kUnitFraction;
+using detail::quote;
 using detail::Range;
 using detail::SetupSpec;
 constexpr Range kBlendFraction{0.0, 1.0, true, false, "a fraction in (0, 1] (or (0, 100] %)"};
@@ -111,8 +113,6 @@ std::vector<SetupSpec> setup_specs(LabKind k) {
 Dimension value_dimension(LabKind k) {
   return (k == LabKind::sliding || k == LabKind::repose) ? Dimension::angle : Dimension::length;
 }
-
-std::string quote(std::string_view s) { return quote_found(s); }
 
 std::string join(const std::vector<std::string>& names) { return join_names(names); }
 
