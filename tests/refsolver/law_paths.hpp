@@ -8,6 +8,8 @@
 // Hertz) but sends every sphere-sphere pair through ContactTable::compute instead of the inline
 // kernel; the two runs then differ only by rounding, which the contacts amplify. The test compares
 // that difference with the law's own effect (the run with the law against the run without it).
+// Also the bodies' state after a run (state_after), which each law's "bit for bit" test compares
+// between the law at 0 and no law at all.
 #pragma once
 
 #include <algorithm>
@@ -47,6 +49,18 @@ inline double max_distance(const std::vector<refsolver::Vec3>& a,
   for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
     m = std::max(m, (a[i] - b[i]).norm());
   return m;
+}
+
+/// Every body's position, velocity and angular velocity (x, y, z each, in body order) after
+/// stepping a System of `d` to `t` (s, within half a step).
+inline std::vector<double> state_after(const io::Deck& d, double t) {
+  refsolver::System s(d);
+  while (s.time() < t - 0.5 * s.time_step()) s.step();
+  std::vector<double> out;
+  for (std::size_t b = 0; b < s.body_count(); ++b)
+    for (const auto& v : {s.position(b), s.velocity(b), s.angular_velocity(b)})
+      out.insert(out.end(), {v.x(), v.y(), v.z()});
+  return out;
 }
 
 }  // namespace demcal::test

@@ -221,13 +221,7 @@ TEST_CASE("kinetic friction with reduction 0 gives the base model's trajectory b
     io::Deck d = table_deck(std::atan(0.35), 0.3, r_kin, 0.05);
     verify::add_particle(d, {0.05, 0, 0.01}, {0, 0, -0.5});
     verify::add_particle(d, {0.05, 0.002, 0.03}, {0, 0, -1.5});
-    refsolver::System s(d);
-    step_to(s, 0.05);
-    std::vector<double> out;
-    for (std::size_t b = 0; b < s.body_count(); ++b)
-      for (const auto& v : {s.position(b), s.velocity(b), s.angular_velocity(b)})
-        out.insert(out.end(), {v.x(), v.y(), v.z()});
-    return out;
+    return test::state_after(d, 0.05);
   };
   const auto base = run(-1.0), zero = run(0.0);
   REQUIRE(base.size() == zero.size());

@@ -169,13 +169,7 @@ TEST_CASE("viscoelastic damping with time 0 gives the base model's trajectory bi
     verify::add_plane(d, {0, 0, 0}, {0, 0, 1});
     verify::add_particle(d, {0, 0, 0.006}, {0.1, 0, -0.5}, {1, 2, 3});
     verify::add_particle(d, {0.002, 0, 0.02}, {0, 0, -1.5});
-    refsolver::System sys(d);
-    step_to(sys, 0.02);
-    std::vector<double> out;
-    for (std::size_t b = 0; b < sys.body_count(); ++b)
-      for (const auto& x : {sys.position(b), sys.velocity(b), sys.angular_velocity(b)})
-        out.insert(out.end(), {x.x(), x.y(), x.z()});
-    return out;
+    return test::state_after(d, 0.02);
   };
   const auto base = run(-1.0), zero = run(0.0);
   REQUIRE(base.size() == zero.size());

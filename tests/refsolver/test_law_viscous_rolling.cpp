@@ -143,13 +143,7 @@ TEST_CASE("viscous rolling with time 0 gives the base model's trajectory bit for
     io::Deck d = rolling_deck(t_v, 0.3, 0.05);
     verify::add_particle(d, {0.1, 0, 0.012}, {0, 0, -0.5}, {1, 2, 3});
     verify::add_particle(d, {0.1, 0.002, 0.03}, {0, 0, -1.5}, {-3, 0, 1});
-    refsolver::System s(d);
-    step_to(s, 0.05);
-    std::vector<double> out;
-    for (std::size_t b = 0; b < s.body_count(); ++b)
-      for (const auto& v : {s.position(b), s.velocity(b), s.angular_velocity(b)})
-        out.insert(out.end(), {v.x(), v.y(), v.z()});
-    return out;
+    return test::state_after(d, 0.05);
   };
   const auto base = run(-1.0), zero = run(0.0);
   REQUIRE(base.size() == zero.size());
