@@ -323,3 +323,84 @@ TEST_CASE("campaign: a LIGGGHTS run ended by a signal is not kept, and resume ru
   CHECK(r2.stages[1].simulations == 3);           // the signalled ones, run again
   CHECK(r2.stages[1].failed_simulations == 3);
 }
+
+TEST_CASE("campaign: a LIGGGHTS the shell cannot run stops the campaign, keeps nothing, and resume runs it", "[campaign]") {
+  // A script whose #! interpreter does not exist: the shell says "not found" (exit code 127) for
+  // every run. That is the installation's fault, not the scene's: not N failed repeats, not kept.
+  const calib::CampaignFile campaign = two_engine_campaign();
+  const Scratch tmp("not-runnable");
+  fs::create_directories(tmp.bin);
+  const fs::path bad = tmp.bin / "badlmp";
+  std::ofstream(bad) << "#!/nonexistent/interp\n";
+  fs::permissions(bad, fs::perms::owner_all, fs::perm_options::add);
+  calib::CampaignOptions o = options_in(tmp.dir);
+  o.liggghts_command = bad.string();
+  try {
+    calib::run_campaign(campaign, ball_deck(), drop_lab(), o);
+    FAIL("a campaign ran on a LIGGGHTS the shell cannot run");
+  } catch (const calib::LiggghtsNotRunnable& e) {  // an std::invalid_argument: exit code 2
+    const std::string what = e.what();
+    INFO(what);
+    CHECK(what.find("camp.xml:") == 0);
+    CHECK(what.find("stage 'e-liggghts' runs on LIGGGHTS") != std::string::npos);
+    CHECK(what.find("the LIGGGHTS executable " + bad.string() + " could not be run (exit code 127") != std::string::npos);
+    CHECK(what.find("--resume") != std::string::npos);
+    CHECK(what.find('\n') == std::string::npos);
+  }
+  // The bundled stage before it finished and is on disk; of the LIGGGHTS stage nothing is.
+  CHECK(results_of(tmp.dir).at("stages").size() == 1);
+  CHECK(entries(tmp.dir / "simulations") == 3);
+
+  // Resumed with a LIGGGHTS that runs (here one that reports an error of its own): the bundled
+  // repeats from the store, the LIGGGHTS ones run now, none replayed from the failed start.
+  calib::CampaignOptions again = o;
+  again.resume = true;
+  again.liggghts_command = fake_liggghts(tmp.bin, "echo 'ERROR: Lost atoms: original 1 current 0'; exit 3");
+  const calib::CampaignResult r = calib::run_campaign(campaign, ball_deck(), drop_lab(), again);
+  INFO(r.text());
+  CHECK(r.reused == 3);
+  REQUIRE(r.stages.size() == 2);
+  REQUIRE(r.stages[1].failure_reasons.size() == 1);
+  CHECK(r.stages[1].failure_reasons[0].first.find("LIGGGHTS failed (exit code 3)") == 0);
+  CHECK(entries(tmp.dir / "simulations") == 6);
+
+  // A folder passes the test for an executable (a folder's x bit lets one enter it): refused
+  // before anything runs or is written.
+  const Scratch tmp2("folder");
+  fs::create_directories(tmp2.bin);
+  calib::CampaignOptions o2 = options_in(tmp2.dir);
+  o2.liggghts_command = tmp2.bin.string();
+  try {
+    calib::run_campaign(campaign, ball_deck(), drop_lab(), o2);
+    FAIL("a campaign ran with a folder as its LIGGGHTS");
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    INFO(what);
+    CHECK(what.find("stage 'e-liggghts' runs on LIGGGHTS") != std::string::npos);
+    CHECK(what.find(tmp2.bin.string() + " is a folder, not an executable") != std::string::npos);
+  }
+  CHECK_FALSE(fs::exists(tmp2.dir));
+}
+
+TEST_CASE("campaign: a LIGGGHTS failure's reason is one line, kept and printed without a line break", "[campaign]") {
+  // No ERROR line: the reason is the run's last lines, joined; blank lines and the final newline
+  // would otherwise split the stage's summary line and stay in every stored repeat.
+  const calib::CampaignFile campaign = two_engine_campaign();
+  const Scratch tmp("reason-line");
+  calib::CampaignOptions o = options_in(tmp.dir);
+  o.liggghts_command = fake_liggghts(tmp.bin, "echo 'first line'; echo; echo 'last line  '; exit 3");
+  const calib::CampaignResult r = calib::run_campaign(campaign, ball_deck(), drop_lab(), o);
+  REQUIRE(r.stages.size() == 2);
+  const std::string expected = "LIGGGHTS failed (exit code 3): first line | last line";
+  REQUIRE(r.stages[1].failure_reasons.size() == 1);
+  CHECK(r.stages[1].failure_reasons[0].first == expected);
+  const nlohmann::json j = results_of(tmp.dir);
+  const auto& repeat = j.at("stages")[1].at("sweeps")[0].at("points")[0].at("measurement").at("repeats")[0];
+  CHECK(repeat.at("failure") == expected);  // as kept in results.json and in the store
+  for (const auto& e : fs::directory_iterator(tmp.dir / "simulations")) {
+    const auto entry = nlohmann::json::parse(io::read_file(e.path().string()));
+    if (!entry.at("ok").get<bool>()) CHECK(entry.at("failure") == expected);
+  }
+  const std::string summary = r.stages[1].summary();
+  CHECK(summary.find("3 of 3 simulations failed: " + expected + " (x3)\n") != std::string::npos);
+}

@@ -270,3 +270,42 @@ TEST_CASE("demcal calibrate --deck: the same stages on another deck, such as a c
   CHECK(missing.err.find(dir + "/none.xml") != std::string::npos);
   CHECK(!fs::exists(dir + "/none"));
 }
+
+TEST_CASE("demcal calibrate --liggghts: an executable the shell cannot run, or a folder, is exit code 2", "[cli][calibrate]") {
+  // Nothing runs on LIGGGHTS here: a script whose #! interpreter is missing, and a folder.
+  const std::string dir = demcal::test::fresh_temp_dir("liggghts-not-runnable");
+  const std::string sample = std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/";
+  const std::string campaign = dir + "/campaign.xml";
+  std::ofstream(campaign) << R"(<campaign format="demcal-campaign" version="1" name="on liggghts">
+  <deck href=")" << sample << R"(deck.xml"/>
+  <lab href=")" << sample << R"(lab.xml"/>
+  <defaults repeats="2" seed="1"/>
+  <stage name="e" method="sweep" engine="liggghts">
+    <parameter path="interaction:Peanut:PMMA:restitution" values="0.2:0.4:0.1"/>
+    <measurement kind="drop" particle="Peanut" surface="PMMA"/>
+    <fit model="linear" x="parameter"/>
+  </stage>
+</campaign>
+)";
+  const std::string bad = dir + "/badlmp";
+  std::ofstream(bad) << "#!/nonexistent/interp\n";
+  fs::permissions(bad, fs::perms::owner_all, fs::perm_options::add);
+  const auto r = run_demcal("calibrate " + campaign + " -o " + dir + "/out --liggghts " + bad);
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 2);
+  // Said once, naming the executable: not as six failed simulations of a stage.
+  const std::string said = "the LIGGGHTS executable " + bad + " could not be run (exit code 127";
+  const auto at = r.err.find(said);
+  CHECK(at != std::string::npos);
+  CHECK(r.err.find(said, at + 1) == std::string::npos);
+  CHECK(r.err.find("stage 'e' runs on LIGGGHTS") != std::string::npos);
+  CHECK(r.err.find("simulations failed") == std::string::npos);
+  CHECK(fs::is_empty(dir + "/out/simulations"));  // nothing kept for --resume to replay
+  CHECK(!fs::exists(dir + "/out/results.json"));
+
+  const auto folder = run_demcal("calibrate " + campaign + " -o " + dir + "/out2 --liggghts " + dir);
+  INFO(folder.out << folder.err);
+  CHECK(folder.exit_code == 2);
+  CHECK(folder.err.find(dir + " is a folder, not an executable") != std::string::npos);
+  CHECK(!fs::exists(dir + "/out2"));
+}

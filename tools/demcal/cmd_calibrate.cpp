@@ -48,7 +48,8 @@ void add_calibrate(CLI::App& app) {
       ->check(CLI::Range(0, 1024));
   app.add_flag("--resume", a->resume, "Continue a run in DIR, reusing its finished simulations");
   app.add_option("--liggghts", a->liggghts,
-                 "Stages with engine=\"liggghts\": the LIGGGHTS executable (default: liggghts on PATH)");
+                 "Stages with engine=\"liggghts\": the LIGGGHTS executable (default: liggghts on PATH); one the "
+                 "shell cannot run stops the campaign (exit code 2, nothing of that stage kept: --resume once it runs)");
   app.add_flag("--no-report", a->no_report, "Do not write report.html");
   app.add_flag("--json", a->json, "Print results.json instead of the summary");
   app.callback([a] {

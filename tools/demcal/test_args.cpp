@@ -94,7 +94,8 @@ void add_test_args(CLI::App& app, TestArgs& a, int default_repeats) {
       ->check(CLI::IsMember({"bundled", "liggghts"}));
   app.add_option("--mpi", a.mpi, "--engine liggghts: MPI ranks per simulation (default 1; > 1 runs mpirun -np N)")
       ->check(CLI::Range(1, 4096));
-  app.add_option("--liggghts", a.liggghts, "--engine liggghts: the executable (default: liggghts on PATH)");
+  app.add_option("--liggghts", a.liggghts,
+                 "--engine liggghts: the executable (default: liggghts on PATH; one the shell cannot run is exit code 2)");
   app.add_flag("--json", a.json, "Print the result as JSON");
 }
 

@@ -160,6 +160,17 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
     const io::Deck before = working;
     try {
       run_stage(c, out);
+    } catch (const LiggghtsNotRunnable& e) {
+      // No LIGGGHTS run can succeed: the campaign stops rather than record every repeat of this
+      // and each later LIGGGHTS stage as failed. Nothing of this stage is kept (the store holds
+      // none of those repeats), so the same command with --resume, once the executable runs,
+      // continues here.
+      throw LiggghtsNotRunnable(fmt::format(
+          "{}:{}: stage '{}' runs on LIGGGHTS, but {}; the campaign stopped there ({}): fix the executable "
+          "(--liggghts) and run the same command with --resume",
+          campaign.file, stage.source.line, stage.name, e.what(),
+          i == 0 ? std::string("no stage had finished")
+                 : fmt::format("the {} stage(s) before it are in {}", i, (out_dir / "results.json").string())));
     } catch (const std::exception& e) {
       out.ok = false;
       out.message = e.what();

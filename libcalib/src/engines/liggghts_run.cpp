@@ -38,22 +38,31 @@ std::string on_path(const std::string& name) {
   while (std::getline(ss, dir, ':')) {
     if (dir.empty()) continue;
     const fs::path p = fs::path(dir) / name;
-    if (::access(p.c_str(), X_OK) == 0) return p.string();
+    std::error_code ec;
+    if (::access(p.c_str(), X_OK) == 0 && !fs::is_directory(p, ec)) return p.string();  // as the shell skips folders
   }
   return "";
 }
 
-/// The first line of the log with "ERROR" (LIGGGHTS' own message), or its last lines.
+std::string trimmed(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  return b == std::string::npos ? "" : s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
+}
+
+/// The first line of the log with "ERROR" (LIGGGHTS' own message), or its last non-blank lines
+/// joined by " | ": one line either way, so that a summary that quotes it stays one line.
 std::string log_error(const fs::path& log) {
   std::ifstream in(log);
   std::string line, tail;
   std::vector<std::string> last;
   while (std::getline(in, line)) {
+    line = trimmed(line);
     if (line.find("ERROR") != std::string::npos) return line;
+    if (line.empty()) continue;
     last.push_back(line);
     if (last.size() > 5) last.erase(last.begin());
   }
-  for (const auto& l : last) tail += l + "\n";
+  for (const auto& l : last) tail += (tail.empty() ? "" : " | ") + l;
   return tail.empty() ? "(no output)" : tail;
 }
 
@@ -70,6 +79,11 @@ bool LiggghtsRunOptions::IsValid(std::string* error) const {
 std::string find_liggghts(const std::string& command) {
   const std::string name = command.empty() ? "liggghts" : command;
   if (name.find('/') != std::string::npos) {
+    std::error_code ec;
+    if (fs::is_directory(name, ec))
+      throw std::invalid_argument(fmt::format(
+          "LIGGGHTS executable {} is a folder, not an executable: give the path of the liggghts program itself "
+          "(Debian package `liggghts`: /usr/bin/liggghts)", name));
     if (::access(name.c_str(), X_OK) == 0) return name;
     throw std::invalid_argument(fmt::format(
         "LIGGGHTS executable {} is missing or not executable (Debian package `liggghts`: apt-get install liggghts)", name));
@@ -133,6 +147,14 @@ LiggghtsRun run_liggghts(const io::Deck& deck, const refsolver::Options& options
       throw LiggghtsInterrupted(fmt::format("LIGGGHTS was ended by signal {} ({})", signal, ::strsignal(signal)));
     }
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : status;
+    // 126 and 127 are the shell's own: it found no program to run (a script's `#!` interpreter
+    // missing counts as the script not found) or could not execute it. Nothing about the scene.
+    if (WIFEXITED(status) && (code == 126 || code == 127))
+      throw LiggghtsNotRunnable(fmt::format(
+          "the LIGGGHTS executable {}{} could not be run (exit code {}, the shell's \"{}\": {}): check that it is "
+          "the liggghts program and that it starts (an interpreter named on a script's #! line must exist)",
+          exe, mpirun.empty() ? "" : " (through " + mpirun + ")", code,
+          code == 127 ? "command not found" : "cannot execute", why));
     throw std::runtime_error(fmt::format("LIGGGHTS failed (exit code {}): {}", code, why));
   }
   try {

@@ -3,6 +3,7 @@
 // recorded per repeat, statistics over the successful ones.
 #include "demcal/calib/virtual_test.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -64,16 +65,27 @@ void measure_into(const Rig& rig, const RigScene& scene, const refsolver::Trajec
 }
 
 /// One repeat on LIGGGHTS: the same scene exported and run to its duration, measured the same way.
-void run_repeat_liggghts(const Rig& rig, RigScene& scene, const TestOptions& test, RepeatResult& out) {
+/// Returns LiggghtsNotRunnable's message when the executable could not be run (the repeat then
+/// failed with it, transient), "" otherwise.
+std::string run_repeat_liggghts(const Rig& rig, RigScene& scene, const TestOptions& test, RepeatResult& out) {
   LiggghtsRunOptions run;
   run.command = test.liggghts_command;
   run.mpi_ranks = test.mpi_ranks;
+  std::string not_runnable;
   guarded_repeat(out, [&] {
-    const LiggghtsRun r = run_liggghts(scene.deck, scene.options, run);
+    LiggghtsRun r;
+    try {
+      r = run_liggghts(scene.deck, scene.options, run);
+    } catch (const LiggghtsNotRunnable& e) {
+      not_runnable = out.failure = e.what();
+      out.transient = true;  // the installation's fault, not the scene's: never kept
+      return;
+    }
     out.simulated_time = r.trajectory.frames.empty() ? 0.0 : r.trajectory.frames.back().t;
     out.steps = r.steps;
     measure_into(rig, scene, r.trajectory, out);
   });
+  return not_runnable;
 }
 
 /// One repeat: run the scene on the bundled engine (one thread), measure it, fill `out`. Throws
@@ -326,6 +338,8 @@ std::vector<Measurement> run_virtual_tests(const std::vector<TestCase>& cases, c
 
   std::mutex store_mutex;
   std::string store_error;  // the first failure to keep a finished repeat: the store is incomplete
+  std::string not_runnable;  // LIGGGHTS could not be run (LiggghtsNotRunnable): the jobs left do not try
+  std::atomic<bool> cannot_run{false};
   const auto status = run_jobs(
       static_cast<int>(jobs.size()), options.jobs,
       [&](int j) {
@@ -335,9 +349,16 @@ std::vector<Measurement> run_virtual_tests(const std::vector<TestCase>& cases, c
         if (!options.vtk_dir.empty())
           vtk = cases.size() == 1 ? options.vtk_dir
                                   : (std::filesystem::path(options.vtk_dir) / fmt::format("case_{}", job.test)).string();
-        if (options.engine == "liggghts")
-          run_repeat_liggghts(*rig_of[job.test], job.scene, options, r);
-        else
+        if (options.engine == "liggghts") {
+          if (cannot_run) {
+            r.failure = "not run: the LIGGGHTS executable could not be run";
+            r.transient = true;
+          } else if (std::string why = run_repeat_liggghts(*rig_of[job.test], job.scene, options, r); !why.empty()) {
+            const std::lock_guard<std::mutex> lock(store_mutex);
+            if (not_runnable.empty()) not_runnable = why;
+            cannot_run = true;
+          }
+        } else
           run_repeat(*rig_of[job.test], job.scene, vtk, static_cast<int>(job.repeat), r);
         job.scene = RigScene{};  // free the scene's memory as soon as it has run
         if (options.cache && !r.transient) {
@@ -352,6 +373,7 @@ std::vector<Measurement> run_virtual_tests(const std::vector<TestCase>& cases, c
       },
       options.progress);
   (void)status;  // run_repeat already recorded every failure in the repeats
+  if (!not_runnable.empty()) throw LiggghtsNotRunnable(not_runnable);  // once, not as N failed repeats
   if (!store_error.empty())
     throw std::runtime_error("cannot keep finished simulations in the store (a resume would redo them): " + store_error);
   for (Measurement& m : out) summarise(m);

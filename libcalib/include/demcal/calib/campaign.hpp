@@ -224,7 +224,9 @@ struct CampaignResult {
 /// executable (or, for mpi > 1, mpirun) is not found: refused before anything runs or is written,
 /// naming the stage and the package to install, rather than failing that stage hours in. A LIGGGHTS
 /// run that fails (its exit status, no dump, an unusable trajectory) is a failed repeat like a
-/// bundled one: kept in the store with its reason and counted in StageOutcome::failure_reasons.
+/// bundled one: kept in the store with its reason and counted in StageOutcome::failure_reasons;
+/// a LIGGGHTS the shell cannot run (exit code 126, 127) keeps nothing and stops the campaign at
+/// that stage: LiggghtsNotRunnable (an std::invalid_argument) naming the stage and the executable.
 /// std::runtime_error when an output cannot be written.
 CampaignResult run_campaign(const CampaignFile& campaign, const io::Deck& deck, const io::LabData& lab,
                             const CampaignOptions& options);

@@ -52,8 +52,8 @@ struct LiggghtsRun {
 };
 
 /// The executable `command` ("" = "liggghts") resolves to: itself when it contains a '/', else
-/// the first match on PATH. Throws std::invalid_argument naming the Debian package when not found
-/// (the command maps it to exit code 2).
+/// the first match on PATH (folders skipped). Throws std::invalid_argument naming the Debian
+/// package when not found, not executable or a folder (the command maps it to exit code 2).
 std::string find_liggghts(const std::string& command = "");
 
 /// A LIGGGHTS process ended by a signal (the out-of-memory killer, a kill, Ctrl-C), not by its own
@@ -64,10 +64,20 @@ struct LiggghtsInterrupted : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The shell could not run the executable at all: exit code 127 (not found, such as a script whose
+/// `#!` interpreter is missing) or 126 (found but not executable). Nothing ran, so the run says
+/// nothing about the scene and no other run can succeed either: run_virtual_tests keeps no such
+/// repeat in its store and throws this once after the batch, and a campaign stops. An
+/// std::invalid_argument: the installation is bad input (exit code 2), as a missing one is.
+struct LiggghtsNotRunnable : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
 /// Export `deck` with `options` (duration, save_interval, time_step override the deck's when > 0),
-/// run it, read the dumps. Throws std::runtime_error when LIGGGHTS is missing or fails (with its
-/// exit code and the ERROR line of its log), LiggghtsInterrupted when a signal ended it, and
-/// std::invalid_argument for invalid run options.
+/// run it, read the dumps. Throws std::invalid_argument when LIGGGHTS is missing (find_liggghts)
+/// or for invalid run options, LiggghtsNotRunnable when the shell could not run it,
+/// std::runtime_error when it fails (with its exit code and the ERROR line of its log, or its last
+/// lines on one line), LiggghtsInterrupted when a signal ended it.
 LiggghtsRun run_liggghts(const io::Deck& deck, const refsolver::Options& options,
                          const LiggghtsRunOptions& run = {});
 

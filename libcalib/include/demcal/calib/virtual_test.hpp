@@ -191,7 +191,9 @@ double setup_value(const Rig& rig, const TestSpec& spec, std::string_view name);
 
 /// Run a virtual test: `repeats` scenes built with seeds seed, seed + 1, ..., run in parallel on the
 /// bundled engine, each measured; failures are recorded, not thrown (the Measurement says how many).
-/// Throws std::invalid_argument for a bad spec (unknown kind, particle, surface or set-up name).
+/// Throws std::invalid_argument for a bad spec (unknown kind, particle, surface or set-up name),
+/// and LiggghtsNotRunnable (an std::invalid_argument) after the batch when the shell could not run
+/// the LIGGGHTS executable (engine "liggghts"): such repeats are not kept in options.cache.
 Measurement run_virtual_test(const io::Deck& deck, const TestSpec& spec, const TestOptions& options = {});
 
 /// One test of a batch: the deck with its parameter values, and what to test on it.
@@ -206,8 +208,9 @@ struct TestCase {
 /// Run several virtual tests (the points of a sweep or a design) as one pool of simulations, so
 /// every core stays busy: cases.size() x options.repeats jobs, repeats of every case with the same
 /// seeds (common random numbers). Same results as run_virtual_test on each case in turn; progress
-/// counts all simulations. Throws std::invalid_argument for a bad spec before anything runs.
-/// With options.vtk_dir set, case i writes to DIR/case_I/repeat_K/.
+/// counts all simulations. Throws std::invalid_argument for a bad spec before anything runs, and
+/// LiggghtsNotRunnable as run_virtual_test does (once the first repeat met it, the jobs not yet
+/// started do not try). With options.vtk_dir set, case i writes to DIR/case_I/repeat_K/.
 std::vector<Measurement> run_virtual_tests(const std::vector<TestCase>& cases, const TestOptions& options = {});
 
 }  // namespace demcal::calib
