@@ -309,3 +309,20 @@ TEST_CASE("demcal calibrate --liggghts: an executable the shell cannot run, or a
   CHECK(folder.err.find(dir + " is a folder, not an executable") != std::string::npos);
   CHECK(!fs::exists(dir + "/out2"));
 }
+
+TEST_CASE("demcal calibrate -o: a folder that cannot be made is exit code 2 naming it, nothing written", "[cli][calibrate]") {
+  const std::string dir = demcal::test::fresh_temp_dir("bad-output");
+  const std::string file = dir + "/afile";
+  std::ofstream(file) << "not a folder\n";
+  for (const std::string& out : {file, file + "/sub", std::string("/proc/demcal-no-such-folder")}) {
+    const auto r = run_demcal("calibrate " + kCampaign + " -o " + out);
+    INFO(out << ": " << r.out << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("demcal: " + out + ": cannot create the output folder: ") != std::string::npos);
+    CHECK(r.out.empty());
+  }
+  const auto r = run_demcal("calibrate " + kCampaign + " -o " + file + "/sub");
+  CHECK(r.err.find(file + " is a file, not a folder") != std::string::npos);  // what is in the way
+  CHECK(slurp(file) == "not a folder\n");
+  CHECK(!fs::exists("/proc/demcal-no-such-folder"));
+}

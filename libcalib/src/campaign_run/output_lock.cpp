@@ -29,16 +29,36 @@ std::string holder_pid(int fd) {
   return s.substr(p + 4, end == std::string::npos ? std::string::npos : end - p - 4);
 }
 
+/// Why `dir` cannot be an output folder, for a reader: the file that is in the way (DIR itself, or
+/// a file on its path), else the system's reason.
+std::string why_not_a_folder(const std::filesystem::path& dir, const std::error_code& ec) {
+  for (std::filesystem::path p = dir; !p.empty(); p = p.parent_path()) {
+    std::error_code e;
+    if (std::filesystem::exists(p, e) && !std::filesystem::is_directory(p, e))
+      return p == dir ? "it is a file, not a folder" : fmt::format("{} is a file, not a folder", p.string());
+    if (p == p.parent_path()) break;
+  }
+  return ec.message();
+}
+
 }  // namespace
 
 OutputFolderLock::OutputFolderLock(const std::string& dir) {
+  // A folder that cannot be made or locked is a bad -o (exit code 2), named with the reason; nothing
+  // is written then.
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error(fmt::format("{}: cannot create the folder: {}", dir, ec.message()));
+  if (!ec && !std::filesystem::is_directory(dir, ec) && !ec) ec = std::make_error_code(std::errc::not_a_directory);
+  if (ec)
+    throw std::invalid_argument(fmt::format("{}: cannot create the output folder: {}: choose another output folder",
+                                            dir, why_not_a_folder(dir, ec)));
   const std::string path = (std::filesystem::path(dir) / kFileName).string();
   // O_CLOEXEC: a LIGGGHTS child must not inherit (and so prolong) the lock.
   fd_ = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw std::runtime_error(fmt::format("{}: cannot open the lock file: {}", path, std::strerror(errno)));
+  if (fd_ < 0)
+    throw std::invalid_argument(fmt::format("{}: cannot write into the output folder (its lock file {}: {}): choose "
+                                            "another output folder",
+                                            dir, kFileName, std::strerror(errno)));
   if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
     const std::string pid = holder_pid(fd_);

@@ -13,7 +13,9 @@ namespace demcal::calib::campaign_run {
 class OutputFolderLock {
  public:
   /// Creates DIR if needed and takes the lock. Throws std::invalid_argument naming the folder and
-  /// the pid of the run that holds it, std::runtime_error when the lock file cannot be opened.
+  /// the pid of the run that holds it, or naming the folder and why when it cannot be created (a
+  /// file of that name or on its path, /proc) or its lock file cannot be created (bad input: exit
+  /// code 2); std::runtime_error when the file system cannot lock.
   explicit OutputFolderLock(const std::string& dir);
   ~OutputFolderLock();
   OutputFolderLock(const OutputFolderLock&) = delete;

@@ -220,7 +220,8 @@ struct CampaignResult {
 /// Run every stage of the campaign (preset applied) and write the outputs of CampaignOptions.
 /// Throws std::invalid_argument for bad options, an unknown preset, a folder that holds earlier
 /// simulations while resume is false, a folder another run is writing into (it holds
-/// DIR/.demcal.lock; the message names its pid), or a stage on LIGGGHTS (engine="liggghts") when the
+/// DIR/.demcal.lock; the message names its pid), a folder that cannot be created or written (a
+/// file in the way: the message names the folder and what is in the way), or a stage on LIGGGHTS (engine="liggghts") when the
 /// executable (or, for mpi > 1, mpirun) is not found: refused before anything runs or is written,
 /// naming the stage and the package to install, rather than failing that stage hours in. A LIGGGHTS
 /// run that fails (its exit status, no dump, an unusable trajectory) is a failed repeat like a
