@@ -326,3 +326,32 @@ TEST_CASE("demcal calibrate -o: a folder that cannot be made is exit code 2 nami
   CHECK(slurp(file) == "not a folder\n");
   CHECK(!fs::exists("/proc/demcal-no-such-folder"));
 }
+
+TEST_CASE("demcal calibrate --resume into another campaign's folder is exit code 2, its results untouched",
+          "[cli][calibrate]") {
+  const std::string dir = demcal::test::fresh_temp_dir("other-campaign");
+  const std::string sample = std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/";
+  auto campaign = [&](const std::string& name) {
+    const std::string path = dir + "/" + name + ".xml";
+    std::ofstream(path) << R"(<campaign format="demcal-campaign" version="1" name=")" << name << R"(">
+  <deck href=")" << sample << R"(deck.xml"/>
+  <lab href=")" << sample << R"(lab.xml"/>
+  <defaults repeats="1" seed="1"/>
+  <stage name="check" method="validate" tolerance="50 %">
+    <measurement kind="drop" particle="Peanut" surface="PMMA"/>
+  </stage>
+</campaign>
+)";
+    return path;
+  };
+  const std::string a = campaign("camp-a"), b = campaign("camp-b");
+  REQUIRE(run_demcal("calibrate " + a + " -o " + dir + "/out").exit_code == 0);
+  const std::string results = slurp(dir + "/out/results.json"), report = slurp(dir + "/out/report.html");
+  const auto r = run_demcal("calibrate " + b + " -o " + dir + "/out --resume");
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find(dir + "/out holds a run of campaign 'camp-a' (file " + a + ")") != std::string::npos);
+  CHECK(slurp(dir + "/out/results.json") == results);
+  CHECK(slurp(dir + "/out/report.html") == report);
+  CHECK(run_demcal("calibrate " + a + " -o " + dir + "/out --resume").exit_code == 0);  // its own campaign resumes
+}

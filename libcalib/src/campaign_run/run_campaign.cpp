@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "demcal/calib/liggghts_engine.hpp"
 #include "demcal/calib/param_path.hpp"
@@ -110,6 +111,25 @@ bool has_entries(const fs::path& dir) {
   return fs::is_directory(dir, ec) && !fs::is_empty(dir, ec);
 }
 
+/// Refuses a folder whose results.json is of another campaign (by name): resuming into it, or
+/// starting afresh there, would overwrite that run's results, calibrated deck and report. Another
+/// deck (--deck) or preset of the same campaign is the same campaign (the store keys hash the
+/// deck; presets are how a campaign runs in parts). A results.json that does not say is no one's.
+void refuse_other_campaign(const fs::path& out_dir, const CampaignFile& campaign) {
+  const fs::path file = out_dir / "results.json";
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return;
+  const nlohmann::json j = nlohmann::json::parse(io::read_file(file.string()), nullptr, false);
+  if (!j.is_object() || !j.contains("campaign") || !j["campaign"].is_string()) return;
+  const std::string name = j["campaign"].get<std::string>();
+  if (name == campaign.name) return;
+  const std::string from = j.contains("file") && j["file"].is_string() ? j["file"].get<std::string>() : "unknown";
+  throw std::invalid_argument(fmt::format(
+      "{} holds a run of campaign '{}' (file {}), not of '{}' ({}): its results.json, calibrated deck and report "
+      "would be overwritten; choose another folder",
+      out_dir.string(), name, from, campaign.name, campaign.file));
+}
+
 }  // namespace
 
 CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, const io::LabData& lab,
@@ -123,6 +143,7 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
   result.liggghts_executable = check_engines(result.campaign, options);  // before anything is written
   const fs::path out_dir(options.output_dir), store_dir = out_dir / "simulations";
   const campaign_run::OutputFolderLock lock(options.output_dir);  // held until the outputs are written
+  refuse_other_campaign(out_dir, result.campaign);
   if (has_entries(store_dir) && !options.resume)
     throw std::invalid_argument(fmt::format(
         "{} holds simulations of an earlier run: add --resume to continue it (finished simulations are reused), "

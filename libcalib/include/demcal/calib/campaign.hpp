@@ -54,7 +54,8 @@ struct CampaignOptions {
   /// Simulations at once (0 = all cores). Results do not depend on it.
   int jobs = 0;
   /// Continue a run whose folder already holds simulations. Without it, a folder with earlier
-  /// simulations is refused (so that two campaigns are not mixed by mistake).
+  /// simulations is refused (so that two campaigns are not mixed by mistake); with it or without,
+  /// so is a folder whose results.json is of a campaign of another name.
   bool resume = false;
   /// Write report.html (self-contained) next to results.json.
   bool write_report = true;
@@ -221,7 +222,9 @@ struct CampaignResult {
 /// Throws std::invalid_argument for bad options, an unknown preset, a folder that holds earlier
 /// simulations while resume is false, a folder another run is writing into (it holds
 /// DIR/.demcal.lock; the message names its pid), a folder that cannot be created or written (a
-/// file in the way: the message names the folder and what is in the way), or a stage on LIGGGHTS (engine="liggghts") when the
+/// file in the way: the message names the folder and what is in the way), a folder whose
+/// results.json names another campaign (resume or not; another deck or preset of the same campaign
+/// is the same campaign), or a stage on LIGGGHTS (engine="liggghts") when the
 /// executable (or, for mpi > 1, mpirun) is not found: refused before anything runs or is written,
 /// naming the stage and the package to install, rather than failing that stage hours in. A LIGGGHTS
 /// run that fails (its exit status, no dump, an unusable trajectory) is a failed repeat like a

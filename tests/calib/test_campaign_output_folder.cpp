@@ -1,0 +1,108 @@
+// The output folder of a campaign run: a folder holding another campaign's run is refused before
+// anything in it changes, while the same campaign on another deck or preset resumes there.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include "campaign_test_support.hpp"
+#include "demcal/calib/campaign.hpp"
+#include "demcal/io/atomic_file.hpp"
+
+namespace {
+
+using namespace demcal;
+namespace fs = std::filesystem;
+
+/// A 3-point restitution sweep of the Ball's drop (one repeat: milliseconds), in a campaign named
+/// `name` read from `file`, with a preset "first" of its first stage.
+calib::CampaignFile drop_campaign(const std::string& name, const std::string& file) {
+  const std::string stage = R"(
+    <parameter path="interaction:Body:Plate:restitution" values="0.4:0.6:0.1"/>
+    <measurement kind="drop" particle="Ball" surface="Plate"/>
+    <fit model="linear"/>
+  </stage>)";
+  const std::string text = R"(<campaign format="demcal-campaign" version="1" name=")" + name + R"(">
+  <deck href="deck.xml"/>
+  <lab href="lab.xml"/>
+  <defaults repeats="1" seed="1"/>
+  <preset name="first" stages="e"/>
+  <stage name="e" method="sweep">)" + stage + R"(
+  <stage name="e-again" method="sweep">)" + stage + "\n</campaign>\n";
+  const auto r = calib::read_campaign_string(text, file);
+  INFO(r.diagnostics.format());
+  REQUIRE(r.campaign);
+  return *r.campaign;
+}
+
+/// A fresh folder path (not created) under the temporary folder, removed when the test ends.
+struct Scratch {
+  fs::path dir;
+  explicit Scratch(const std::string& name)
+      : dir(fs::temp_directory_path() / ("demcal-output-folder-" + std::to_string(::getpid()) + "-" + name)) {
+    fs::remove_all(dir);
+  }
+  ~Scratch() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+};
+
+calib::CampaignOptions options_in(const fs::path& dir, bool resume = false) {
+  calib::CampaignOptions o;
+  o.output_dir = dir.string();
+  o.jobs = 1;
+  o.resume = resume;
+  return o;
+}
+
+std::string text_of(const fs::path& p) { return io::read_file(p.string()); }
+
+}  // namespace
+
+TEST_CASE("campaign: a folder holding another campaign's run is refused, the same campaign resumes there",
+          "[campaign][output]") {
+  const io::Deck deck = test::campaign_ball_deck();
+  const io::LabData lab = test::ball_drop_lab(0.075);
+  const Scratch tmp("other");
+  const calib::CampaignFile a = drop_campaign("camp A", "a.xml"), b = drop_campaign("camp B", "b.xml");
+  REQUIRE(calib::run_campaign(a, deck, lab, options_in(tmp.dir)).failed_stages == 0);
+  const std::string results = text_of(tmp.dir / "results.json"), deck_xml = text_of(tmp.dir / "calibrated-deck.xml"),
+                    report = text_of(tmp.dir / "report.html");
+
+  // Resumed into, or started afresh in (where the earlier run's simulations would say --resume).
+  for (const bool resume : {true, false}) {
+    INFO("resume " << resume);
+    try {
+      calib::run_campaign(b, deck, lab, options_in(tmp.dir, resume));
+      FAIL("campaign B ran into campaign A's folder");
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      INFO(what);
+      CHECK(what.find(tmp.dir.string() + " holds a run of campaign 'camp A' (file a.xml), not of 'camp B' (b.xml)") == 0);
+      CHECK(what.find("choose another folder") != std::string::npos);
+    }
+    CHECK(text_of(tmp.dir / "results.json") == results);
+    CHECK(text_of(tmp.dir / "calibrated-deck.xml") == deck_xml);
+    CHECK(text_of(tmp.dir / "report.html") == report);
+  }
+
+  // The same campaign: a preset of it, and another deck (the store keys hash the deck: its runs
+  // simulate afresh beside the first deck's).
+  calib::CampaignOptions part = options_in(tmp.dir, true);
+  part.preset = "first";
+  const calib::CampaignResult p = calib::run_campaign(a, deck, lab, part);
+  CHECK(p.stages.size() == 1);
+  CHECK(p.reused == 3);
+  io::Deck other = deck;
+  REQUIRE(other.interactions[1].a == "Body");
+  REQUIRE(other.interactions[1].b == "Body");
+  other.interactions[1].restitution = 0.45;  // a pair the drop never meets: same numbers, new keys
+  const calib::CampaignResult o = calib::run_campaign(a, other, lab, options_in(tmp.dir, true));
+  CHECK(o.failed_stages == 0);
+  CHECK(o.stages.size() == 2);
+  CHECK(o.reused == 3);  // the second stage's repeats are the first's
+}
