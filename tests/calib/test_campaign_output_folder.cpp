@@ -1,12 +1,18 @@
 // The output folder of a campaign run: a folder holding another campaign's run is refused before
-// anything in it changes, while the same campaign on another deck or preset resumes there.
+// anything in it changes, while the same campaign on another deck or preset resumes there; a
+// resumed run clears the temporary files an interrupted run's store writes left, and only those.
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "campaign_test_support.hpp"
 #include "demcal/calib/campaign.hpp"
@@ -105,4 +111,49 @@ TEST_CASE("campaign: a folder holding another campaign's run is refused, the sam
   CHECK(o.failed_stages == 0);
   CHECK(o.stages.size() == 2);
   CHECK(o.reused == 3);  // the second stage's repeats are the first's
+}
+
+TEST_CASE("campaign: a resumed run removes the store's temporary files of interrupted writes, only those",
+          "[campaign][output]") {
+  const io::Deck deck = test::campaign_ball_deck();
+  const io::LabData lab = test::ball_drop_lab(0.075);
+  const Scratch tmp("stale");
+  const calib::CampaignFile a = drop_campaign("camp A", "a.xml");
+  calib::CampaignOptions first = options_in(tmp.dir);
+  first.preset = "first";
+  REQUIRE(calib::run_campaign(a, deck, lab, first).failed_stages == 0);
+  // What Ctrl-C in io::write_file_atomic leaves (mkstemp's suffix), and look-alikes to keep.
+  const fs::path store = tmp.dir / "simulations";
+  const std::string stale = ".0123456789abcdef.json.tmp-Ab3xYz";
+  const std::vector<fs::path> kept = {
+      store / ".0123456789abcdef.json.tmp-Ab3xY",    // five characters: not mkstemp's
+      store / ".0123456789ABCDEF.json.tmp-Ab3xYz",   // not a key: keys are lower-case
+      store / ".results.json.tmp-Ab3xYz",            // not an entry's
+      store / "notes.txt",
+      store / "sub" / stale,                          // not in the store folder itself
+      tmp.dir / stale,                                // the output folder is not the store
+  };
+  fs::create_directories(store / "sub");
+  for (const fs::path& p : kept) std::ofstream(p) << "x";
+  std::ofstream(store / stale) << "{\"seed\":";  // half an entry
+  const std::size_t entries = std::distance(fs::directory_iterator(store), fs::directory_iterator());
+
+  // While another run holds the folder, nothing is touched.
+  {
+    const int fd = open((tmp.dir / ".demcal.lock").c_str(), O_RDWR | O_CREAT, 0644);
+    REQUIRE(fd >= 0);
+    REQUIRE(flock(fd, LOCK_EX | LOCK_NB) == 0);
+    CHECK_THROWS_AS(calib::run_campaign(a, deck, lab, options_in(tmp.dir, true)), std::invalid_argument);
+    close(fd);
+    CHECK(fs::exists(store / stale));
+  }
+  const calib::CampaignResult r = calib::run_campaign(a, deck, lab, options_in(tmp.dir, true));
+  CHECK(r.reused == 6);  // the first stage's 3, twice: the stale file was no entry
+  CHECK_FALSE(fs::exists(store / stale));
+  for (const fs::path& p : kept) {
+    INFO(p);
+    CHECK(fs::exists(p));
+  }
+  CHECK(std::distance(fs::directory_iterator(store), fs::directory_iterator()) ==
+        static_cast<std::ptrdiff_t>(entries) - 1);
 }

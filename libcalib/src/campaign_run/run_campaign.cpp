@@ -150,6 +150,7 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
         "or choose another output folder",
         options.output_dir));
   auto store = std::make_shared<DirectoryRepeatCache>(store_dir.string());
+  store->remove_stale_temp_files();  // of an earlier run's interrupted writes: safe under the lock
   std::error_code ec;
   fs::create_directories(out_dir / "plots", ec);
   if (ec) throw std::runtime_error(fmt::format("{}: cannot create the folder: {}", (out_dir / "plots").string(), ec.message()));

@@ -1,6 +1,7 @@
 // Finished repeats on disk: one JSON file per key, written atomically.
 #include "demcal/calib/repeat_cache.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -126,6 +127,37 @@ DirectoryRepeatCache::DirectoryRepeatCache(std::string directory) : directory_(s
   std::error_code ec;
   std::filesystem::create_directories(directory_, ec);
   if (ec) throw std::runtime_error(fmt::format("{}: cannot create the directory: {}", directory_, ec.message()));
+}
+
+namespace {
+
+/// `.KEY.json.tmp-XXXXXX`: io::write_file_atomic's temporary name ("." + leaf + ".tmp-" and
+/// mkstemp's six characters) for an entry KEY.json, KEY as repeat_key writes it.
+bool is_entry_temp_name(const std::string& name) {
+  constexpr std::size_t kKey = 16, kSuffix = 6;
+  const std::string middle = ".json.tmp-";
+  if (name.size() != 1 + kKey + middle.size() + kSuffix || name[0] != '.') return false;
+  for (std::size_t i = 1; i <= kKey; ++i)
+    if (!std::isxdigit(static_cast<unsigned char>(name[i])) || std::isupper(static_cast<unsigned char>(name[i])))
+      return false;
+  if (name.compare(1 + kKey, middle.size(), middle) != 0) return false;
+  for (std::size_t i = name.size() - kSuffix; i < name.size(); ++i)
+    if (!std::isalnum(static_cast<unsigned char>(name[i]))) return false;
+  return true;
+}
+
+}  // namespace
+
+int DirectoryRepeatCache::remove_stale_temp_files() {
+  namespace fs = std::filesystem;
+  int removed = 0;
+  std::error_code ec;
+  for (fs::directory_iterator it(directory_, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code e;
+    if (!it->is_regular_file(e) || !is_entry_temp_name(it->path().filename().string())) continue;
+    if (fs::remove(it->path(), e)) ++removed;
+  }
+  return removed;
 }
 
 std::optional<RepeatResult> DirectoryRepeatCache::find(const std::string& key) {

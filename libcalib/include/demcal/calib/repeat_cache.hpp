@@ -62,6 +62,13 @@ class DirectoryRepeatCache : public RepeatCache {
   std::optional<RepeatResult> find(const std::string& key) override;
   void store(const std::string& key, const RepeatResult& result) override;
   const std::string& directory() const { return directory_; }
+  /// Removes what a write interrupted by a kill or Ctrl-C left in the directory: the temporary
+  /// files of io::write_file_atomic for an entry, `.KEY.json.tmp-XXXXXX` (KEY 16 hex digits,
+  /// XXXXXX mkstemp's six letters or digits), and nothing else: no other file, nothing in a
+  /// subfolder. Returns how many were removed. Only for a caller that knows no other process
+  /// writes here (a campaign run holds its folder's lock): another writer's file in flight has the
+  /// same name.
+  int remove_stale_temp_files();
   /// What the distinct repeats this store has answered or kept since construction cost to
   /// simulate, s: each repeat's own run time (RepeatResult::wall_time; a stored one's from when it
   /// ran), each key once however often it is asked for. A run that finds everything in the store
