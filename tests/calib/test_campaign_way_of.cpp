@@ -1,14 +1,19 @@
 // A solve stage with way-of solves on the measurement an earlier pick-closer kept, whichever of
 // its two that was on this deck (the sample's board second passes: a cross pair's static friction
-// solved again in the way its first pass kept).
+// solved again in the way its first pass kept). The pick-closer's plots have names no other
+// stage's plot can have.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "campaign_test_support.hpp"
 #include "demcal/calib/campaign.hpp"
+#include "demcal/io/atomic_file.hpp"
 
 using namespace demcal;
 
@@ -193,4 +198,40 @@ TEST_CASE("campaign: a failed validation row names the stage that set its parame
   CHECK(r.stages[3].comparisons[0].verdict == calib::ComparisonRow::Verdict::fail);
   CHECK(r.stages[3].comparisons[0].set_by.empty());
   CHECK(r.stages[3].comparisons[0].verdict_text() == "FAIL");
+}
+
+TEST_CASE("campaign: a pick-closer's plots are STAGE+K.svg, which no other stage's plot can be", "[campaign][output]") {
+  // Stage names are letters, digits, '-', '_' and '.': a stage named pick-1 has the plot
+  // pick-1.svg, which was the pick-closer's first alternative's too.
+  std::string stages = kStages;
+  const std::string solve_name = "name=\"pick-2\"";
+  stages.replace(stages.find(solve_name), solve_name.size(), "name=\"pick-1\"");
+  const auto read = calib::read_campaign_string(campaign_text(stages), "w.xml");
+  INFO(read.diagnostics.format());
+  REQUIRE(read.campaign);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("demcal-plot-names-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  calib::CampaignOptions o;
+  o.output_dir = dir.string();
+  o.jobs = 1;
+  const calib::CampaignResult r = calib::run_campaign(*read.campaign, two_ball_deck(), two_ball_lab(0.048), o);
+  INFO(r.text());
+  REQUIRE(r.stages.size() == 2);
+  const std::filesystem::path plots = dir / "plots";
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(plots)) files += e.path().extension() == ".svg";
+  CHECK(files == 3);  // nothing overwritten
+  CHECK(std::filesystem::exists(plots / "pick+1.svg"));
+  CHECK(std::filesystem::exists(plots / "pick+2.svg"));
+  REQUIRE(std::filesystem::exists(plots / "pick-1.svg"));
+  // Each the plot of its own stage, as written: a sweep of each pick-closer alternative, the solve.
+  CHECK(io::read_file((plots / "pick+1.svg").string()) == r.stages[0].sweeps.at(0).plot().svg());
+  CHECK(io::read_file((plots / "pick+2.svg").string()) == r.stages[0].sweeps.at(1).plot().svg());
+  CHECK(io::read_file((plots / "pick-1.svg").string()) == r.stages[1].solve->plot().svg());
+  // The report embeds every plot itself: it names no file of plots/.
+  const std::string report = io::read_file((dir / "report.html").string());
+  CHECK(report.find("pick+1.svg") == std::string::npos);
+  CHECK(report.find("<svg") != std::string::npos);
+  std::filesystem::remove_all(dir);
 }

@@ -93,11 +93,14 @@ void record_failures(StageOutcome& o) {
       if (!r.ok) o.add_failure(r.failure);
 }
 
-/// The stage's plots (each sweep, a solve's search) as DIR/plots/STAGE[-K].svg.
+/// The stage's plots (each sweep, a solve's search) as DIR/plots/STAGE.svg, a pick-closer's
+/// alternatives as STAGE+K.svg: '+' is no stage-name character (letters, digits, '-', '_', '.';
+/// docs/campaign-format.md), so no other stage's plot has that name, as "pc-1.svg" could (a
+/// later stage named pc-1 overwrote the first alternative of pick-closer pc).
 void write_stage_plots(const fs::path& out_dir, const StageOutcome& s) {
   for (std::size_t k = 0; k < s.sweeps.size(); ++k)
     s.sweeps[k].plot().write(
-        (out_dir / "plots" / fmt::format("{}{}.svg", s.stage->name, s.sweeps.size() > 1 ? fmt::format("-{}", k + 1) : ""))
+        (out_dir / "plots" / fmt::format("{}{}.svg", s.stage->name, s.sweeps.size() > 1 ? fmt::format("+{}", k + 1) : ""))
             .string());
   if (s.solve) s.solve->plot().write((out_dir / "plots" / (s.stage->name + ".svg")).string());
 }
