@@ -16,6 +16,7 @@
 #include <filesystem>
 
 #include "deck_xml_reader.hpp"
+#include "xml_parse_internal.hpp"
 #include "demcal/io/atomic_file.hpp"
 
 namespace demcal::io {
@@ -91,10 +92,8 @@ void DeckReader::read_deck(const XMLElement* root) {
 DeckReadResult DeckReader::read(const std::string& text) {
   DeckReadResult result;
   // Raw-bytes checks first: tinyxml2 would stop at a NUL byte and accept invalid UTF-8.
-  std::size_t first_text = text.find_first_not_of(" \t\r\n");
-  if (first_text == std::string::npos) {
-    error(1, "deck", "", text.empty() ? "an empty file" : "a file with only white space",
-          "an XML document with a <deck> root element");
+  if (const std::string empty = detail::empty_text(text); !empty.empty()) {
+    error(1, "deck", "", empty, "an XML document with a <deck> root element");
     result.diagnostics = diag_;
     return result;
   }
@@ -121,28 +120,11 @@ DeckReadResult DeckReader::read(const std::string& text) {
 
   tinyxml2::XMLDocument doc;
   if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-    // Truncated: the text does not end with the root's end tag, and the parser failed at the
-    // last line or on an element left open at the end of the input (XML_ERROR_PARSING).
-    std::string_view tail(text);
-    while (!tail.empty() && std::string_view(" \t\r\n").find(tail.back()) != std::string_view::npos)
-      tail.remove_suffix(1);
-    const bool closed = tail.size() >= 1 && tail.back() == '>' &&
-                        (tail.ends_with("</deck>") || tail.ends_with("/>") || tail.ends_with("-->"));
-    const bool truncated = !closed && (doc.ErrorLineNum() >= last_line ||
-                                       doc.ErrorID() == tinyxml2::XML_ERROR_PARSING);
-    if (truncated) {
+    if (detail::looks_truncated(doc, text, "deck"))
       error(last_line, "deck", "", "the end of the file before </deck>",
             "a complete document (the file looks truncated)");
-    } else {
-      // ErrorStr(): "Error=NAME ErrorID=n (0xn) Line number=L[: detail]"; keep NAME and detail.
-      const std::string s = doc.ErrorStr() ? doc.ErrorStr() : "";
-      std::string detail;
-      if (const auto k = s.find("Line number="); k != std::string::npos)
-        if (const auto c = s.find(": ", k); c != std::string::npos) detail = s.substr(c + 2);
-      error(doc.ErrorLineNum(), "xml", "",
-            std::string("malformed XML (") + doc.ErrorName() + (detail.empty() ? "" : ", " + detail) + ")",
-            "well-formed XML");
-    }
+    else
+      error(doc.ErrorLineNum(), "xml", "", detail::malformed_xml(doc), "well-formed XML");
     result.diagnostics = diag_;
     return result;
   }

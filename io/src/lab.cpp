@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "deck_xml_internal.hpp"
+#include "demcal/io/atomic_file.hpp"
 #include "diagnostics_internal.hpp"
 #include "value_range.hpp"
 #include "demcal/io/units.hpp"
@@ -415,16 +416,15 @@ LabReadResult read_lab_string(const std::string& text, const std::string& file_n
 }
 
 LabReadResult read_lab(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  std::string text;
+  try {
+    text = read_file(path);  // a folder or a missing file: "cannot read 'x': Is a directory"
+  } catch (const std::exception& ex) {
     LabReadResult r;
-    r.diagnostics.error(path, 0, "document", "", "a file that cannot be opened",
-                        "a readable lab file");
+    r.diagnostics.error(path, 0, "document", "", ex.what(), "a readable lab file");
     return r;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return read_lab_string(text.str(), path);
+  return read_lab_string(text, path);
 }
 
 Diagnostics validate_lab_against_deck(const LabData& lab, const Deck& deck,
