@@ -43,7 +43,10 @@ void add_calibrate(CLI::App& app) {
       "      --deck DIR/calibrated-deck.xml -o DIR-check");
   app.add_option("campaign", a->campaign, "Campaign file (XML)")->required();
   app.add_option("-o,--output", a->out, "Output folder")->required();
-  app.add_option("--preset", a->preset, "A preset of the campaign file, e.g. quick (fewer repeats and points)");
+  app.add_option("--preset", a->preset, "A preset of the campaign file, e.g. quick (fewer repeats and points)")
+      ->check(CLI::Validator(  // --preset "$P" with P unset must not start the whole campaign
+          [](std::string& v) { return v.empty() ? std::string("a preset name, not an empty one") : ""; },
+          ""));
   app.add_option("--deck", a->deck,
                  "Run on this deck instead of the campaign's <deck href> (e.g. a calibrated deck, with a preset of "
                  "validation stages)");

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "campaign/campaign_reader.hpp"
+#include "demcal/io/atomic_file.hpp"
 
 namespace demcal::calib {
 namespace campaign_detail {
@@ -114,9 +115,11 @@ std::optional<int> CampaignReader::mpi_ranks(const XMLElement* e, const std::str
 
 std::optional<double> CampaignReader::time_step_fraction(const XMLElement* e) {
   auto f = scalar(e, "time-step-fraction", Dimension::fraction);
-  if (f && !(*f > 0 && *f <= 1)) {
+  // Below 1 % a run takes over 20 times the steps of EDEM's usual 20 % and looks hung (a
+  // convergence study goes to 5 or 10 %); above 100 % a step outruns the Rayleigh wave.
+  if (f && !(*f >= 0.01 && *f <= 1)) {
     error(e, "time-step-fraction", quote(e->Attribute("time-step-fraction")),
-          "a fraction of the Rayleigh time in (0, 100] %");
+          "a fraction of the Rayleigh time from 1 % to 100 % (EDEM's usual 20 %)");
     return std::nullopt;
   }
   return f;
@@ -128,7 +131,9 @@ void CampaignReader::read_preset(const XMLElement* e) {
   CampaignPreset p;
   p.source.line = e->GetLineNum();
   p.name = text(e, "name", true).value_or("");
-  if (!p.name.empty() && c_.preset(p.name))
+  if (p.name.empty() && e->Attribute("name"))
+    error(e, "name", "an empty name", "a name for --preset, e.g. 'quick'");
+  else if (!p.name.empty() && c_.preset(p.name))
     error(e, "name", quote(p.name), "a preset name not used before");
   p.repeats = integer(e, "repeats", 1);
   p.points = integer(e, "points", 2);
@@ -177,6 +182,8 @@ void CampaignReader::check_preset_stages(const XMLElement* e, const CampaignPres
     if (!s.way_of.empty()) refs.push_back(s.way_of);
     for (const StageFactor& f : s.factors)
       if (!f.from_stage.empty()) refs.push_back(f.from_stage);
+    std::sort(refs.begin(), refs.end());  // three factors from one ascent: one message
+    refs.erase(std::unique(refs.begin(), refs.end()), refs.end());
     for (const std::string& r : refs)
       if (!kept(r))
         error(e, "stages", quote(s.name) + " without " + quote(r),
@@ -191,15 +198,15 @@ CampaignReadResult read_campaign_string(const std::string& text, const std::stri
 }
 
 CampaignReadResult read_campaign(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  std::string text;
+  try {
+    text = io::read_file(path);  // a folder or a missing file: "cannot read 'x': Is a directory"
+  } catch (const std::exception& ex) {
     CampaignReadResult r;
-    r.diagnostics.error(path, 0, "file", "", "a file that cannot be opened", "a readable campaign file");
+    r.diagnostics.error(path, 0, "file", "", ex.what(), "a readable campaign file");
     return r;
   }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return read_campaign_string(ss.str(), path);
+  return read_campaign_string(text, path);
 }
 
 }  // namespace demcal::calib

@@ -5,6 +5,8 @@
 #include <set>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "campaign/campaign_reader.hpp"
 
 namespace demcal::calib::campaign_detail {
@@ -74,6 +76,7 @@ std::vector<std::string> split_words(std::string_view s) {
 void CampaignReader::read_stage(const XMLElement* e) {
   CampaignStage s;
   s.source.line = e->GetLineNum();
+  unknown_kind_ = false;
   s.name = text(e, "name", true).value_or("");
   if (!s.name.empty() && !valid_stage_name(s.name))
     error(e, "name", quote(s.name), "a name of letters, digits, '-', '_' and '.'");
@@ -155,6 +158,39 @@ void CampaignReader::read_stage_children(const XMLElement* e, CampaignStage& s) 
   }
   if (fit) read_fit(fit, s);  // before the parameter: the fit decides how many points it needs
   if (parameter) read_parameter(parameter, s);
+  check_settings(s);
+}
+
+/// A <set> of what the stage itself calibrates would be overwritten by every value it tries.
+void CampaignReader::check_settings(const CampaignStage& s) {
+  std::vector<std::string> varied;
+  if (s.parameter && !s.parameter->path.empty()) varied.push_back(s.parameter->path);
+  for (const StageFactor& f : s.factors)
+    if (!f.path.empty()) varied.push_back(f.path);
+  for (const ParameterSetting& p : s.settings)
+    if (std::find(varied.begin(), varied.end(), p.path) != varied.end())
+      diag_.error(file_, p.source.line, "set", "path", quote(p.path) + ", which the stage calibrates",
+                  "a <set> of another parameter (the stage sets this one to each value it tries)");
+}
+
+/// The attributes of a <parameter> or <factor>: its own; another method's (an error, as on the
+/// stage: it would mean nothing here, e.g. min and max on a sweep's parameter); else unknown
+/// (a warning, as anywhere).
+void CampaignReader::check_child_attributes(const XMLElement* e, const std::vector<std::string>& own,
+                                            const std::vector<std::string>& others,
+                                            const CampaignStage& s) {
+  for (const XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+    const std::string n = a->Name();
+    if (std::find(own.begin(), own.end(), n) != own.end()) continue;
+    if (std::find(others.begin(), others.end(), n) != others.end())
+      diag_.error(file_, a->GetLineNum(), e->Name(), n,
+                  "an attribute the <" + std::string(e->Name()) + "> of a " +
+                      std::string(stage_method_name(s.method)) + " stage does not take",
+                  "one of " + join(own));
+    else
+      diag_.warning(file_, a->GetLineNum(), e->Name(), n, "an unknown attribute (ignored)",
+                    "one of " + join(own));
+  }
 }
 
 void CampaignReader::read_set(const XMLElement* e, CampaignStage& s) {
@@ -176,6 +212,7 @@ void CampaignReader::read_measurement(const XMLElement* e, CampaignStage& s) {
     k = io::parse_lab_kind(*kind);
     if (!k) error(e, "kind", quote(*kind), "sliding, rolling, drop or repose");
   }
+  if (!k) unknown_kind_ = true;
   m.kind = k.value_or(io::LabKind::sliding);
   m.particle = text(e, "particle", false).value_or("");
   if (auto b = text(e, "blend", false)) {
@@ -224,8 +261,8 @@ void CampaignReader::read_fit(const XMLElement* e, CampaignStage& s) {
 
 void CampaignReader::read_parameter(const XMLElement* e, CampaignStage& s) {
   const bool solve = s.method == StageMethod::solve;
-  check_attributes(e, solve ? std::vector<std::string>{"path", "min", "max"}
-                            : std::vector<std::string>{"path", "values"});
+  const std::vector<std::string> range = {"path", "min", "max"}, grid = {"path", "values"};
+  check_child_attributes(e, solve ? range : grid, solve ? grid : range, s);
   StageParameter p;
   p.source.line = e->GetLineNum();
   p.path = text(e, "path", true).value_or("");
@@ -270,6 +307,10 @@ void CampaignReader::read_grid(const XMLElement* e, const std::string& v, const 
     error(e, "values", quote(v), expected);
     return;
   }
+  if (n > 1000) {  // before the count becomes an int (1e300 / 1e-300 does not fit one)
+    error(e, "values", quote(v) + fmt::format(" ({:.3g} points)", n + 1), "at most 1000 points");
+    return;
+  }
   const int count = static_cast<int>(std::round(n)) + 1;
   const int need = minimum_sweep_points(fit);
   if (count < need) {
@@ -289,8 +330,8 @@ void CampaignReader::read_grid(const XMLElement* e, const std::string& v, const 
 
 void CampaignReader::read_factor(const XMLElement* e, CampaignStage& s) {
   const bool ascent = s.method == StageMethod::steepest_ascent;
-  check_attributes(e, ascent ? std::vector<std::string>{"path", "start", "step"}
-                             : std::vector<std::string>{"path", "low", "high", "from"});
+  const std::vector<std::string> path = {"path", "start", "step"}, box = {"path", "low", "high", "from"};
+  check_child_attributes(e, ascent ? path : box, ascent ? box : path, s);
   StageFactor f;
   f.source.line = e->GetLineNum();
   f.path = text(e, "path", true).value_or("");
@@ -334,13 +375,15 @@ void CampaignReader::check_order(const XMLElement* e, const char* hi_name, const
 }
 
 void CampaignReader::read_method_attributes(const XMLElement* e, CampaignStage& s) {
-  const std::optional<io::LabKind> kind =
-      s.measurements.empty() ? std::nullopt : std::optional(s.measurements.front().kind);
+  // Unknown when a measurement's kind is (reported once, by read_measurement).
+  const std::optional<io::LabKind> kind = s.measurements.empty() || unknown_kind_
+                                              ? std::nullopt
+                                              : std::optional(s.measurements.front().kind);
   switch (s.method) {
     case StageMethod::solve:
       if (kind) s.tolerance = tolerance(e, "tolerance", campaign_detail::reading_dimension(*kind));
       if (!e->Attribute("tolerance")) s.tolerance = Tolerance{0.01, true};  // solve.hpp's default
-      s.max_evaluations = integer(e, "max-evaluations", 2).value_or(s.max_evaluations);
+      s.max_evaluations = integer(e, "max-evaluations", 3).value_or(s.max_evaluations);
       break;
     case StageMethod::pick_closer:
       s.closer = choice<CloserRule>(e, "rule", {{"closed-form", CloserRule::closed_form},
@@ -380,14 +423,16 @@ void CampaignReader::read_method_attributes(const XMLElement* e, CampaignStage& 
       if (s.max_repeats > 0 && s.max_repeats < s.repeats)
         error(e, "max-repeats", quote(e->Attribute("max-repeats")),
               "at least the stage's repeats (" + std::to_string(s.repeats) + ")");
-      if (kind) s.tolerance = tolerance(e, "tolerance", campaign_detail::reading_dimension(*kind));
-      if (kind && s.tolerance && !s.tolerance->relative && s.measurements.size() > 1)
+      if (!kind) break;
+      if (const char* t = e->Attribute("tolerance"); t && campaign_detail::unit_part(t) != "%")
         for (const auto& m : s.measurements)
           if (campaign_detail::reading_dimension(m.kind) != campaign_detail::reading_dimension(*kind)) {
-            error(e, "tolerance", quote(e->Attribute("tolerance")),
-                  "a relative tolerance ('5 %') for readings of different dimensions");
-            break;
+            // Said before the value is read against the first reading's dimension, whose
+            // advice ("a length") would be wrong for the others.
+            error(e, "tolerance", quote(t), "a relative tolerance ('5 %') for readings of different dimensions");
+            return;
           }
+      s.tolerance = tolerance(e, "tolerance", campaign_detail::reading_dimension(*kind));
       break;
     case StageMethod::sweep: break;
   }

@@ -44,6 +44,7 @@ class CampaignReader {
   }
 
   // ---- typed attribute helpers: report and return nothing on a bad value ----
+  static constexpr long long kMaxInteger = 1000000000;  // repeats, seeds, counts: far beyond use
   std::optional<std::string> text(const XMLElement* e, const char* name, bool required) {
     return xml_.text(e, name, required);
   }
@@ -53,8 +54,13 @@ class CampaignReader {
     const std::string_view s(v);
     long long out = 0;
     auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-    if (ec != std::errc() || end != s.data() + s.size() || out < min_value || out > 1000000000) {
+    if (ec != std::errc() || end != s.data() + s.size() || out < min_value) {
       error(e, name, quote(s), "an integer >= " + std::to_string(min_value));
+      return std::nullopt;
+    }
+    if (out > kMaxInteger) {
+      error(e, name, quote(s),
+            "an integer from " + std::to_string(min_value) + " to " + std::to_string(kMaxInteger));
       return std::nullopt;
     }
     return static_cast<int>(out);
@@ -128,6 +134,9 @@ class CampaignReader {
   void read_measurement(const XMLElement* e, CampaignStage& s);
   void read_fit(const XMLElement* e, CampaignStage& s);
   void read_parameter(const XMLElement* e, CampaignStage& s);
+  void check_child_attributes(const XMLElement* e, const std::vector<std::string>& own,
+                              const std::vector<std::string>& others, const CampaignStage& s);
+  void check_settings(const CampaignStage& s);
   void read_grid(const XMLElement* e, const std::string& v, const FitSpec& fit, StageParameter& p);
   void read_factor(const XMLElement* e, CampaignStage& s);
   void check_order(const XMLElement* e, const char* hi_name, const Quantity& lo, const Quantity& hi,
@@ -144,6 +153,9 @@ class CampaignReader {
   io::XmlDiagnostics xml_{file_, diag_};
   CampaignFile c_;
   std::vector<const XMLElement*> preset_elements_;
+  // The stage being read has a measurement of an unknown kind (already reported): the checks that
+  // depend on the kind (the tolerance's dimension) are skipped, so one mistake gives one message.
+  bool unknown_kind_ = false;
 };
 
 }  // namespace demcal::calib::campaign_detail

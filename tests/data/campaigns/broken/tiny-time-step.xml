@@ -1,0 +1,12 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- a time step so small that a run would look hung -->
+<campaign format="demcal-campaign" version="1" name="broken">
+  <deck href="../../../../samples/kung-pao/deck.xml"/>
+  <lab href="../../../../samples/kung-pao/lab.xml"/>
+  <defaults repeats="2" time-step-fraction="1e-7 %"/>
+  <stage name="sf" method="sweep">
+    <parameter path="interaction:Chicken:PMMA:static_friction" values="0.1:0.5:0.05"/>
+    <measurement kind="sliding" particle="Chicken" surface="PMMA"/>
+    <fit model="quadratic"/>
+  </stage>
+</campaign>
