@@ -122,6 +122,26 @@ std::string fake_liggghts(const fs::path& dir, const std::string& body) {
   return p.string();
 }
 
+/// What the two-engine campaign run with `o` throws, an E: its what(), or "" (a failed check) when
+/// it ran or threw something else.
+template <class E = std::invalid_argument>
+std::string refusal(const calib::CampaignOptions& o) {
+  try {
+    calib::run_campaign(two_engine_campaign(), ball_deck(), drop_lab(), o);
+  } catch (const E& e) {
+    return e.what();
+  }
+  FAIL_CHECK("the campaign ran, refused by nothing");
+  return "";
+}
+
+/// Options for a run into tmp.dir on a stand-in for LIGGGHTS (in tmp.bin) that runs `body`.
+calib::CampaignOptions options_with_fake(const Scratch& tmp, const std::string& body) {
+  calib::CampaignOptions o = options_in(tmp.dir);
+  o.liggghts_command = fake_liggghts(tmp.bin, body);
+  return o;
+}
+
 }  // namespace
 
 TEST_CASE("repeat keys: a bundled key is as before engines entered it; other engines and ranks differ", "[campaign][cache]") {
@@ -219,11 +239,8 @@ TEST_CASE("campaign: a missing LIGGGHTS refuses the campaign before anything run
   const fs::path& dir = tmp.dir;
   calib::CampaignOptions o = options_in(dir);
   o.liggghts_command = (dir / "no-such-liggghts").string();
-  try {
-    calib::run_campaign(campaign, ball_deck(), drop_lab(), o);
-    FAIL("a campaign with a LIGGGHTS stage ran without the executable");
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
+  {
+    const std::string what = refusal(o);
     INFO(what);
     CHECK(what.find("camp.xml:") == 0);                          // the campaign file and the stage's line
     CHECK(what.find("stage 'e-liggghts' runs on LIGGGHTS") != std::string::npos);
@@ -247,8 +264,7 @@ TEST_CASE("campaign: a LIGGGHTS run that fails is a recorded failure, kept and r
   const calib::CampaignFile campaign = two_engine_campaign();
   const Scratch tmp("fails");
   const fs::path& dir = tmp.dir;
-  calib::CampaignOptions o = options_in(dir);
-  o.liggghts_command = fake_liggghts(tmp.bin, "echo 'ERROR: Lost atoms: original 1 current 0'; exit 3");
+  const calib::CampaignOptions o = options_with_fake(tmp, "echo 'ERROR: Lost atoms: original 1 current 0'; exit 3");
   const calib::CampaignResult r = calib::run_campaign(campaign, ball_deck(), drop_lab(), o);
   INFO(r.text());
   REQUIRE(r.stages.size() == 2);
@@ -286,8 +302,7 @@ TEST_CASE("campaign: a LIGGGHTS run that fails is a recorded failure, kept and r
 
   // A run that ends without a dump fails on the dump, with that reason.
   const Scratch tmp2("no-dump");
-  calib::CampaignOptions o2 = options_in(tmp2.dir);
-  o2.liggghts_command = fake_liggghts(tmp2.bin, "exit 0");
+  const calib::CampaignOptions o2 = options_with_fake(tmp2, "exit 0");
   const calib::CampaignResult r3 = calib::run_campaign(campaign, ball_deck(), drop_lab(), o2);
   INFO(r3.text());
   REQUIRE(r3.stages.size() == 2);
@@ -305,8 +320,7 @@ TEST_CASE("campaign: a LIGGGHTS run ended by a signal is not kept, and resume ru
   // stage records why) but is not stored, so a resumed run simulates it again.
   const calib::CampaignFile campaign = two_engine_campaign();
   const Scratch tmp("signal");
-  calib::CampaignOptions o = options_in(tmp.dir);
-  o.liggghts_command = fake_liggghts(tmp.bin, "kill -KILL $$");
+  const calib::CampaignOptions o = options_with_fake(tmp, "kill -KILL $$");
   const calib::CampaignResult r = calib::run_campaign(campaign, ball_deck(), drop_lab(), o);
   INFO(r.text());
   REQUIRE(r.stages.size() == 2);
@@ -335,11 +349,8 @@ TEST_CASE("campaign: a LIGGGHTS the shell cannot run stops the campaign, keeps n
   fs::permissions(bad, fs::perms::owner_all, fs::perm_options::add);
   calib::CampaignOptions o = options_in(tmp.dir);
   o.liggghts_command = bad.string();
-  try {
-    calib::run_campaign(campaign, ball_deck(), drop_lab(), o);
-    FAIL("a campaign ran on a LIGGGHTS the shell cannot run");
-  } catch (const calib::LiggghtsNotRunnable& e) {  // an std::invalid_argument: exit code 2
-    const std::string what = e.what();
+  {
+    const std::string what = refusal<calib::LiggghtsNotRunnable>(o);  // an std::invalid_argument: exit code 2
     INFO(what);
     CHECK(what.find("camp.xml:") == 0);
     CHECK(what.find("stage 'e-liggghts' runs on LIGGGHTS") != std::string::npos);
@@ -370,11 +381,8 @@ TEST_CASE("campaign: a LIGGGHTS the shell cannot run stops the campaign, keeps n
   fs::create_directories(tmp2.bin);
   calib::CampaignOptions o2 = options_in(tmp2.dir);
   o2.liggghts_command = tmp2.bin.string();
-  try {
-    calib::run_campaign(campaign, ball_deck(), drop_lab(), o2);
-    FAIL("a campaign ran with a folder as its LIGGGHTS");
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
+  {
+    const std::string what = refusal(o2);
     INFO(what);
     CHECK(what.find("stage 'e-liggghts' runs on LIGGGHTS") != std::string::npos);
     CHECK(what.find(tmp2.bin.string() + " is a folder, not an executable") != std::string::npos);
@@ -387,8 +395,7 @@ TEST_CASE("campaign: a LIGGGHTS failure's reason is one line, kept and printed w
   // would otherwise split the stage's summary line and stay in every stored repeat.
   const calib::CampaignFile campaign = two_engine_campaign();
   const Scratch tmp("reason-line");
-  calib::CampaignOptions o = options_in(tmp.dir);
-  o.liggghts_command = fake_liggghts(tmp.bin, "echo 'first line'; echo; echo 'last line  '; exit 3");
+  const calib::CampaignOptions o = options_with_fake(tmp, "echo 'first line'; echo; echo 'last line  '; exit 3");
   const calib::CampaignResult r = calib::run_campaign(campaign, ball_deck(), drop_lab(), o);
   REQUIRE(r.stages.size() == 2);
   const std::string expected = "LIGGGHTS failed (exit code 3): first line | last line";

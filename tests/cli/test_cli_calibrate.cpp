@@ -44,6 +44,18 @@ nlohmann::json stable(nlohmann::json j) {
 
 nlohmann::json results(const std::string& dir) { return stable(nlohmann::json::parse(slurp(dir + "/results.json"))); }
 
+const std::string kSample = std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/";
+
+/// Writes a campaign named `name` on the Kung Pao sample's deck and lab to `path`: `body` is all
+/// that follows <lab> (defaults, presets, stages). Returns `path`.
+std::string sample_campaign(const std::string& path, const std::string& name, const std::string& body) {
+  std::ofstream(path) << R"(<campaign format="demcal-campaign" version="1" name=")" << name << R"(">
+  <deck href=")" << kSample << R"(deck.xml"/>
+  <lab href=")" << kSample << R"(lab.xml"/>
+)" << body << "</campaign>\n";
+  return path;
+}
+
 }  // namespace
 
 TEST_CASE("demcal calibrate: every method on one campaign, outputs a reviewer can read", "[cli][calibrate]") {
@@ -168,29 +180,23 @@ TEST_CASE("demcal calibrate: a failed stage a later stage supersedes does not fa
   // The peanut's restitution on PMMA swept over 0.05 .. 0.15 only: the lab's rebound needs about
   // 0.4, farther than the line may be read past its data, so the sweep has no estimate and fails.
   const std::string dir = demcal::test::fresh_temp_dir("superseded");
-  const std::string sample = std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/";
   auto campaign = [&](const std::string& name, bool with_solve, bool chicken_too = false) {
-    const std::string path = dir + "/" + name + ".xml";
-    std::ofstream(path) << R"(<campaign format="demcal-campaign" version="1" name=")" << name << R"(">
-  <deck href=")" << sample << R"(deck.xml"/>
-  <lab href=")" << sample << R"(lab.xml"/>
-  <defaults repeats="2" seed="1"/>
+    return sample_campaign(dir + "/" + name + ".xml", name, std::string(R"(  <defaults repeats="2" seed="1"/>
   <stage name="e-first" method="sweep">
     <parameter path="interaction:Peanut:PMMA:restitution" values="0.05:0.15:0.05"/>
     <measurement kind="drop" particle="Peanut" surface="PMMA"/>
     <fit model="linear" x="parameter"/>
   </stage>
-)" << (with_solve ? R"(  <stage name="e-second" method="solve" tolerance="2 %" max-evaluations="10">
+)") + (with_solve ? R"(  <stage name="e-second" method="solve" tolerance="2 %" max-evaluations="10">
     <parameter path="interaction:Peanut:PMMA:restitution" min="0.2" max="0.8"/>
     <measurement kind="drop" particle="Peanut" surface="PMMA"/>
   </stage>
-)" : "") << (chicken_too ? R"(  <stage name="e-chicken" method="sweep">
+)" : "") + (chicken_too ? R"(  <stage name="e-chicken" method="sweep">
     <parameter path="interaction:Chicken:PMMA:restitution" values="0.05:0.15:0.05"/>
     <measurement kind="drop" particle="Chicken" surface="PMMA"/>
     <fit model="linear" x="parameter"/>
   </stage>
-)" : "") << "</campaign>\n";
-    return path;
+)" : ""));
   };
   const auto alone = run_demcal("calibrate " + campaign("alone", false) + " -o " + dir + "/alone --no-report");
   INFO(alone.out << alone.err);
@@ -217,12 +223,7 @@ TEST_CASE("demcal calibrate --deck: the same stages on another deck, such as a c
   // A campaign whose preset runs only its validation, as the Kung Pao sample's `validations` does:
   // with --deck it re-runs the lab test on that deck and calibrates nothing.
   const std::string dir = demcal::test::fresh_temp_dir("deck-option");
-  const std::string sample = std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/";
-  const std::string campaign = dir + "/campaign.xml";
-  std::ofstream(campaign) << R"(<campaign format="demcal-campaign" version="1" name="deck option">
-  <deck href=")" << sample << R"(deck.xml"/>
-  <lab href=")" << sample << R"(lab.xml"/>
-  <defaults repeats="3" seed="1"/>
+  const std::string campaign = sample_campaign(dir + "/campaign.xml", "deck option", R"(  <defaults repeats="3" seed="1"/>
   <preset name="check" stages="check"/>
   <stage name="e" method="solve" tolerance="2 %" max-evaluations="10">
     <parameter path="interaction:Peanut:PMMA:restitution" min="0.2" max="0.8"/>
@@ -231,10 +232,9 @@ TEST_CASE("demcal calibrate --deck: the same stages on another deck, such as a c
   <stage name="check" method="validate" tolerance="5 %">
     <measurement kind="drop" particle="Peanut" surface="PMMA"/>
   </stage>
-</campaign>
-)";
+)");
   // The other deck: the sample with the peanut's restitution on PMMA at 0.6 instead of 0.252.
-  std::string xml = slurp(sample + "deck.xml");
+  std::string xml = slurp(kSample + "deck.xml");
   const std::string row = R"(<interaction a="Peanut"   b="PMMA" restitution="0.252")";
   const auto at = xml.find(row);
   REQUIRE(at != std::string::npos);
@@ -274,19 +274,13 @@ TEST_CASE("demcal calibrate --deck: the same stages on another deck, such as a c
 TEST_CASE("demcal calibrate --liggghts: an executable the shell cannot run, or a folder, is exit code 2", "[cli][calibrate]") {
   // Nothing runs on LIGGGHTS here: a script whose #! interpreter is missing, and a folder.
   const std::string dir = demcal::test::fresh_temp_dir("liggghts-not-runnable");
-  const std::string sample = std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/";
-  const std::string campaign = dir + "/campaign.xml";
-  std::ofstream(campaign) << R"(<campaign format="demcal-campaign" version="1" name="on liggghts">
-  <deck href=")" << sample << R"(deck.xml"/>
-  <lab href=")" << sample << R"(lab.xml"/>
-  <defaults repeats="2" seed="1"/>
+  const std::string campaign = sample_campaign(dir + "/campaign.xml", "on liggghts", R"(  <defaults repeats="2" seed="1"/>
   <stage name="e" method="sweep" engine="liggghts">
     <parameter path="interaction:Peanut:PMMA:restitution" values="0.2:0.4:0.1"/>
     <measurement kind="drop" particle="Peanut" surface="PMMA"/>
     <fit model="linear" x="parameter"/>
   </stage>
-</campaign>
-)";
+)");
   const std::string bad = dir + "/badlmp";
   std::ofstream(bad) << "#!/nonexistent/interp\n";
   fs::permissions(bad, fs::perms::owner_all, fs::perm_options::add);
@@ -330,19 +324,12 @@ TEST_CASE("demcal calibrate -o: a folder that cannot be made is exit code 2 nami
 TEST_CASE("demcal calibrate --resume into another campaign's folder is exit code 2, its results untouched",
           "[cli][calibrate]") {
   const std::string dir = demcal::test::fresh_temp_dir("other-campaign");
-  const std::string sample = std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/";
   auto campaign = [&](const std::string& name) {
-    const std::string path = dir + "/" + name + ".xml";
-    std::ofstream(path) << R"(<campaign format="demcal-campaign" version="1" name=")" << name << R"(">
-  <deck href=")" << sample << R"(deck.xml"/>
-  <lab href=")" << sample << R"(lab.xml"/>
-  <defaults repeats="1" seed="1"/>
+    return sample_campaign(dir + "/" + name + ".xml", name, R"(  <defaults repeats="1" seed="1"/>
   <stage name="check" method="validate" tolerance="50 %">
     <measurement kind="drop" particle="Peanut" surface="PMMA"/>
   </stage>
-</campaign>
-)";
-    return path;
+)");
   };
   const std::string a = campaign("camp-a"), b = campaign("camp-b");
   REQUIRE(run_demcal("calibrate " + a + " -o " + dir + "/out").exit_code == 0);
