@@ -411,3 +411,20 @@ TEST_CASE("campaign: a LIGGGHTS failure's reason is one line, kept and printed w
   const std::string summary = r.stages[1].summary();
   CHECK(summary.find("3 of 3 simulations failed: " + expected + " (x3)\n") != std::string::npos);
 }
+
+TEST_CASE("find_liggghts: a relative path comes back absolute (runs start in their own folder)", "[campaign]") {
+  // A run does `cd TMP && EXE ...`: a relative EXE would not be found there, and its exit 127
+  // would read as "cannot be run".
+  const fs::path dir = fs::temp_directory_path() / ("demcal-find-liggghts-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path exe = dir / "lmp";
+  std::ofstream(exe) << "#!/bin/sh\nexit 0\n";
+  fs::permissions(exe, fs::perms::owner_all);
+  const fs::path relative = fs::relative(exe);
+  REQUIRE(relative.is_relative());
+  REQUIRE(relative.string().find('/') != std::string::npos);
+  const std::string found = calib::find_liggghts(relative.string());
+  CHECK(fs::path(found).is_absolute());
+  CHECK(fs::equivalent(found, exe));
+  fs::remove_all(dir);
+}

@@ -39,7 +39,8 @@ std::string on_path(const std::string& name) {
     if (dir.empty()) continue;
     const fs::path p = fs::path(dir) / name;
     std::error_code ec;
-    if (::access(p.c_str(), X_OK) == 0 && !fs::is_directory(p, ec)) return p.string();  // as the shell skips folders
+    // As the shell skips folders. Absolute: the run starts it from its own temporary folder.
+    if (::access(p.c_str(), X_OK) == 0 && !fs::is_directory(p, ec)) return fs::absolute(p, ec).string();
   }
   return "";
 }
@@ -84,7 +85,8 @@ std::string find_liggghts(const std::string& command) {
       throw std::invalid_argument(fmt::format(
           "LIGGGHTS executable {} is a folder, not an executable: give the path of the liggghts program itself "
           "(Debian package `liggghts`: /usr/bin/liggghts)", name));
-    if (::access(name.c_str(), X_OK) == 0) return name;
+    // Absolute: the run starts it from its own temporary folder, where ./liggghts is not found.
+    if (::access(name.c_str(), X_OK) == 0) return fs::absolute(name, ec).string();
     throw std::invalid_argument(fmt::format(
         "LIGGGHTS executable {} is missing or not executable (Debian package `liggghts`: apt-get install liggghts)", name));
   }
@@ -148,11 +150,13 @@ LiggghtsRun run_liggghts(const io::Deck& deck, const refsolver::Options& options
     }
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : status;
     // 126 and 127 are the shell's own: it found no program to run (a script's `#!` interpreter
-    // missing counts as the script not found) or could not execute it. Nothing about the scene.
+    // missing counts as the script not found; so does, from the dynamic loader, a shared library
+    // the program needs) or could not execute it. Nothing about the scene.
     if (WIFEXITED(status) && (code == 126 || code == 127))
       throw LiggghtsNotRunnable(fmt::format(
           "the LIGGGHTS executable {}{} could not be run (exit code {}, the shell's \"{}\": {}): check that it is "
-          "the liggghts program and that it starts (an interpreter named on a script's #! line must exist)",
+          "the liggghts program and that it starts (`EXE -h` runs: a shared library it needs, or an interpreter "
+          "named on a script's #! line, must exist)",
           exe, mpirun.empty() ? "" : " (through " + mpirun + ")", code,
           code == 127 ? "command not found" : "cannot execute", why));
     throw std::runtime_error(fmt::format("LIGGGHTS failed (exit code {}): {}", code, why));
