@@ -288,6 +288,8 @@ TEST_CASE("each broken campaign gives one error, on its line", "[campaign]") {
        "8: document: found the end of the file before </campaign>, expected a complete document (the file looks truncated)"},
       {"set-calibrated-parameter",
        "7: set@path: found 'interaction:Chicken:PMMA:static_friction', which the stage calibrates, expected a <set> of another parameter (the stage sets this one to each value it tries)"},
+      {"set-calibrated-parameter-swapped",
+       "7: set@path: found 'interaction:PMMA:Chicken:static_friction', which the stage calibrates, expected a <set> of another parameter (the stage sets this one to each value it tries)"},
       {"other-method-child-attribute",
        "8: parameter@values: found an attribute the <parameter> of a solve stage does not take, expected one of path, min, max"},
       {"empty-preset-name", "6: preset@name: found an empty name, expected a name for --preset, e.g. 'quick'"},

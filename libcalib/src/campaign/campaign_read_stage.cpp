@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "campaign/campaign_reader.hpp"
+#include "demcal/calib/param_path.hpp"
 
 namespace demcal::calib::campaign_detail {
 namespace {
@@ -158,19 +159,37 @@ void CampaignReader::read_stage_children(const XMLElement* e, CampaignStage& s) 
   }
   if (fit) read_fit(fit, s);  // before the parameter: the fit decides how many points it needs
   if (parameter) read_parameter(parameter, s);
-  check_settings(s);
+  check_settings(e, s);
+}
+
+/// Two paths of one parameter: as written, or a pair's materials in the other order (free in a
+/// path). A malformed path is compared as written (validate_campaign reports it).
+static bool same_parameter(const std::string& x, const std::string& y) {
+  if (x == y) return true;
+  try {
+    const ParameterPath p = parse_parameter_path(x), q = parse_parameter_path(y);
+    const bool pair = p.kind == ParameterPath::Kind::interaction || p.kind == ParameterPath::Kind::model_pair;
+    return pair && p.kind == q.kind && p.model == q.model && p.field == q.field && p.a == q.b && p.b == q.a;
+  } catch (const ParameterPathError&) {
+    return false;
+  }
 }
 
 /// A <set> of what the stage itself calibrates would be overwritten by every value it tries.
-void CampaignReader::check_settings(const CampaignStage& s) {
+void CampaignReader::check_settings(const XMLElement* e, const CampaignStage& s) {
   std::vector<std::string> varied;
   if (s.parameter && !s.parameter->path.empty()) varied.push_back(s.parameter->path);
   for (const StageFactor& f : s.factors)
     if (!f.path.empty()) varied.push_back(f.path);
-  for (const ParameterSetting& p : s.settings)
-    if (std::find(varied.begin(), varied.end(), p.path) != varied.end())
-      diag_.error(file_, p.source.line, "set", "path", quote(p.path) + ", which the stage calibrates",
-                  "a <set> of another parameter (the stage sets this one to each value it tries)");
+  for (const XMLElement* set = e->FirstChildElement("set"); set; set = set->NextSiblingElement("set")) {
+    const char* path = set->Attribute("path");
+    for (const std::string& v : varied)
+      if (path && same_parameter(path, v)) {
+        error(set, "path", quote(path) + ", which the stage calibrates",
+              "a <set> of another parameter (the stage sets this one to each value it tries)");
+        break;
+      }
+  }
 }
 
 /// The attributes of a <parameter> or <factor>: its own; another method's (an error, as on the
@@ -307,7 +326,7 @@ void CampaignReader::read_grid(const XMLElement* e, const std::string& v, const 
     error(e, "values", quote(v), expected);
     return;
   }
-  if (n > 1000) {  // before the count becomes an int (1e300 / 1e-300 does not fit one)
+  if (n > 1e9) {  // before the count becomes an int (0:1e10:1 does not fit one)
     error(e, "values", quote(v) + fmt::format(" ({:.3g} points)", n + 1), "at most 1000 points");
     return;
   }

@@ -136,7 +136,7 @@ class CampaignReader {
   void read_parameter(const XMLElement* e, CampaignStage& s);
   void check_child_attributes(const XMLElement* e, const std::vector<std::string>& own,
                               const std::vector<std::string>& others, const CampaignStage& s);
-  void check_settings(const CampaignStage& s);
+  void check_settings(const XMLElement* e, const CampaignStage& s);
   void read_grid(const XMLElement* e, const std::string& v, const FitSpec& fit, StageParameter& p);
   void read_factor(const XMLElement* e, CampaignStage& s);
   void check_order(const XMLElement* e, const char* hi_name, const Quantity& lo, const Quantity& hi,
