@@ -157,3 +157,26 @@ TEST_CASE("campaign: a resumed run removes the store's temporary files of interr
   CHECK(std::distance(fs::directory_iterator(store), fs::directory_iterator()) ==
         static_cast<std::ptrdiff_t>(entries) - 1);
 }
+
+TEST_CASE("campaign: a file where the run keeps its simulations or plots is bad input, nothing run",
+          "[campaign][output]") {
+  const io::Deck deck = test::campaign_ball_deck();
+  const io::LabData lab = test::ball_drop_lab(0.075);
+  const calib::CampaignFile a = drop_campaign("camp A", "a.xml");
+  for (const std::string sub : {"simulations", "plots"}) {
+    INFO(sub);
+    const Scratch tmp("file-" + sub);
+    fs::create_directories(tmp.dir);
+    std::ofstream(tmp.dir / sub) << "not a folder";
+    try {
+      calib::run_campaign(a, deck, lab, options_in(tmp.dir, true));
+      FAIL("the run went on with a file as its " << sub << " folder");
+    } catch (const std::invalid_argument& e) {  // bad input (exit 2), not an internal failure
+      const std::string what = e.what();
+      INFO(what);
+      CHECK(what.find((tmp.dir / sub).string() + " is a file, not a folder") == 0);
+    }
+    CHECK(text_of(tmp.dir / sub) == "not a folder");
+    CHECK_FALSE(fs::exists(tmp.dir / "results.json"));
+  }
+}

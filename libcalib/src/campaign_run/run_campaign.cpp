@@ -152,6 +152,14 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
         "{} holds simulations of an earlier run: add --resume to continue it (finished simulations are reused), "
         "or choose another output folder",
         options.output_dir));
+  // A file where the run's own folders go is bad input (exit 2), as a file in -o's place is.
+  for (const fs::path& sub : {store_dir, out_dir / "plots"}) {
+    std::error_code ec;
+    if (fs::exists(fs::symlink_status(sub, ec)) && !fs::is_directory(sub, ec))
+      throw std::invalid_argument(fmt::format(
+          "{} is a file, not a folder: the run keeps its {} there; move it or choose another output folder",
+          sub.string(), sub == store_dir ? "simulations" : "plots"));
+  }
   auto store = std::make_shared<DirectoryRepeatCache>(store_dir.string());
   store->remove_stale_temp_files();  // of an earlier run's interrupted writes: safe under the lock
   std::error_code ec;
