@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 
 #include "demcal/calib/liggghts_engine.hpp"
+#include "text_trim.hpp"
 
 namespace demcal::calib {
 
@@ -45,11 +46,6 @@ std::string on_path(const std::string& name) {
   return "";
 }
 
-std::string trimmed(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  return b == std::string::npos ? "" : s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
-}
-
 /// The first line of the log with "ERROR" (LIGGGHTS' own message), or its last non-blank lines
 /// joined by " | ": one line either way, so that a summary that quotes it stays one line.
 std::string log_error(const fs::path& log) {
@@ -57,7 +53,7 @@ std::string log_error(const fs::path& log) {
   std::string line, tail;
   std::vector<std::string> last;
   while (std::getline(in, line)) {
-    line = trimmed(line);
+    line = trim(line);
     if (line.find("ERROR") != std::string::npos) return line;
     if (line.empty()) continue;
     last.push_back(line);

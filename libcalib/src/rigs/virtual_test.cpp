@@ -19,17 +19,11 @@
 #include "demcal/calib/liggghts_engine.hpp"
 #include "demcal/calib/repeat_cache.hpp"
 #include "demcal/refsolver/output.hpp"
+#include "text_trim.hpp"
 
 namespace demcal::calib {
 
 namespace {
-
-std::string trim(std::string s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
-}
 
 std::string setup_names(const Rig& rig) {
   std::string s;
