@@ -117,19 +117,7 @@ void CampaignReader::check_stage_attributes(const XMLElement* e, StageMethod m) 
   const auto own = method_attributes(m);
   std::vector<std::string> known = kCommonStageAttributes;
   known.insert(known.end(), own.begin(), own.end());
-  for (const XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
-    const std::string n = a->Name();
-    if (std::find(known.begin(), known.end(), n) != known.end()) continue;
-    const bool other_method =
-        std::find(kAllMethodAttributes.begin(), kAllMethodAttributes.end(), n) != kAllMethodAttributes.end();
-    if (other_method)
-      diag_.error(file_, a->GetLineNum(), "stage", n,
-                  "an attribute " + std::string(stage_method_name(m)) + " stages do not take",
-                  "one of " + join(known));
-    else
-      diag_.warning(file_, a->GetLineNum(), "stage", n, "an unknown attribute (ignored)",
-                    "one of " + join(known));
-  }
+  check_method_attributes(e, known, kAllMethodAttributes, std::string(stage_method_name(m)) + " stages do not take");
 }
 
 void CampaignReader::read_stage_children(const XMLElement* e, CampaignStage& s) {
@@ -192,24 +180,27 @@ void CampaignReader::check_settings(const XMLElement* e, const CampaignStage& s)
   }
 }
 
-/// The attributes of a <parameter> or <factor>: its own; another method's (an error, as on the
-/// stage: it would mean nothing here, e.g. min and max on a sweep's parameter); else unknown
-/// (a warning, as anywhere).
-void CampaignReader::check_child_attributes(const XMLElement* e, const std::vector<std::string>& own,
-                                            const std::vector<std::string>& others,
-                                            const CampaignStage& s) {
+/// The attributes of `e`: `known` ones; another method's (`others`: an error, "an attribute
+/// `refusal`", since it would mean nothing here, e.g. centre-points on a sweep or min and max on a
+/// sweep's parameter); else unknown (a warning, as anywhere: another tool's file may carry more).
+void CampaignReader::check_method_attributes(const XMLElement* e, const std::vector<std::string>& known,
+                                             const std::vector<std::string>& others, const std::string& refusal) {
   for (const XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
     const std::string n = a->Name();
-    if (std::find(own.begin(), own.end(), n) != own.end()) continue;
+    if (std::find(known.begin(), known.end(), n) != known.end()) continue;
     if (std::find(others.begin(), others.end(), n) != others.end())
-      diag_.error(file_, a->GetLineNum(), e->Name(), n,
-                  "an attribute the <" + std::string(e->Name()) + "> of a " +
-                      std::string(stage_method_name(s.method)) + " stage does not take",
-                  "one of " + join(own));
+      diag_.error(file_, a->GetLineNum(), e->Name(), n, "an attribute " + refusal, "one of " + join(known));
     else
-      diag_.warning(file_, a->GetLineNum(), e->Name(), n, "an unknown attribute (ignored)",
-                    "one of " + join(own));
+      diag_.warning(file_, a->GetLineNum(), e->Name(), n, "an unknown attribute (ignored)", "one of " + join(known));
   }
+}
+
+/// The attributes of a <parameter> or <factor>: its own, or another method's (an error).
+void CampaignReader::check_child_attributes(const XMLElement* e, const std::vector<std::string>& own,
+                                            const std::vector<std::string>& others, const CampaignStage& s) {
+  check_method_attributes(e, own, others,
+                          "the <" + std::string(e->Name()) + "> of a " + std::string(stage_method_name(s.method)) +
+                              " stage does not take");
 }
 
 void CampaignReader::read_set(const XMLElement* e, CampaignStage& s) {
@@ -394,13 +385,15 @@ void CampaignReader::check_order(const XMLElement* e, const char* hi_name, const
 }
 
 void CampaignReader::read_method_attributes(const XMLElement* e, CampaignStage& s) {
-  // Unknown when a measurement's kind is (reported once, by read_measurement).
-  const std::optional<io::LabKind> kind = s.measurements.empty() || unknown_kind_
-                                              ? std::nullopt
-                                              : std::optional(s.measurements.front().kind);
+  // The first reading's dimension, which an absolute tolerance takes; unknown when a
+  // measurement's kind is (reported once, by read_measurement).
+  const std::optional<Dimension> reading =
+      s.measurements.empty() || unknown_kind_
+          ? std::nullopt
+          : std::optional(campaign_detail::reading_dimension(s.measurements.front().kind));
   switch (s.method) {
     case StageMethod::solve:
-      if (kind) s.tolerance = tolerance(e, "tolerance", campaign_detail::reading_dimension(*kind));
+      if (reading) s.tolerance = tolerance(e, "tolerance", *reading);
       if (!e->Attribute("tolerance")) s.tolerance = Tolerance{0.01, true};  // solve.hpp's default
       s.max_evaluations = integer(e, "max-evaluations", 3).value_or(s.max_evaluations);
       break;
@@ -442,19 +435,23 @@ void CampaignReader::read_method_attributes(const XMLElement* e, CampaignStage& 
       if (s.max_repeats > 0 && s.max_repeats < s.repeats)
         error(e, "max-repeats", quote(e->Attribute("max-repeats")),
               "at least the stage's repeats (" + std::to_string(s.repeats) + ")");
-      if (!kind) break;
-      if (const char* t = e->Attribute("tolerance"); t && campaign_detail::unit_part(t) != "%")
-        for (const auto& m : s.measurements)
-          if (campaign_detail::reading_dimension(m.kind) != campaign_detail::reading_dimension(*kind)) {
-            // Said before the value is read against the first reading's dimension, whose
-            // advice ("a length") would be wrong for the others.
-            error(e, "tolerance", quote(t), "a relative tolerance ('5 %') for readings of different dimensions");
-            return;
-          }
-      s.tolerance = tolerance(e, "tolerance", campaign_detail::reading_dimension(*kind));
+      if (reading) read_validate_tolerance(e, s, *reading);
       break;
     case StageMethod::sweep: break;
   }
+}
+
+/// A validate stage's tolerance: absolute in the first reading's dimension, which every reading
+/// must then share, or relative ('5 %'). Mixed dimensions are said before the value is read
+/// against the first one, whose advice ("a length") would be wrong for the others.
+void CampaignReader::read_validate_tolerance(const XMLElement* e, CampaignStage& s, Dimension reading) {
+  if (const char* t = e->Attribute("tolerance"); t && campaign_detail::unit_part(t) != "%")
+    for (const auto& m : s.measurements)
+      if (campaign_detail::reading_dimension(m.kind) != reading) {
+        error(e, "tolerance", quote(t), "a relative tolerance ('5 %') for readings of different dimensions");
+        return;
+      }
+  s.tolerance = tolerance(e, "tolerance", reading);
 }
 
 void CampaignReader::read_response(const XMLElement* e, CampaignStage& s) {

@@ -134,6 +134,8 @@ class CampaignReader {
   void read_measurement(const XMLElement* e, CampaignStage& s);
   void read_fit(const XMLElement* e, CampaignStage& s);
   void read_parameter(const XMLElement* e, CampaignStage& s);
+  void check_method_attributes(const XMLElement* e, const std::vector<std::string>& known,
+                               const std::vector<std::string>& others, const std::string& refusal);
   void check_child_attributes(const XMLElement* e, const std::vector<std::string>& own,
                               const std::vector<std::string>& others, const CampaignStage& s);
   void check_settings(const XMLElement* e, const CampaignStage& s);
@@ -142,6 +144,7 @@ class CampaignReader {
   void check_order(const XMLElement* e, const char* hi_name, const Quantity& lo, const Quantity& hi,
                    const char* lo_name);
   void read_method_attributes(const XMLElement* e, CampaignStage& s);
+  void read_validate_tolerance(const XMLElement* e, CampaignStage& s, Dimension reading);
   void read_response(const XMLElement* e, CampaignStage& s);
   void read_alpha(const XMLElement* e, CampaignStage& s);
   void read_way_of(const XMLElement* e, CampaignStage& s);
