@@ -301,6 +301,14 @@ TEST_CASE("each broken campaign gives one error, on its line", "[campaign]") {
       {"unknown-kind", "8: measurement@kind: found 'bounce', expected sliding, rolling, drop or repose"},
       {"mixed-dimension-tolerance",
        "6: stage@tolerance: found '1 deg', expected a relative tolerance ('5 %') for readings of different dimensions"},
+      {"compromise-one-measurement",
+       "6: stage: found a compromise stage with 1 <measurement>, expected two or more <measurement>, the tests the parameter moves (e.g. a roll and a pile)"},
+      {"compromise-without-tolerance",
+       "9: measurement@tolerance: found a test without a tolerance, expected a tolerance on the <measurement> or on its stage (a compromise counts each test's miss in it)"},
+      {"compromise-paper-way-fit",
+       "10: fit@x: found 'measurement', expected x=\"parameter\" in a compromise stage (it weighs each test's reading at one parameter value)"},
+      {"measurement-repeats-in-sweep",
+       "8: measurement@repeats: found '100', expected repeats of a measurement in compromise stages only (elsewhere the stage's repeats)"},
       {"preset-skips-source",
        "6: preset@stages: found 'bbd' without 'asc', expected every stage that 'bbd' builds on (add 'asc')"},
       {"missing-deck-file",
@@ -320,7 +328,7 @@ TEST_CASE("each broken campaign gives one error, on its line", "[campaign]") {
       {"too-few-points",
        "7: parameter@values: found '0.1:0.3:0.1' (3 points), expected at least 4 points for the fit"},
       {"unknown-method",
-       "6: stage@method: found 'sweeep', expected sweep, solve, pick-closer, steepest-ascent, box-behnken, ccd, optimize or validate"},
+       "6: stage@method: found 'sweeep', expected sweep, solve, pick-closer, compromise, steepest-ascent, box-behnken, ccd, optimize or validate"},
       {"unknown-path",
        "7: parameter@path: found 'interaction:Chicken:Beef:static_friction', expected a parameter of the deck (no interaction between 'Chicken' and 'Beef'); e.g. interaction:Chicken:Chicken:static_friction, interaction:Chicken:Peanut:static_friction, interaction:Chicken:Scallion:static_friction"},
       {"unknown-stage-reference",
@@ -449,7 +457,15 @@ TEST_CASE("the example of docs/campaign-format.md reads and validates", "[campai
   // One stage per method.
   std::set<StageMethod> methods;
   for (const auto& s : c.stages) methods.insert(s.method);
-  CHECK(methods.size() == 8);
+  CHECK(methods.size() == 9);
+  const auto& rf = stage(c, "rf-peanut");
+  REQUIRE(rf.measurements.size() == 2);
+  CHECK(rf.measurements[0].repeats == 1000);
+  CHECK_FALSE(rf.measurements[1].repeats);  // the stage's 10
+  CHECK(rf.measurements[0].tolerance->relative);
+  CHECK(rf.measurements[1].tolerance->value == Approx(1 * kDeg));
+  CHECK(rf.fit.x == calib::FitSpec::Abscissa::parameter);  // a compromise's default
+  CHECK(calib::apply_preset(c, "quick").stages[7].measurements[0].repeats == 2);  // capped as the stage's
   REQUIRE(c.defaults.time_step_fraction);
   CHECK(*c.defaults.time_step_fraction == Approx(0.2));
   const auto& solve = stage(c, "e-chicken-pmma");

@@ -102,6 +102,7 @@ constexpr std::pair<StageMethod, std::string_view> kMethodNames[] = {
     {StageMethod::sweep, "sweep"},
     {StageMethod::solve, "solve"},
     {StageMethod::pick_closer, "pick-closer"},
+    {StageMethod::compromise, "compromise"},
     {StageMethod::steepest_ascent, "steepest-ascent"},
     {StageMethod::box_behnken, "box-behnken"},
     {StageMethod::ccd, "ccd"},
@@ -219,6 +220,8 @@ CampaignFile apply_preset(const CampaignFile& campaign, const std::string& name)
   };
   for (auto& s : out.stages) {
     cap(s.repeats, p->repeats);
+    for (MeasurementRef& m : s.measurements)
+      if (m.repeats) cap(*m.repeats, p->repeats);
     if (s.max_repeats > 0) cap(s.max_repeats, p->repeats);  // a capped preset does not extend
     cap(s.centre_points, p->centre_points);
     cap(s.solutions, p->solutions);

@@ -22,6 +22,7 @@ std::vector<std::string> method_attributes(StageMethod m) {
     case StageMethod::sweep: return {};
     case StageMethod::solve: return {"tolerance", "max-evaluations", "way-of"};
     case StageMethod::pick_closer: return {"rule"};
+    case StageMethod::compromise: return {"tolerance"};
     case StageMethod::steepest_ascent: return {"response", "steps", "stop"};
     case StageMethod::box_behnken: return {"response", "centre-points", "model"};
     case StageMethod::ccd: return {"response", "centre-points", "model", "alpha"};
@@ -38,7 +39,8 @@ const std::vector<std::string> kAllMethodAttributes = {
 std::vector<std::string> method_children(StageMethod m) {
   switch (m) {
     case StageMethod::sweep:
-    case StageMethod::pick_closer: return {"set", "parameter", "measurement", "fit"};
+    case StageMethod::pick_closer:
+    case StageMethod::compromise: return {"set", "parameter", "measurement", "fit"};
     case StageMethod::solve: return {"set", "parameter", "measurement"};
     case StageMethod::steepest_ascent:
     case StageMethod::box_behnken:
@@ -88,7 +90,7 @@ void CampaignReader::read_stage(const XMLElement* e) {
     method = parse_stage_method(*m);
     if (!method)
       error(e, "method", quote(*m),
-            "sweep, solve, pick-closer, steepest-ascent, box-behnken, ccd, optimize or validate");
+            "sweep, solve, pick-closer, compromise, steepest-ascent, box-behnken, ccd, optimize or validate");
   }
   s.repeats = integer(e, "repeats", 1).value_or(c_.defaults.repeats);
   s.seed = static_cast<unsigned long>(
@@ -213,7 +215,7 @@ void CampaignReader::read_set(const XMLElement* e, CampaignStage& s) {
 }
 
 void CampaignReader::read_measurement(const XMLElement* e, CampaignStage& s) {
-  check_attributes(e, {"kind", "particle", "blend", "surface", "funnel", "tolerance"});
+  check_attributes(e, {"kind", "particle", "blend", "surface", "funnel", "tolerance", "repeats"});
   MeasurementRef m;
   m.source.line = e->GetLineNum();
   const auto kind = text(e, "kind", true);
@@ -243,8 +245,20 @@ void CampaignReader::read_measurement(const XMLElement* e, CampaignStage& s) {
   if (k && *k != io::LabKind::repose && e->Attribute("funnel"))
     error(e, "funnel", quote(m.funnel), "no funnel (repose tests only)");
   if (k) m.tolerance = tolerance(e, "tolerance", campaign_detail::reading_dimension(*k));
-  if (e->Attribute("tolerance") && s.method != StageMethod::validate)
-    error(e, "tolerance", quote(e->Attribute("tolerance")), "a tolerance in validate stages only");
+  const bool weighs = s.method == StageMethod::validate || s.method == StageMethod::compromise;
+  if (e->Attribute("tolerance") && !weighs)
+    error(e, "tolerance", quote(e->Attribute("tolerance")), "a tolerance in validate and compromise stages only");
+  const XMLElement* stage = e->Parent() ? e->Parent()->ToElement() : nullptr;
+  if (s.method == StageMethod::compromise && !e->Attribute("tolerance") && !(stage && stage->Attribute("tolerance")))
+    error(e, "tolerance", "a test without a tolerance",
+          "a tolerance on the <measurement> or on its stage (a compromise counts each test's miss in it)");
+  if (e->Attribute("repeats")) {
+    if (s.method != StageMethod::compromise)
+      error(e, "repeats", quote(e->Attribute("repeats")),
+            "repeats of a measurement in compromise stages only (elsewhere the stage's repeats)");
+    else
+      m.repeats = integer(e, "repeats", 1);
+  }
   s.measurements.push_back(std::move(m));
 }
 
@@ -256,8 +270,13 @@ void CampaignReader::read_fit(const XMLElement* e, CampaignStage& s) {
       error(e, "model", quote(*m), "auto, linear, quadratic, cubic, exponential, power or logistic");
   }
   using X = FitSpec::Abscissa;
+  // A compromise weighs each test's miss at one value of the parameter: response curves only.
+  const bool compromise = s.method == StageMethod::compromise;
   s.fit.x = choice<X>(e, "x", {{"measurement", X::measurement}, {"parameter", X::parameter}})
-                .value_or(X::measurement);
+                .value_or(compromise ? X::parameter : X::measurement);
+  if (compromise && s.fit.x != X::parameter)
+    error(e, "x", quote(e->Attribute("x")),
+          "x=\"parameter\" in a compromise stage (it weighs each test's reading at one parameter value)");
   using L = FitOptions::Loss;
   s.fit.loss = choice<L>(e, "loss", {{"none", L::none}, {"huber", L::huber}, {"cauchy", L::cauchy}})
                    .value_or(L::none);
@@ -430,6 +449,9 @@ void CampaignReader::read_method_attributes(const XMLElement* e, CampaignStage& 
       read_surface(e, s);
       s.solutions = integer(e, "solutions", 1).value_or(s.solutions);
       break;
+    case StageMethod::compromise:
+      if (reading) read_validate_tolerance(e, s, *reading);
+      break;
     case StageMethod::validate:
       s.max_repeats = integer(e, "max-repeats", 1).value_or(0);
       if (s.max_repeats > 0 && s.max_repeats < s.repeats)
@@ -522,6 +544,18 @@ void CampaignReader::check_requirements(const XMLElement* e, const CampaignStage
            "two <measurement>, the alternatives (e.g. A on a B board and B on an A board)");
       if (n == 2 && s.measurements[0] == s.measurements[1])
         error(e, nullptr, "the same measurement twice", "two different measurements");
+      break;
+    case StageMethod::compromise:
+      need(s.parameter.has_value(), "a compromise stage without <parameter>", "one <parameter>");
+      need(n >= 2, "a compromise stage with " + std::to_string(n) + " <measurement>",
+           "two or more <measurement>, the tests the parameter moves (e.g. a roll and a pile)");
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < i; ++j)
+          if (s.measurements[i].text() == s.measurements[j].text()) {
+            error(e, nullptr, "the measurement " + s.measurements[i].text() + " twice", "different measurements");
+            i = n;
+            break;
+          }
       break;
     case StageMethod::steepest_ascent:
     case StageMethod::box_behnken:

@@ -68,6 +68,8 @@ std::string method_body(const CampaignResult& r, const StageOutcome& s) {
       return s.sweeps.empty() ? "" : sweep_html(s.sweeps.front());
     case StageMethod::pick_closer:
       return pick_closer_html(s);
+    case StageMethod::compromise:
+      return compromise_html(s);
     case StageMethod::solve:
       return s.solve ? solve_html(*s.solve) : "";
     case StageMethod::steepest_ascent:

@@ -116,6 +116,7 @@ const io::LabMeasurement* find_lab(const CampaignResult& result, const Measureme
 /// Sections of one stage's method (tables, plots), after the common stage header.
 std::string sweep_html(const SweepResult& sweep);
 std::string pick_closer_html(const StageOutcome& stage);
+std::string compromise_html(const StageOutcome& stage);
 std::string solve_html(const SolveResult& solve);
 std::string steepest_ascent_html(const CampaignResult& result, const StageOutcome& stage);
 std::string design_html(const CampaignResult& result, const StageOutcome& stage);

@@ -1,5 +1,6 @@
 // Report sections of the one-parameter methods: sweep (table, fit, estimate, plot), pick-closer
-// (both alternatives and the choice) and solve (evaluations, estimate, plot).
+// (both alternatives and the choice), compromise (each test, the value kept, the misses' plot) and
+// solve (evaluations, estimate, plot).
 #include <cmath>
 
 #include <fmt/core.h>
@@ -108,6 +109,43 @@ std::string pick_closer_html(const StageOutcome& stage) {
     if (kept) t.highlighted.push_back(static_cast<int>(i));
   }
   return o + t.html();
+}
+
+std::string compromise_html(const StageOutcome& stage) {
+  std::string o;
+  for (std::size_t i = 0; i < stage.sweeps.size(); ++i) {
+    const std::string what = stage.stage && i < stage.stage->measurements.size() ? stage.stage->measurements[i].text()
+                                                                               : stage.sweeps[i].spec.kind;
+    o += "<h3>Test " + std::to_string(i + 1) + ": " + escape(what) + "</h3>\n" + sweep_html(stage.sweeps[i]);
+  }
+  if (!stage.compromise || !stage.compromise->ok) return o;
+  const Compromise& c = *stage.compromise;
+  o += "<h3>The value kept</h3>\n<p>" +
+       escape("The value that minimises the sum of each test's squared miss, counted in its tolerance, over the range "
+              "every test's curve was fitted on; each test alone would read its own value (its sweep's estimate).") +
+       "</p>\n";
+  o += facts({{"estimate", parameter_value(c.estimate_si, stage.sweeps.front().parameter_dimension) + " +- " +
+                               num(c.estimate_std_error_si)},
+              {"sum of squared misses", num(c.cost)},
+              {"at an end of the swept range", c.at_range_end ? "yes" : "no"}});
+  Table t;
+  t.caption = "Each test at the value kept (outside its tolerance highlighted)";
+  t.header = {"measurement", "lab", "tolerance", "reading at the value kept", "miss in tolerances", "alone it reads"};
+  t.numeric = {4};
+  for (std::size_t i = 0; i < c.terms.size() && i < stage.sweeps.size(); ++i) {
+    const SweepResult& s = stage.sweeps[i];
+    const CompromiseTerm& term = c.terms[i];
+    t.rows.push_back({stage.stage && i < stage.stage->measurements.size() ? stage.stage->measurements[i].text() : "",
+                      reading(term.target_si, s.measurement_dimension), reading(term.tolerance_si, s.measurement_dimension),
+                      reading(term.reading_si, s.measurement_dimension), fmt::format("{:+.2f}", term.misses),
+                      s.estimate_si ? parameter_value(*s.estimate_si, s.parameter_dimension) : "none"});
+    if (std::abs(term.misses) > 1) t.failed.push_back(static_cast<int>(i));
+  }
+  o += t.html();
+  o += figure(compromise_plot(stage.sweeps, c).svg(),
+              "Each test's miss in its tolerances against the parameter (curves: the fits; circles: the swept means), "
+              "the band where a test is within its tolerance, and the value kept.");
+  return o;
 }
 
 std::string solve_html(const SolveResult& s) {

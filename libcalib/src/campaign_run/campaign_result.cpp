@@ -215,6 +215,23 @@ std::string CampaignResult::json() const {
       sj["closer_errors"] = ordered_json::array();
       for (const double e : o.closer_errors) sj["closer_errors"].push_back(number(e));
     }
+    if (o.compromise) {
+      const Compromise& c = *o.compromise;
+      ordered_json terms = ordered_json::array();
+      for (const CompromiseTerm& t : c.terms)
+        terms.push_back({{"target_si", number(t.target_si)},
+                         {"tolerance_si", number(t.tolerance_si)},
+                         {"reading_si", number(t.reading_si)},
+                         {"reading_std_error_si", number(t.reading_std_error_si)},
+                         {"misses_in_tolerances", number(t.misses)}});
+      sj["compromise"] = {{"ok", c.ok},
+                          {"message", c.message},
+                          {"estimate_si", number(c.estimate_si)},
+                          {"estimate_std_error_si", number(c.estimate_std_error_si)},
+                          {"at_range_end", c.at_range_end},
+                          {"cost", number(c.cost)},
+                          {"terms", terms}};
+    }
     if (o.solve) sj["solve"] = ordered_json::parse(o.solve->json());
     if (o.design) {
       sj["design"] = {{"description", o.design->description}, {"csv", o.design->csv()}};

@@ -37,6 +37,7 @@ void run_stage(campaign_run::StageContext& c, StageOutcome& out) {
     case StageMethod::sweep: return campaign_run::run_sweep_stage(c, out);
     case StageMethod::solve: return campaign_run::run_solve_stage(c, out);
     case StageMethod::pick_closer: return campaign_run::run_pick_closer_stage(c, out);
+    case StageMethod::compromise: return campaign_run::run_compromise_stage(c, out);
     case StageMethod::steepest_ascent: return campaign_run::run_ascent_stage(c, out);
     case StageMethod::box_behnken:
     case StageMethod::ccd: return campaign_run::run_design_stage(c, out);
@@ -93,8 +94,8 @@ void record_failures(StageOutcome& o) {
       if (!r.ok) o.add_failure(r.failure);
 }
 
-/// The stage's plots (each sweep, a solve's search) as DIR/plots/STAGE.svg, a pick-closer's
-/// alternatives as STAGE+K.svg: '+' is no stage-name character (letters, digits, '-', '_', '.';
+/// The stage's plots (each sweep, a solve's search, a compromise's misses) as DIR/plots/STAGE.svg,
+/// a pick-closer's alternatives and a compromise's tests as STAGE+K.svg: '+' is no stage-name character (letters, digits, '-', '_', '.';
 /// docs/campaign-format.md), so no other stage's plot has that name, as "pc-1.svg" could (a
 /// later stage named pc-1 overwrote the first alternative of pick-closer pc).
 void write_stage_plots(const fs::path& out_dir, const StageOutcome& s) {
@@ -103,6 +104,8 @@ void write_stage_plots(const fs::path& out_dir, const StageOutcome& s) {
         (out_dir / "plots" / fmt::format("{}{}.svg", s.stage->name, s.sweeps.size() > 1 ? fmt::format("+{}", k + 1) : ""))
             .string());
   if (s.solve) s.solve->plot().write((out_dir / "plots" / (s.stage->name + ".svg")).string());
+  if (s.compromise && s.compromise->ok)
+    compromise_plot(s.sweeps, *s.compromise).write((out_dir / "plots" / (s.stage->name + ".svg")).string());
 }
 
 using Clock = std::chrono::steady_clock;

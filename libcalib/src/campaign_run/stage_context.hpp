@@ -43,6 +43,7 @@ void set_result(StageContext& c, StageOutcome& out, const std::string& path, dou
 void run_sweep_stage(StageContext& c, StageOutcome& out);        // sweep
 void run_solve_stage(StageContext& c, StageOutcome& out);        // solve
 void run_pick_closer_stage(StageContext& c, StageOutcome& out);  // pick-closer
+void run_compromise_stage(StageContext& c, StageOutcome& out);   // compromise
 void run_ascent_stage(StageContext& c, StageOutcome& out);       // steepest-ascent
 void run_design_stage(StageContext& c, StageOutcome& out);       // box-behnken, ccd
 void run_optimize_stage(StageContext& c, StageOutcome& out);     // optimize

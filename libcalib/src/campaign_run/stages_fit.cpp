@@ -1,5 +1,6 @@
-// The one-parameter stages: sweep (fit a curve, read it at the lab value), solve (direct inverse)
-// and pick-closer (two alternative measurements of one pair parameter, the closer result kept).
+// The one-parameter stages: sweep (fit a curve, read it at the lab value), solve (direct inverse),
+// pick-closer (two alternative measurements of one pair parameter, the closer result kept) and
+// compromise (several tests one parameter moves, the value that misses them least together).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "demcal/calib/compromise.hpp"
 #include "demcal/calib/param_path.hpp"
 #include "demcal/io/units.hpp"
 #include "stage_context.hpp"
@@ -283,6 +285,41 @@ void run_pick_closer_stage(StageContext& c, StageOutcome& out) {
                             *estimates[best], notes[best], s.measurements[best].text(), 100 * out.closer_errors[best],
                             s.closer == CloserRule::closed_form ? " against the closed form" : " in the other test") +
                 dropped;
+}
+
+void run_compromise_stage(StageContext& c, StageOutcome& out) {
+  const CampaignStage& s = *out.stage;
+  const io::Deck deck = c.stage_deck(s);
+  std::vector<double> tolerances;
+  for (const MeasurementRef& ref : s.measurements) {
+    const io::LabMeasurement& lab = c.lab_of(ref);
+    SweepOptions o = sweep_options(c, s, lab);
+    if (ref.repeats) o.test.repeats = *ref.repeats;
+    out.sweeps.push_back(run_sweep(deck, test_spec(lab), o));
+    out.simulations += out.sweeps.back().simulations;
+    const Tolerance t = ref.tolerance ? *ref.tolerance : *s.tolerance;  // the reader asked for one
+    tolerances.push_back(t.relative ? t.value * std::abs(lab.value) : t.value);
+  }
+  out.compromise = compromise(out.sweeps, tolerances);
+  const Compromise& r = *out.compromise;
+  if (!r.ok) {
+    out.message = "no estimate: " + r.message;
+    return;
+  }
+  set_result(c, out, s.parameter->path, r.estimate_si);
+  out.ok = true;
+  // Each test at the value kept, and what it would have read alone (a sweep stage's estimate).
+  std::string terms;
+  for (std::size_t i = 0; i < r.terms.size(); ++i) {
+    const SweepResult& w = out.sweeps[i];
+    const double mf = io::display_factor(w.measurement_unit, w.measurement_dimension);
+    const std::string unit = w.measurement_unit.empty() ? "" : " " + w.measurement_unit;
+    terms += fmt::format("; {} {:.4g}{} against the lab's {:.4g}{} ({:+.2f} tolerances{})", w.quantity,
+                         r.terms[i].reading_si / mf, unit, r.terms[i].target_si / mf, unit, r.terms[i].misses,
+                         w.estimate_si ? fmt::format(", alone it reads {:.4g}", *w.estimate_si) : "");
+  }
+  out.message = fmt::format("{} = {:.4g} +- {:.2g}{}{}", s.parameter->path, r.estimate_si, r.estimate_std_error_si,
+                            r.at_range_end ? " (at an end of the swept range)" : "", terms);
 }
 
 }  // namespace demcal::calib::campaign_run

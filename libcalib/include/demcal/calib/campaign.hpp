@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "demcal/calib/campaign_file.hpp"
+#include "demcal/calib/compromise.hpp"
 #include "demcal/calib/doe.hpp"
 #include "demcal/calib/rsm.hpp"
 #include "demcal/calib/solve.hpp"
@@ -143,7 +144,8 @@ struct StageOutcome {
   std::string message;                     ///< what was found, or why the stage failed
   /// Parameters the stage set in the working deck: path -> SI value (before -> after in `before`).
   std::map<std::string, double> set, before;
-  std::vector<SweepResult> sweeps;         ///< sweep: one; pick-closer: one per alternative
+  std::vector<SweepResult> sweeps;         ///< sweep: one; pick-closer, compromise: one per measurement
+  std::optional<Compromise> compromise;    ///< compromise: the value kept and each test's miss at it
   std::optional<int> chosen;               ///< pick-closer: index of the kept alternative
   std::vector<double> closer_errors;       ///< pick-closer: the rule's relative error per alternative
   std::optional<SolveResult> solve;

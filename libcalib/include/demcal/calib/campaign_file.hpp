@@ -42,6 +42,7 @@ enum class StageMethod {
   sweep,            ///< run the test at each value of one parameter, fit a curve, read it at the lab value
   solve,            ///< find the parameter value whose simulated reading equals the lab value (root finding)
   pick_closer,      ///< sweep one parameter against two alternative measurements, keep the closer result
+  compromise,       ///< sweep one parameter through several tests it moves, keep the value missing them least
   steepest_ascent,  ///< walk several factors in fixed steps along a path until the error stops falling
   box_behnken,      ///< Box-Behnken design on 3 or more factors, then a response surface
   ccd,              ///< central composite design on 2 or more factors, then a response surface
@@ -49,7 +50,8 @@ enum class StageMethod {
   validate          ///< run measurements with the final deck and report the errors
 };
 
-/// "sweep", "solve", "pick-closer", "steepest-ascent", "box-behnken", "ccd", "optimize", "validate".
+/// "sweep", "solve", "pick-closer", "compromise", "steepest-ascent", "box-behnken", "ccd", "optimize",
+/// "validate".
 std::string_view stage_method_name(StageMethod m);
 /// The inverse of stage_method_name; nullopt for any other text.
 std::optional<StageMethod> parse_stage_method(std::string_view name);
@@ -79,8 +81,12 @@ struct MeasurementRef {
   std::string surface;             ///< empty = any surface (then the lab must have one match only)
   std::string funnel;              ///< empty = any funnel
   /// Validate stages: the largest acceptable difference between simulation and lab; nullopt = the
-  /// stage's `tolerance`, or report only.
+  /// stage's `tolerance`, or report only. Compromise stages: the miss that counts as one (the
+  /// weight of this test), nullopt = the stage's.
   std::optional<Tolerance> tolerance;
+  /// Compromise stages: repeats of this test at each swept value; nullopt = the stage's (a roll
+  /// scatters more than a pile and costs a thousandth as much).
+  std::optional<int> repeats;
   io::SourceLine source;
   bool operator==(const MeasurementRef&) const = default;
 
@@ -190,12 +196,13 @@ struct CampaignStage {
   /// bundled engine.
   int mpi_ranks = 1;
   std::vector<ParameterSetting> settings;     ///< <set>: fixed for this stage's runs only
-  std::vector<MeasurementRef> measurements;   ///< one; two for pick-closer; one or more for validate
-  std::optional<StageParameter> parameter;    ///< sweep, pick-closer, solve
-  FitSpec fit;                                ///< sweep, pick-closer
+  std::vector<MeasurementRef> measurements;   ///< one; two for pick-closer; two or more for compromise; one or more for validate
+  std::optional<StageParameter> parameter;    ///< sweep, pick-closer, compromise, solve
+  FitSpec fit;                                ///< sweep, pick-closer, compromise (x = parameter)
   CloserRule closer = CloserRule::closed_form;  ///< pick-closer
   /// solve: stop when |simulated - lab| <= tolerance (default 1 % of the lab value, as
-  /// solve.hpp's); validate: the acceptance of measurements without their own (nullopt = report only).
+  /// solve.hpp's); validate: the acceptance of measurements without their own (nullopt = report only);
+  /// compromise: the weight of measurements without their own.
   std::optional<Tolerance> tolerance;
   int max_evaluations = 24;  ///< solve: simulated parameter values at most (solve.hpp's default)
   /// solve: an earlier pick-closer stage (`way-of`). The solve then takes that stage's two
