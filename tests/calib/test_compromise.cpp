@@ -176,4 +176,11 @@ TEST_CASE("campaign: a compromise stage weighs two balls' rebounds, each in its 
   CHECK(c["estimate_si"].get<double>() == s.compromise->estimate_si);
   CHECK(c["terms"].size() == 2);
   CHECK(c["terms"][1]["misses_in_tolerances"].get<double>() < -1.0);  // (85.7 - 108) / 5.4: -4.1 tolerances
+  // The report: both tests' sweeps, the table of misses (the 108 mm ball's row outside) and the plot.
+  const std::string html = calib::campaign_report_html(r);
+  CHECK_THAT(html, Catch::Contains("Test 1: drop Ball on Plate"));
+  CHECK_THAT(html, Catch::Contains("Test 2: drop Ball2 on Plate"));
+  CHECK_THAT(html, Catch::Contains("The value kept"));
+  CHECK_THAT(html, Catch::Contains("-4.12"));
+  CHECK_THAT(html, Catch::Contains("Compromise on interaction:Body:Plate:restitution"));
 }

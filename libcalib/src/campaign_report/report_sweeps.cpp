@@ -37,6 +37,18 @@ std::string fit_html(const FitResult& fit) {
 
 }  // namespace
 
+/// Each of a stage's sweeps under a heading "WHAT K: measurement" (a pick-closer's alternatives,
+/// a compromise's tests).
+static std::string each_sweep_html(const StageOutcome& stage, const std::string& what) {
+  std::string o;
+  for (std::size_t i = 0; i < stage.sweeps.size(); ++i) {
+    const std::string test = stage.stage && i < stage.stage->measurements.size() ? stage.stage->measurements[i].text()
+                                                                               : stage.sweeps[i].spec.kind;
+    o += "<h3>" + what + " " + std::to_string(i + 1) + ": " + escape(test) + "</h3>\n" + sweep_html(stage.sweeps[i]);
+  }
+  return o;
+}
+
 std::string sweep_html(const SweepResult& s) {
   const bool paper_way = s.direction == SweepOptions::Direction::parameter_of_measurement;
   const std::string p_unit = std::string(io::si_unit(s.parameter_dimension));
@@ -81,12 +93,7 @@ std::string sweep_html(const SweepResult& s) {
 }
 
 std::string pick_closer_html(const StageOutcome& stage) {
-  std::string o;
-  for (std::size_t i = 0; i < stage.sweeps.size(); ++i) {
-    const std::string what = stage.stage && i < stage.stage->measurements.size() ? stage.stage->measurements[i].text()
-                                                                               : stage.sweeps[i].spec.kind;
-    o += "<h3>Alternative " + std::to_string(i + 1) + ": " + escape(what) + "</h3>\n" + sweep_html(stage.sweeps[i]);
-  }
+  std::string o = each_sweep_html(stage, "Alternative");
   const bool closed = !stage.stage || stage.stage->closer == CloserRule::closed_form;
   o += "<h3>Choice</h3>\n<p>" +
        escape(closed ? "Rule closed-form: each alternative's calibrated value against the value its lab reading gives by "
@@ -112,12 +119,7 @@ std::string pick_closer_html(const StageOutcome& stage) {
 }
 
 std::string compromise_html(const StageOutcome& stage) {
-  std::string o;
-  for (std::size_t i = 0; i < stage.sweeps.size(); ++i) {
-    const std::string what = stage.stage && i < stage.stage->measurements.size() ? stage.stage->measurements[i].text()
-                                                                               : stage.sweeps[i].spec.kind;
-    o += "<h3>Test " + std::to_string(i + 1) + ": " + escape(what) + "</h3>\n" + sweep_html(stage.sweeps[i]);
-  }
+  std::string o = each_sweep_html(stage, "Test");
   if (!stage.compromise || !stage.compromise->ok) return o;
   const Compromise& c = *stage.compromise;
   o += "<h3>The value kept</h3>\n<p>" +
