@@ -127,7 +127,7 @@ Plot compromise_plot(const std::vector<SweepResult>& sweeps, const Compromise& c
   const std::string pu = first.parameter_unit.empty() ? "" : " [" + first.parameter_unit + "]";
   p.title = "Compromise on " + first.parameter;
   p.x_label = first.parameter + pu;
-  p.y_label = "(reading - lab) / tolerance";
+  p.y_label = "(reading - lab) / tolerance (within it: -1 .. +1)";
   double lo = -INFINITY, hi = INFINITY;
   for (const SweepResult& s : sweeps) {
     const auto [a, b] = s.fitted_range_si();
@@ -154,8 +154,9 @@ Plot compromise_plot(const std::vector<SweepResult>& sweeps, const Compromise& c
     means.color = colour;
     means.hollow = true;
   }
-  p.add_horizontal_line(1, "+1 tolerance");
-  p.add_horizontal_line(-1, "-1 tolerance");
+  // Unlabelled, so that the legend (which lists labelled lines) stays small: the axis says it.
+  p.add_horizontal_line(1, "");
+  p.add_horizontal_line(-1, "");
   p.add_vertical_line(c.estimate_si / pf, fmt::format("kept {:.4g}", c.estimate_si / pf));
   return p;
 }
