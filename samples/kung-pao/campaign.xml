@@ -465,9 +465,21 @@
     <set path="jkr:Chicken:Peanut:surface_energy" value="0"/>
     <parameter path="interaction:Chicken:Peanut:rolling_friction" min="0" max="0.76"/>
   </stage>
-  <stage name="rf-chicken-scallion-3" method="solve" way-of="rf-chicken-scallion" repeats="200" tolerance="2 %" note="third pass, the way kept">
+  <!-- The chicken-scallion pair's third pass weighs both ways (not in the paper, which kept the
+       scallion on the chicken board): at the way kept's value (0.270, the second pass's solve
+       on it) the scallion rolls 113.4 mm on the chicken board (lab 111.3, +1.9 %) and a chicken
+       die 94.6 mm on the scallion board (lab 88.5, +6.9 %; 1000 rolls each, the full run's board
+       validation). Both run long, and more rolling friction shortens both: the scallion's roll
+       has room for it inside its 5 % (it loses 180 mm per unit, the die 94), so a compromise
+       of the two rolls, each miss counted in its 5 %, keeps both inside where the way kept alone
+       leaves the other out. 1000 rolls a value (seeds 1-1000, the validation's). -->
+  <stage name="rf-chicken-scallion-3" method="compromise" repeats="1000" tolerance="5 %"
+         note="third pass, both ways weighed (not in the paper)">
     <set path="jkr:Chicken:Scallion:surface_energy" value="0"/>
-    <parameter path="interaction:Chicken:Scallion:rolling_friction" min="0" max="0.76"/>
+    <parameter path="interaction:Chicken:Scallion:rolling_friction" values="0.20:0.38:0.03"/>
+    <measurement kind="rolling" particle="Chicken" surface="Scallion"/>
+    <measurement kind="rolling" particle="Scallion" surface="Chicken"/>
+    <fit model="quadratic"/>
   </stage>
   <stage name="rf-peanut-scallion-3" method="solve" way-of="rf-peanut-scallion" repeats="200" tolerance="2 %" note="third pass, the way kept">
     <set path="jkr:Peanut:Scallion:surface_energy" value="0"/>

@@ -235,3 +235,46 @@ TEST_CASE("campaign: a pick-closer's plots are STAGE+K.svg, which no other stage
   CHECK(report.find("<svg") != std::string::npos);
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("campaign: a compromise that weighs both ways after a pick-closer leaves no way not kept",
+          "[campaign][way-of][compromise]") {
+  // The pick keeps one ball's restitution; a validation then marks the other ball's row as the
+  // way not kept. A compromise of both drops after it keeps both ways (each as near as one
+  // coefficient lets it): the same validation after it marks neither row.
+  const io::Deck deck = two_ball_deck();
+  const io::LabData lab = two_ball_lab(0.0847);  // e = 0.531 against the Ball's 0.5
+  const std::string stages = std::string(R"(
+  <stage name="pick" method="pick-closer" rule="closed-form">
+    <parameter path="interaction:Body:Plate:restitution" values="0.3:0.9:0.2"/>
+    <measurement kind="drop" particle="Ball2" surface="Plate"/>
+    <measurement kind="drop" particle="Ball" surface="Plate"/>
+    <fit model="quadratic" x="parameter"/>
+  </stage>)") + kValidation + R"(
+  <stage name="both" method="compromise" tolerance="5 %">
+    <parameter path="interaction:Body:Plate:restitution" values="0.3:0.9:0.2"/>
+    <measurement kind="drop" particle="Ball2" surface="Plate"/>
+    <measurement kind="drop" particle="Ball" surface="Plate"/>
+    <fit model="quadratic"/>
+  </stage>
+  <stage name="check-2" method="validate" tolerance="5 %">
+    <measurement kind="drop" particle="Ball2" surface="Plate"/>
+    <measurement kind="drop" particle="Ball" surface="Plate"/>
+  </stage>)";
+  const calib::CampaignResult r = test::run_campaign_text(campaign_text(stages), deck, lab, "compromise-ways");
+  REQUIRE(r.stages.size() == 4);
+  REQUIRE(r.stages[0].chosen);
+  REQUIRE(r.stages[2].ok);
+  const auto& before = r.stages[1].comparisons;
+  const auto& after = r.stages[3].comparisons;
+  REQUIRE(before.size() == 2);
+  REQUIRE(after.size() == 2);
+  const std::size_t not_kept = *r.stages[0].chosen == 0 ? 1 : 0;
+  CHECK(before[not_kept].way_not_kept_by == "pick");
+  CHECK(before[1 - not_kept].way_not_kept_by.empty());
+  CHECK(after[0].way_not_kept_by.empty());
+  CHECK(after[1].way_not_kept_by.empty());
+  // The value kept lies between the two balls' own restitutions.
+  const double e = r.stages[2].compromise->estimate_si;
+  CHECK(e > 0.5);
+  CHECK(e < 0.531);
+}

@@ -12,10 +12,15 @@ namespace campaign_run {
 
 namespace {
 
-/// The latest earlier pick-closer that had `ref` as an alternative and kept the other one, if any.
+/// The latest earlier pick-closer that had `ref` as an alternative and kept the other one, if any;
+/// none when a compromise weighed `ref` after it (then both ways were kept, each within what it may
+/// miss as far as the coefficient allows).
 void mark_way_not_kept(const StageContext& c, ComparisonRow& row) {
   for (auto it = c.done.rbegin(); it != c.done.rend(); ++it) {
     const CampaignStage& p = *it->stage;
+    if (p.method == StageMethod::compromise && it->ok)
+      for (const MeasurementRef& m : p.measurements)
+        if (m.text() == row.ref.text()) return;
     if (p.method != StageMethod::pick_closer || !it->chosen) continue;
     for (std::size_t k = 0; k < p.measurements.size(); ++k)
       if (p.measurements[k].text() == row.ref.text()) {
