@@ -450,23 +450,23 @@ void CampaignReader::read_method_attributes(const XMLElement* e, CampaignStage& 
       s.solutions = integer(e, "solutions", 1).value_or(s.solutions);
       break;
     case StageMethod::compromise:
-      if (reading) read_validate_tolerance(e, s, *reading);
+      if (reading) read_readings_tolerance(e, s, *reading);
       break;
     case StageMethod::validate:
       s.max_repeats = integer(e, "max-repeats", 1).value_or(0);
       if (s.max_repeats > 0 && s.max_repeats < s.repeats)
         error(e, "max-repeats", quote(e->Attribute("max-repeats")),
               "at least the stage's repeats (" + std::to_string(s.repeats) + ")");
-      if (reading) read_validate_tolerance(e, s, *reading);
+      if (reading) read_readings_tolerance(e, s, *reading);
       break;
     case StageMethod::sweep: break;
   }
 }
 
-/// A validate stage's tolerance: absolute in the first reading's dimension, which every reading
+/// A validate or compromise stage's tolerance (over several readings): absolute in the first reading's dimension, which every reading
 /// must then share, or relative ('5 %'). Mixed dimensions are said before the value is read
 /// against the first one, whose advice ("a length") would be wrong for the others.
-void CampaignReader::read_validate_tolerance(const XMLElement* e, CampaignStage& s, Dimension reading) {
+void CampaignReader::read_readings_tolerance(const XMLElement* e, CampaignStage& s, Dimension reading) {
   if (const char* t = e->Attribute("tolerance"); t && campaign_detail::unit_part(t) != "%")
     for (const auto& m : s.measurements)
       if (campaign_detail::reading_dimension(m.kind) != reading) {

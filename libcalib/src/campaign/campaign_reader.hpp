@@ -144,7 +144,7 @@ class CampaignReader {
   void check_order(const XMLElement* e, const char* hi_name, const Quantity& lo, const Quantity& hi,
                    const char* lo_name);
   void read_method_attributes(const XMLElement* e, CampaignStage& s);
-  void read_validate_tolerance(const XMLElement* e, CampaignStage& s, Dimension reading);
+  void read_readings_tolerance(const XMLElement* e, CampaignStage& s, Dimension reading);
   void read_response(const XMLElement* e, CampaignStage& s);
   void read_alpha(const XMLElement* e, CampaignStage& s);
   void read_way_of(const XMLElement* e, CampaignStage& s);
