@@ -463,8 +463,8 @@ void CampaignReader::read_method_attributes(const XMLElement* e, CampaignStage& 
   }
 }
 
-/// A validate or compromise stage's tolerance (over several readings): absolute in the first reading's dimension, which every reading
-/// must then share, or relative ('5 %'). Mixed dimensions are said before the value is read
+/// A validate or compromise stage's tolerance (over several readings): absolute in the first
+/// reading's dimension, which every reading must then share, or relative ('5 %'). Mixed dimensions are said before the value is read
 /// against the first one, whose advice ("a length") would be wrong for the others.
 void CampaignReader::read_readings_tolerance(const XMLElement* e, CampaignStage& s, Dimension reading) {
   if (const char* t = e->Attribute("tolerance"); t && campaign_detail::unit_part(t) != "%")
