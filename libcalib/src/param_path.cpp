@@ -221,6 +221,17 @@ Resolved resolve(const Deck& deck, const std::string& text) {
 
 }  // namespace
 
+bool same_parameter(const std::string& x, const std::string& y) {
+  if (x == y) return true;
+  try {
+    const ParameterPath p = parse_parameter_path(x), q = parse_parameter_path(y);
+    const bool pair = p.kind == ParameterPath::Kind::interaction || p.kind == ParameterPath::Kind::model_pair;
+    return pair && p.kind == q.kind && p.model == q.model && p.field == q.field && p.a == q.b && p.b == q.a;
+  } catch (const ParameterPathError&) {
+    return false;
+  }
+}
+
 ParameterPath parse_parameter_path(const std::string& text) {
   const auto parts = split(text, ':');
   for (const auto& part : parts)

@@ -465,7 +465,8 @@ TEST_CASE("the example of docs/campaign-format.md reads and validates", "[campai
   CHECK(rf.measurements[0].tolerance->relative);
   CHECK(rf.measurements[1].tolerance->value == Approx(1 * kDeg));
   CHECK(rf.fit.x == calib::FitSpec::Abscissa::parameter);  // a compromise's default
-  CHECK(calib::apply_preset(c, "quick").stages[7].measurements[0].repeats == 2);  // capped as the stage's
+  const CampaignFile quick = calib::apply_preset(c, "quick");
+  CHECK(stage(quick, "rf-peanut").measurements[0].repeats == 2);  // capped as the stage's
   REQUIRE(c.defaults.time_step_fraction);
   CHECK(*c.defaults.time_step_fraction == Approx(0.2));
   const auto& solve = stage(c, "e-chicken-pmma");

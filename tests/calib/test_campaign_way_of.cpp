@@ -250,6 +250,16 @@ TEST_CASE("campaign: a compromise that weighs both ways after a pick-closer leav
     <measurement kind="drop" particle="Ball" surface="Plate"/>
     <fit model="quadratic" x="parameter"/>
   </stage>)") + kValidation + R"(
+  <stage name="unrelated" method="compromise" tolerance="5 %">
+    <parameter path="interaction:Body:Body:restitution" values="0.3:0.9:0.2"/>
+    <measurement kind="drop" particle="Ball2" surface="Plate"/>
+    <measurement kind="drop" particle="Ball" surface="Plate"/>
+    <fit model="linear"/>
+  </stage>
+  <stage name="check-1b" method="validate" tolerance="5 %">
+    <measurement kind="drop" particle="Ball2" surface="Plate"/>
+    <measurement kind="drop" particle="Ball" surface="Plate"/>
+  </stage>
   <stage name="both" method="compromise" tolerance="5 %">
     <parameter path="interaction:Body:Plate:restitution" values="0.3:0.9:0.2"/>
     <measurement kind="drop" particle="Ball2" surface="Plate"/>
@@ -261,11 +271,16 @@ TEST_CASE("campaign: a compromise that weighs both ways after a pick-closer leav
     <measurement kind="drop" particle="Ball" surface="Plate"/>
   </stage>)";
   const calib::CampaignResult r = test::run_campaign_text(campaign_text(stages), deck, lab, "compromise-ways");
-  REQUIRE(r.stages.size() == 4);
+  REQUIRE(r.stages.size() == 6);
   REQUIRE(r.stages[0].chosen);
-  REQUIRE(r.stages[2].ok);
+  REQUIRE(r.stages[4].ok);
   const auto& before = r.stages[1].comparisons;
-  const auto& after = r.stages[3].comparisons;
+  const auto& after = r.stages[5].comparisons;
+  // A compromise of another parameter (the balls' own pair, which a drop on the plate does not
+  // feel) weighed the same two tests: the pick's restitution still serves one way only.
+  const std::size_t kept = static_cast<std::size_t>(*r.stages[0].chosen);
+  REQUIRE(r.stages[3].comparisons.size() == 2);
+  CHECK(r.stages[3].comparisons[1 - kept].way_not_kept_by == "pick");
   REQUIRE(before.size() == 2);
   REQUIRE(after.size() == 2);
   const std::size_t not_kept = *r.stages[0].chosen == 0 ? 1 : 0;
@@ -274,7 +289,7 @@ TEST_CASE("campaign: a compromise that weighs both ways after a pick-closer leav
   CHECK(after[0].way_not_kept_by.empty());
   CHECK(after[1].way_not_kept_by.empty());
   // The value kept lies between the two balls' own restitutions.
-  const double e = r.stages[2].compromise->estimate_si;
+  const double e = r.stages[4].compromise->estimate_si;
   CHECK(e > 0.5);
   CHECK(e < 0.531);
 }

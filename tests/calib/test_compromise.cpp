@@ -78,10 +78,14 @@ TEST_CASE("a compromise of two straight lines is their tolerance-weighted least 
     CHECK(c.terms[i].misses == Approx((reading - *sweeps[i].target_si) / tol[i]).epsilon(1e-6));
     cost += std::pow(c.terms[i].misses, 2);
     // The reading's standard error from the line's covariance (display units, mm).
-    const Eigen::MatrixXd& C = sweeps[i].fit.covariance;
-    const double se = 1e-3 * std::sqrt(C(0, 0) + 2 * x * C(0, 1) + x * x * C(1, 1));
+    const Eigen::MatrixXd C = 1e-6 * sweeps[i].fit.covariance;  // SI
+    const double se = std::sqrt(C(0, 0) + 2 * x * C(0, 1) + x * x * C(1, 1));
     CHECK(c.terms[i].reading_std_error_si == Approx(se).epsilon(1e-7));
-    variance += std::pow(bv[i] / (tol[i] * tol[i]) * se, 2);
+    // The estimate's: the closed form x = N / D differentiated in each line's a and b,
+    // dx/da = -w b / D, dx/db = w (t - a - 2 b x) / D, through the line's covariance.
+    const double w = 1 / (tol[i] * tol[i]);
+    const double da = -w * bv[i] / den, db = w * (*sweeps[i].target_si - av[i] - 2 * bv[i] * x) / den;
+    variance += da * da * C(0, 0) + 2 * da * db * C(0, 1) + db * db * C(1, 1);
   }
   // The lines run opposite ways, so at the minimum both tests miss on the same side (the roll
   // long, the pile steep), each by as much as its slope in tolerances allows:
@@ -89,7 +93,7 @@ TEST_CASE("a compromise of two straight lines is their tolerance-weighted least 
   CHECK(c.terms[0].misses * c.terms[1].misses > 0);
   CHECK(bv[0] / tol[0] * c.terms[0].misses + bv[1] / tol[1] * c.terms[1].misses == Approx(0).margin(1e-5));
   CHECK(c.cost == Approx(cost).epsilon(1e-7));
-  CHECK(c.estimate_std_error_si == Approx(std::sqrt(variance) / den).epsilon(1e-4));
+  CHECK(c.estimate_std_error_si == Approx(std::sqrt(variance)).epsilon(1e-4));
   // The plot draws each test's miss curve and its means, the +-1 band and the value kept.
   const calib::Plot p = calib::compromise_plot(sweeps, c);
   CHECK(p.series.size() == 4);
@@ -104,6 +108,7 @@ TEST_CASE("a compromise whose minimum lies past the swept range takes the range'
   REQUIRE(c.ok);
   CHECK(c.estimate_si == 0.1);
   CHECK(c.at_range_end);
+  CHECK(std::isnan(c.estimate_std_error_si));  // the minimum's condition does not hold at an end
   CHECK_THAT(c.message, Catch::Contains("at an end of the swept range"));
 }
 

@@ -29,6 +29,43 @@ std::string unusable(const SweepResult& s, const std::string& path) {
   return "";
 }
 
+/// First order: the minimum satisfies F(x, theta) = sum_i w_i f_i'(x) (f_i(x) - lab_i) = 0
+/// (w_i = 1 / tolerance_i^2), so dx/dtheta_i = -(dF/dtheta_i) / (dF/dx), with
+/// dF/dtheta_i = w_i (df_i'/dtheta_i r_i + f_i' df_i/dtheta_i) and
+/// dF/dx = sum_i w_i (f_i'' r_i + f_i'^2) (r_i = f_i - lab_i): the slopes' errors count where the
+/// tests disagree, which is where a compromise is used. Var x = sum_i g_i^T C_i g_i over each fit's
+/// covariance C_i. NaN when a curve is a monotone regression or has no covariance.
+double standard_error(const std::vector<SweepResult>& sweeps, const std::vector<Curve>& curves, const Compromise& c,
+                      double lo, double hi) {
+  const double x = c.estimate_si, h = 1e-4 * (hi - lo);
+  const double xs = std::clamp(x, lo + h, hi - h);  // central differences inside the range
+  double dfdx = 0;
+  std::vector<Eigen::VectorXd> dfdtheta;
+  for (std::size_t i = 0; i < sweeps.size(); ++i) {
+    const FitResult& fit = sweeps[i].fit;
+    if (!sweeps[i].monotone.empty() || fit.covariance.size() == 0 || !fit.covariance.allFinite()) return NAN;
+    const double pf = curves[i].pf, mf = curves[i].mf;
+    const double w = 1 / (c.terms[i].tolerance_si * c.terms[i].tolerance_si);
+    const double r = c.terms[i].reading_si - c.terms[i].target_si;
+    const double slope = curves[i].slope(xs, h);
+    const double second = (curves[i].at(xs + h) - 2 * curves[i].at(xs) + curves[i].at(xs - h)) / (h * h);
+    dfdx += w * (second * r + slope * slope);
+    // Gradients of the reading and of its slope in the fit's parameters, in SI (display units
+    // inside the fit: reading = mf f(x / pf)).
+    const Eigen::VectorXd g = mf * fit.parameter_gradient(x / pf);
+    const Eigen::VectorXd gs =
+        (mf / pf) * (fit.parameter_gradient((xs + h) / pf) - fit.parameter_gradient((xs - h) / pf)) / (2 * h / pf);
+    dfdtheta.push_back(w * (gs * r + slope * g));
+  }
+  if (!(std::abs(dfdx) > 0)) return NAN;
+  double variance = 0;
+  for (std::size_t i = 0; i < sweeps.size(); ++i) {
+    const Eigen::VectorXd d = dfdtheta[i] / dfdx;
+    variance += d.dot(sweeps[i].fit.covariance * d);
+  }
+  return std::sqrt(variance);
+}
+
 }  // namespace
 
 Compromise compromise(const std::vector<SweepResult>& sweeps, const std::vector<double>& tolerances_si) {
@@ -88,11 +125,11 @@ Compromise compromise(const std::vector<SweepResult>& sweeps, const std::vector<
     if (cost(end) <= cost(x)) x = end;
   out.estimate_si = x;
   out.cost = cost(x);
+  if (!std::isfinite(out.cost)) {
+    out.message = "the curves give no finite miss anywhere in the common range";
+    return out;
+  }
   out.at_range_end = x == lo || x == hi;
-  // First order: dx = sum_i w_i g_i d f_i / H with H = sum_i w_i g_i^2 (the cost's curvature
-  // without the curves' own, which the residuals multiply).
-  const double h = 1e-4 * (hi - lo);
-  double curvature = 0, variance = 0;
   for (std::size_t i = 0; i < curves.size(); ++i) {
     const SweepResult& s = sweeps[i];
     CompromiseTerm t;
@@ -103,13 +140,9 @@ Compromise compromise(const std::vector<SweepResult>& sweeps, const std::vector<
     t.reading_std_error_si = NAN;
     if (s.monotone.empty() && s.fit.covariance.size() > 0)
       t.reading_std_error_si = predict(s.fit, x / curves[i].pf).std_error * curves[i].mf;
-    const double w = 1 / (t.tolerance_si * t.tolerance_si);
-    const double slope = curves[i].slope(std::clamp(x, lo + h, hi - h), h);
-    curvature += w * slope * slope;
-    variance += std::pow(w * slope * t.reading_std_error_si, 2);
     out.terms.push_back(t);
   }
-  out.estimate_std_error_si = curvature > 0 ? std::sqrt(variance) / curvature : NAN;
+  out.estimate_std_error_si = out.at_range_end ? NAN : standard_error(sweeps, curves, out, lo, hi);
   out.ok = true;
   std::string misses;
   for (std::size_t i = 0; i < out.terms.size(); ++i)

@@ -152,19 +152,6 @@ void CampaignReader::read_stage_children(const XMLElement* e, CampaignStage& s) 
   check_settings(e, s);
 }
 
-/// Two paths of one parameter: as written, or a pair's materials in the other order (free in a
-/// path). A malformed path is compared as written (validate_campaign reports it).
-static bool same_parameter(const std::string& x, const std::string& y) {
-  if (x == y) return true;
-  try {
-    const ParameterPath p = parse_parameter_path(x), q = parse_parameter_path(y);
-    const bool pair = p.kind == ParameterPath::Kind::interaction || p.kind == ParameterPath::Kind::model_pair;
-    return pair && p.kind == q.kind && p.model == q.model && p.field == q.field && p.a == q.b && p.b == q.a;
-  } catch (const ParameterPathError&) {
-    return false;
-  }
-}
-
 /// A <set> of what the stage itself calibrates would be overwritten by every value it tries.
 void CampaignReader::check_settings(const XMLElement* e, const CampaignStage& s) {
   std::vector<std::string> varied;

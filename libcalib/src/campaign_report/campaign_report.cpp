@@ -35,7 +35,10 @@ std::string stage_header(const CampaignResult& r, const StageOutcome& s, std::si
     std::string refs;
     for (const MeasurementRef& m : s.stage->measurements) refs += (refs.empty() ? "" : "; ") + m.text();
     if (!refs.empty()) f.push_back({"measurements", refs});
-    f.push_back({"repeats per test", std::to_string(s.stage->repeats)});
+    std::string repeats = std::to_string(s.stage->repeats);
+    for (const MeasurementRef& m : s.stage->measurements)  // a compromise's tests may have their own
+      if (m.repeats) repeats += fmt::format("; {}: {}", m.text(), *m.repeats);
+    f.push_back({"repeats per test", repeats});
     f.push_back({"engine", stage_engine_text(*s.stage)});
     for (const ParameterSetting& p : s.stage->settings)
       f.push_back({"fixed for this stage", p.path + " = " +

@@ -314,11 +314,15 @@ void run_compromise_stage(StageContext& c, StageOutcome& out) {
     const SweepResult& w = out.sweeps[i];
     const double mf = io::display_factor(w.measurement_unit, w.measurement_dimension);
     const std::string unit = w.measurement_unit.empty() ? "" : " " + w.measurement_unit;
+    const std::string alone = !w.estimate_si ? ""
+                              : fmt::format(", alone it reads {:.4g}{}", *w.estimate_si,
+                                            w.estimate_inside_range ? "" : ", extrapolated");
     terms += fmt::format("; {} {:.4g}{} against the lab's {:.4g}{} ({:+.2f} tolerances{})", w.quantity,
-                         r.terms[i].reading_si / mf, unit, r.terms[i].target_si / mf, unit, r.terms[i].misses,
-                         w.estimate_si ? fmt::format(", alone it reads {:.4g}", *w.estimate_si) : "");
+                         r.terms[i].reading_si / mf, unit, r.terms[i].target_si / mf, unit, r.terms[i].misses, alone);
   }
-  out.message = fmt::format("{} = {:.4g} +- {:.2g}{}{}", s.parameter->path, r.estimate_si, r.estimate_std_error_si,
+  const std::string error =
+      std::isfinite(r.estimate_std_error_si) ? fmt::format(" +- {:.2g}", r.estimate_std_error_si) : "";
+  out.message = fmt::format("{} = {:.4g}{}{}{}", s.parameter->path, r.estimate_si, error,
                             r.at_range_end ? " (at an end of the swept range)" : "", terms);
 }
 

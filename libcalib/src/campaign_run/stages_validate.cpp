@@ -12,16 +12,25 @@ namespace campaign_run {
 
 namespace {
 
+/// Whether an outcome is a compromise that set `path` (either pair order) weighing `ref`.
+bool weighed_by_compromise(const StageOutcome& o, const std::string& path, const MeasurementRef& ref) {
+  if (o.stage->method != StageMethod::compromise || !o.ok || !o.stage->parameter ||
+      !same_parameter(o.stage->parameter->path, path))
+    return false;
+  for (const MeasurementRef& m : o.stage->measurements)
+    if (m.text() == ref.text()) return true;
+  return false;
+}
+
 /// The latest earlier pick-closer that had `ref` as an alternative and kept the other one, if any;
-/// none when a compromise weighed `ref` after it (then both ways were kept, each within what it may
-/// miss as far as the coefficient allows).
+/// none when a compromise of the same parameter weighed `ref` after it (then both ways were kept,
+/// each as near as the one coefficient lets it).
 void mark_way_not_kept(const StageContext& c, ComparisonRow& row) {
   for (auto it = c.done.rbegin(); it != c.done.rend(); ++it) {
     const CampaignStage& p = *it->stage;
-    if (p.method == StageMethod::compromise && it->ok)
-      for (const MeasurementRef& m : p.measurements)
-        if (m.text() == row.ref.text()) return;
     if (p.method != StageMethod::pick_closer || !it->chosen) continue;
+    for (auto later = c.done.rbegin(); later != it; ++later)
+      if (p.parameter && weighed_by_compromise(*later, p.parameter->path, row.ref)) return;
     for (std::size_t k = 0; k < p.measurements.size(); ++k)
       if (p.measurements[k].text() == row.ref.text()) {
         if (static_cast<int>(k) == *it->chosen) return;

@@ -41,8 +41,10 @@ struct Compromise {
   bool ok = false;
   std::string message;  ///< what was found, or why there is no value
   double estimate_si = 0.0;
-  /// First order, from each reading's standard error through the minimum's condition
-  /// sum_i w_i f_i'(x) (f_i(x) - lab_i) = 0 (w_i = 1 / tolerance_i^2); NaN when a reading has none.
+  /// First order in every fit's parameters (their covariance) through the minimum's condition
+  /// sum_i w_i f_i'(x) (f_i(x) - lab_i) = 0 (w_i = 1 / tolerance_i^2), the slopes' errors
+  /// included; the lab values are taken as exact. NaN when a curve is a monotone regression or
+  /// has no covariance, and at an end of the range, where the condition does not hold.
   double estimate_std_error_si = 0.0;
   bool at_range_end = false;   ///< the minimum lies on an end of the common fitted range
   double cost = 0.0;           ///< J at the estimate

@@ -48,6 +48,11 @@ struct ParameterPath {
 /// Parse the syntax above; throws ParameterPathError on malformed text (not on unknown names).
 ParameterPath parse_parameter_path(const std::string& text);
 
+/// Whether two paths name one parameter: as written, or a pair's materials in the other order
+/// (free in a path: interaction:A:B:... is interaction:B:A:...). A malformed path is compared as
+/// written.
+bool same_parameter(const std::string& x, const std::string& y);
+
 /// Dimension of the value a path holds (for unit parsing and display).
 io::Dimension parameter_dimension(const io::Deck& deck, const std::string& path);
 
