@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "campaign_test_support.hpp"
@@ -243,33 +244,26 @@ TEST_CASE("campaign: a compromise that weighs both ways after a pick-closer leav
   // coefficient lets it): the same validation after it marks neither row.
   const io::Deck deck = two_ball_deck();
   const io::LabData lab = two_ball_lab(0.0847);  // e = 0.531 against the Ball's 0.5
-  const std::string stages = std::string(R"(
-  <stage name="pick" method="pick-closer" rule="closed-form">
-    <parameter path="interaction:Body:Plate:restitution" values="0.3:0.9:0.2"/>
+  // A stage `method` of `path` on both drops, then a validation `check` of both.
+  const auto both_drops = [](const std::string& name, const std::string& method, const std::string& path,
+                             const std::string& fit, const std::string& check) {
+    return fmt::format(R"(
+  <stage name="{}" method="{}" {}>
+    <parameter path="{}" values="0.3:0.9:0.2"/>
     <measurement kind="drop" particle="Ball2" surface="Plate"/>
     <measurement kind="drop" particle="Ball" surface="Plate"/>
-    <fit model="quadratic" x="parameter"/>
-  </stage>)") + kValidation + R"(
-  <stage name="unrelated" method="compromise" tolerance="5 %">
-    <parameter path="interaction:Body:Body:restitution" values="0.3:0.9:0.2"/>
-    <measurement kind="drop" particle="Ball2" surface="Plate"/>
-    <measurement kind="drop" particle="Ball" surface="Plate"/>
-    <fit model="linear"/>
+    <fit model="{}" x="parameter"/>
   </stage>
-  <stage name="check-1b" method="validate" tolerance="5 %">
+  <stage name="{}" method="validate" tolerance="5 %">
     <measurement kind="drop" particle="Ball2" surface="Plate"/>
     <measurement kind="drop" particle="Ball" surface="Plate"/>
-  </stage>
-  <stage name="both" method="compromise" tolerance="5 %">
-    <parameter path="interaction:Body:Plate:restitution" values="0.3:0.9:0.2"/>
-    <measurement kind="drop" particle="Ball2" surface="Plate"/>
-    <measurement kind="drop" particle="Ball" surface="Plate"/>
-    <fit model="quadratic"/>
-  </stage>
-  <stage name="check-2" method="validate" tolerance="5 %">
-    <measurement kind="drop" particle="Ball2" surface="Plate"/>
-    <measurement kind="drop" particle="Ball" surface="Plate"/>
-  </stage>)";
+  </stage>)",
+                       name, method, method == "compromise" ? "tolerance=\"5 %\"" : "rule=\"closed-form\"", path,
+                       fit, check);
+  };
+  const std::string stages = both_drops("pick", "pick-closer", "interaction:Body:Plate:restitution", "quadratic", "check") +
+                             both_drops("unrelated", "compromise", "interaction:Body:Body:restitution", "linear", "check-1b") +
+                             both_drops("both", "compromise", "interaction:Body:Plate:restitution", "quadratic", "check-2");
   const calib::CampaignResult r = test::run_campaign_text(campaign_text(stages), deck, lab, "compromise-ways");
   REQUIRE(r.stages.size() == 6);
   REQUIRE(r.stages[0].chosen);
