@@ -624,3 +624,30 @@ TEST_CASE("a stage's engine and MPI ranks: the stage's, else the defaults'; rank
     }
   }
 }
+
+TEST_CASE("a stage's absolute tolerance serves only the measurements without their own", "[campaign]") {
+  // The roll has its own 5 %, so the stage's 1 deg serves the pile alone: one dimension, no error.
+  const io::Diagnostics ok = check_text(R"(
+  <stage name="rf" method="compromise" tolerance="1 deg">
+    <parameter path="interaction:Peanut:Peanut:rolling_friction" values="0.03:0.12:0.015"/>
+    <measurement kind="rolling" particle="Peanut" surface="Peanut" repeats="100" tolerance="5 %"/>
+    <measurement kind="repose" particle="Peanut" surface="PMMA"/>
+    <fit model="linear"/>
+  </stage>
+  <stage name="check" method="validate" tolerance="1 deg">
+    <measurement kind="rolling" particle="Peanut" surface="Peanut" tolerance="5 mm"/>
+    <measurement kind="sliding" particle="Peanut" surface="PMMA"/>
+  </stage>
+)");
+  INFO(ok.format());
+  CHECK(ok.items.empty());
+  // Without the roll's own, the stage's 1 deg would have to serve a length too.
+  const io::Diagnostics bad = check_text(R"(
+  <stage name="check" method="validate" tolerance="1 deg">
+    <measurement kind="rolling" particle="Peanut" surface="Peanut"/>
+    <measurement kind="sliding" particle="Peanut" surface="PMMA"/>
+  </stage>
+)");
+  REQUIRE(bad.error_count() == 1);
+  CHECK_THAT(bad.format(), Catch::Contains("a relative tolerance ('5 %') for readings of different dimensions"));
+}

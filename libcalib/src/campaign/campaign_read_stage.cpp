@@ -450,13 +450,19 @@ void CampaignReader::read_method_attributes(const XMLElement* e, CampaignStage& 
   }
 }
 
-/// A validate or compromise stage's tolerance (over several readings): absolute in the first
-/// reading's dimension, which every reading must then share, or relative ('5 %'). Mixed dimensions are said before the value is read
-/// against the first one, whose advice ("a length") would be wrong for the others.
+/// A validate or compromise stage's tolerance, which serves the measurements without their own:
+/// absolute in the first such reading's dimension (the first reading's when every measurement has
+/// its own), which every such reading must then share, or relative ('5 %'). Mixed dimensions are
+/// said before the value is read against the first one, whose advice ("a length") would be wrong
+/// for the others.
 void CampaignReader::read_readings_tolerance(const XMLElement* e, CampaignStage& s, Dimension reading) {
+  std::vector<Dimension> served;
+  for (const auto& m : s.measurements)
+    if (!m.tolerance) served.push_back(campaign_detail::reading_dimension(m.kind));
+  if (!served.empty()) reading = served.front();
   if (const char* t = e->Attribute("tolerance"); t && campaign_detail::unit_part(t) != "%")
-    for (const auto& m : s.measurements)
-      if (campaign_detail::reading_dimension(m.kind) != reading) {
+    for (const Dimension d : served)
+      if (d != reading) {
         error(e, "tolerance", quote(t), "a relative tolerance ('5 %') for readings of different dimensions");
         return;
       }
