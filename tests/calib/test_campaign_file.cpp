@@ -307,6 +307,8 @@ TEST_CASE("each broken campaign gives one error, on its line", "[campaign]") {
        "9: measurement@tolerance: found a test without a tolerance, expected a tolerance on the <measurement> or on its stage (a compromise counts each test's miss in it)"},
       {"compromise-paper-way-fit",
        "10: fit@x: found 'measurement', expected x=\"parameter\" in a compromise stage (it weighs each test's reading at one parameter value)"},
+      {"compromise-same-lab-measurement",
+       "9: measurement: found the lab measurement of line 175 of ../../../../samples/kung-pao/lab.xml again (as repose Peanut on PMMA (funnel Steel304)), expected different lab measurements: a compromise stage weighs its tests against each other"},
       {"measurement-repeats-in-sweep",
        "8: measurement@repeats: found '100', expected repeats of a measurement in compromise stages only (elsewhere the stage's repeats)"},
       {"preset-skips-source",

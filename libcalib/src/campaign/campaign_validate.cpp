@@ -108,6 +108,27 @@ class CampaignValidator {
     if (s.parameter) check_parameter(s, *s.parameter);
     for (const auto& f : s.factors) check_factor(s, f);
     for (const auto& m : s.measurements) check_measurement(s, m);
+    if (s.method == StageMethod::pick_closer || s.method == StageMethod::compromise) check_distinct(s);
+  }
+
+  /// Two measurements of a pick-closer or compromise written differently ("rolling Peanut" and
+  /// "rolling Peanut on Peanut") can select one lab measurement, which the stage would then weigh
+  /// against itself. Said once, on the second one's line.
+  void check_distinct(const CampaignStage& s) {
+    std::vector<const io::LabMeasurement*> seen;
+    for (const auto& m : s.measurements) {
+      const auto matches = match_lab_measurements(lab_, m);
+      if (matches.size() != 1) return;  // said by check_measurement
+      for (std::size_t k = 0; k < seen.size(); ++k)
+        if (seen[k] == matches.front()) {
+          error(m.source.line, "measurement", "", "the lab measurement of line " + std::to_string(seen[k]->source.line) +
+                                                  " of " + c_.lab_href + " again (as " + m.text() + ")",
+                "different lab measurements: a " + std::string(stage_method_name(s.method)) +
+                    " stage weighs its tests against each other");
+          return;
+        }
+      seen.push_back(matches.front());
+    }
   }
 
   void check_parameter(const CampaignStage& s, const StageParameter& p) {
