@@ -14,6 +14,7 @@
 #include "demcal/calib/repeat_cache.hpp"
 #include "demcal/calib/solve.hpp"
 #include "demcal/calib/sweep.hpp"
+#include "deck_builders.hpp"
 #include "refsolver/engine_decks.hpp"
 
 namespace {
@@ -140,6 +141,89 @@ TEST_CASE("repeat cache: keys follow every input that changes a result", "[sweep
   calib::TestSpec four = pile;
   four.setup["view_count"] = 4;
   CHECK(calib::repeat_key(d, four, 1) != calib::repeat_key(d, pile, 1));
+}
+
+namespace {
+
+/// The ball deck with a second bulk material no drop of the Ball feels: its own type and its
+/// pairs with both materials.
+io::Deck ball_deck_with_other(double other_friction) {
+  io::Deck d = ball_deck();
+  d.materials.push_back(test::material("Other", io::MaterialType::bulk, 0.25, 2e7, 1500.0));
+  d.interactions.push_back(test::interaction("Other", "Bulk", 0.4, other_friction, 0.1));
+  d.interactions.push_back(test::interaction("Other", "Steel", 0.4, other_friction, 0.1));
+  d.interactions.push_back(test::interaction("Other", "Other", 0.4, other_friction, 0.1));
+  d.particle_types.push_back(test::sphere_type("Grain", "Other", 0.002));
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("repeat cache: a repeat's key follows what its scene feels, not the rest of the deck", "[sweep][cache]") {
+  const calib::TestSpec s = drop_spec();
+  const io::Deck d = ball_deck_with_other(0.5);
+  const std::string k = calib::scene_repeat_key(d, s, 1, "bundled", 1);
+  CHECK(k.size() == 16);
+  CHECK(k != calib::repeat_key(d, s, 1));  // a key of its own, so old stores are read by fallback
+  // Another pair's friction, the other material's stiffness, its type's size: the same key.
+  CHECK(calib::scene_repeat_key(ball_deck_with_other(0.9), s, 1, "bundled", 1) == k);
+  io::Deck stiffer = d;
+  stiffer.materials.back().shear_modulus = 5e7;
+  stiffer.particle_types.back().spheres[0].radius = 0.003;
+  CHECK(calib::scene_repeat_key(stiffer, s, 1, "bundled", 1) == k);
+  CHECK(calib::repeat_key(stiffer, s, 1) != calib::repeat_key(d, s, 1));  // the whole deck's did change
+  // The tested pair, the ball's material, the plate's, the time step, the seed: a new key.
+  io::Deck pair = d;
+  pair.interactions[1].restitution = 0.51;  // Bulk:Steel, the drop's pair
+  CHECK(calib::scene_repeat_key(pair, s, 1, "bundled", 1) != k);
+  io::Deck ball = d;
+  ball.materials[0].density = 1001.0;
+  CHECK(calib::scene_repeat_key(ball, s, 1, "bundled", 1) != k);
+  io::Deck plate = d;
+  for (auto& m : plate.materials)
+    if (m.name == "Steel") m.poisson = 0.31;
+  CHECK(calib::scene_repeat_key(plate, s, 1, "bundled", 1) != k);
+  io::Deck step = d;
+  step.simulation.time_step = {false, 2e-6};
+  CHECK(calib::scene_repeat_key(step, s, 1, "bundled", 1) != k);
+  CHECK(calib::scene_repeat_key(d, s, 2, "bundled", 1) != k);
+  // In play: the Ball's and the plate's materials, every equipment material, their types and pairs.
+  const io::Deck kept = calib::deck_in_play(d, s);
+  CHECK(kept.materials.size() == d.materials.size() - 1);
+  CHECK(kept.particle_types.size() == d.particle_types.size() - 1);
+  CHECK(kept.interactions.size() == d.interactions.size() - 3);
+  // LIGGGHTS exports every material: its key stays the whole deck's.
+  CHECK(calib::scene_repeat_key(d, s, 1, "liggghts", 1) == calib::repeat_key(d, s, 1, "liggghts", 1));
+}
+
+TEST_CASE("repeat cache: what the key leaves out does not change a repeat, bit for bit", "[sweep][cache]") {
+  // The premise of scene_repeat_key, on the engine: the Ball's drop with the other material's
+  // pairs at 0.5 and at 0.9 gives the same rebound to the last bit.
+  calib::TestOptions o;
+  o.jobs = 1;
+  const calib::Measurement a = calib::run_virtual_test(ball_deck_with_other(0.5), drop_spec(), o);
+  const calib::Measurement b = calib::run_virtual_test(ball_deck_with_other(0.9), drop_spec(), o);
+  REQUIRE(a.repeats_ok == 1);
+  CHECK(a.value == b.value);
+  CHECK(a.value == Approx(0.25 * kH).epsilon(0.01));  // e^2 H, so the drop did run
+}
+
+TEST_CASE("repeat cache: a store written under the whole deck's key still answers", "[sweep][cache]") {
+  const std::string dir = temp_dir("legacy-key");
+  std::filesystem::remove_all(dir);
+  auto store = std::make_shared<calib::DirectoryRepeatCache>(dir);
+  calib::RepeatResult r;
+  r.seed = 1;
+  r.ok = true;
+  r.result.value = 0.0123;
+  store->store(calib::repeat_key(ball_deck(), drop_spec(), 1), r);
+  calib::TestOptions o;
+  o.jobs = 1;
+  o.cache = store;
+  const calib::Measurement m = calib::run_virtual_test(ball_deck(), drop_spec(), o);
+  CHECK(m.value == 0.0123);  // not simulated: a drop rebounds about 25 mm here
+  CHECK(store->hits() == 1);
+  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("sweep: the drop's restitution read off at a rebound height (h = e^2 H)", "[sweep][slow]") {
@@ -428,4 +512,38 @@ TEST_CASE("sweep: a trend needs the response curve", "[sweep]") {
   CHECK(why == "a trend needs the response curve (measurement as a function of the parameter)");
   o.direction = calib::SweepOptions::Direction::measurement_of_parameter;
   CHECK(o.IsValid(&why));
+}
+
+TEST_CASE("repeat cache: on the Kung Pao deck, a peanut pile's key ignores the chicken-scallion pair", "[sweep][cache]") {
+  // What a campaign changes stage by stage: another pair's friction or surface energy leaves a
+  // peanut pile's key alone, the peanut's own pair and its pairs with the plate and funnel do not.
+  const auto read = io::read_deck(std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/deck.xml");
+  REQUIRE(read.deck);
+  const io::Deck& d = *read.deck;
+  calib::TestSpec pile;
+  pile.kind = "repose";
+  pile.particle = "Peanut";
+  pile.surface = "PMMA";
+  pile.funnel = "Steel304";
+  const std::string k = calib::scene_repeat_key(d, pile, 1, "bundled", 1);
+  const auto key_with = [&](const std::string& path, double value) {
+    io::Deck changed = d;
+    calib::set_parameter(changed, path, value);
+    return calib::scene_repeat_key(changed, pile, 1, "bundled", 1);
+  };
+  CHECK(key_with("interaction:Chicken:Scallion:rolling_friction", 0.123) == k);
+  CHECK(key_with("jkr:Chicken:Scallion:surface_energy", 0.456) == k);
+  CHECK(key_with("jkr:Chicken:Peanut:surface_energy", 0.456) == k);
+  CHECK(key_with("interaction:Peanut:Peanut:rolling_friction", 0.123) != k);
+  CHECK(key_with("jkr:Peanut:Peanut:surface_energy", 0.456) != k);
+  CHECK(key_with("interaction:Peanut:PMMA:static_friction", 0.5) != k);
+  CHECK(key_with("interaction:Peanut:Steel304:static_friction", 0.5) != k);
+  // A mixture pile feels every food pair.
+  calib::TestSpec mix = pile;
+  mix.particle.clear();
+  mix.blend = {{"Chicken", 0.5}, {"Peanut", 0.25}, {"Scallion", 0.25}};
+  const std::string km = calib::scene_repeat_key(d, mix, 1, "bundled", 1);
+  io::Deck changed = d;
+  calib::set_parameter(changed, "jkr:Chicken:Scallion:surface_energy", 0.456);
+  CHECK(calib::scene_repeat_key(changed, mix, 1, "bundled", 1) != km);
 }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <limits>
+#include <set>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -80,6 +81,33 @@ std::string repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long
   if (engine == "bundled") return repeat_key(deck, spec, seed);
   // Appended after the bundled text, so the bundled keys stay what they were.
   return fmt::format("{:016x}", fnv1a(key_text(deck, spec, seed) + fmt::format("engine={}\nmpi_ranks={}\n", engine, mpi_ranks)));
+}
+
+io::Deck deck_in_play(const io::Deck& deck, const TestSpec& spec) {
+  std::set<std::string> materials = {spec.surface, spec.funnel};
+  const auto material_of = [&](const std::string& type) {
+    for (const io::ParticleType& t : deck.particle_types)
+      if (t.name == type) materials.insert(t.material);
+  };
+  material_of(spec.particle);
+  for (const BlendComponent& b : spec.blend) material_of(b.type);
+  for (const io::Material& m : deck.materials)
+    if (m.type == io::MaterialType::equipment) materials.insert(m.name);
+  const auto kept = [&](const std::string& name) { return materials.count(name) > 0; };
+  io::Deck out = deck;
+  std::erase_if(out.materials, [&](const io::Material& m) { return !kept(m.name); });
+  std::erase_if(out.particle_types, [&](const io::ParticleType& t) { return !kept(t.material); });
+  std::erase_if(out.interactions, [&](const io::Interaction& i) { return !kept(i.a) || !kept(i.b); });
+  for (io::PhysicsChain* chain : {&out.physics.particle_particle, &out.physics.particle_geometry})
+    for (io::Model& m : chain->models)
+      std::erase_if(m.pairs, [&](const io::ModelPair& p) { return !kept(p.a) || !kept(p.b); });
+  return out;
+}
+
+std::string scene_repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long seed,
+                             const std::string& engine, int mpi_ranks) {
+  if (engine != "bundled") return repeat_key(deck, spec, seed, engine, mpi_ranks);
+  return fmt::format("{:016x}", fnv1a(key_text(deck_in_play(deck, spec), spec, seed) + "deck=in-play\n"));
 }
 
 std::string repeat_to_json(const RepeatResult& r) {

@@ -320,8 +320,14 @@ std::vector<Measurement> run_virtual_tests(const std::vector<TestCase>& cases, c
       m.repeats[k].seed = seed;
       std::string key;
       if (options.cache) {
-        key = repeat_key(c.deck, c.spec, seed, options.engine, options.mpi_ranks);  // engines differ
-        if (auto hit = options.cache->find(key)) {
+        // The key of what the scene feels; a store written before answers under the whole deck's.
+        key = scene_repeat_key(c.deck, c.spec, seed, options.engine, options.mpi_ranks);  // engines differ
+        auto hit = options.cache->find(key);
+        if (!hit) {
+          const std::string whole = repeat_key(c.deck, c.spec, seed, options.engine, options.mpi_ranks);
+          if (whole != key) hit = options.cache->find(whole);
+        }
+        if (hit) {
           m.repeats[k] = *hit;
           continue;
         }

@@ -53,6 +53,23 @@ std::string repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long
 std::string repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long seed,
                        const std::string& engine, int mpi_ranks);
 
+/// The deck as far as a test's scene can feel it: the materials of the tested particle type (or
+/// the blend's), of the surface and of its board's pieces, every equipment material (a ramp, a
+/// funnel, a plate the rigs may choose), the particle types of those materials, and the
+/// interactions and model pair rows among them; physics, simulation settings, geometry and the
+/// deck's name whole. A superset of what a rig uses: nothing outside it enters the scene (the
+/// time step comes from the particle types in the scene too), so its results do not depend on it.
+io::Deck deck_in_play(const io::Deck& deck, const TestSpec& spec);
+
+/// The key a repeat is stored under: on the bundled engine, repeat_key's text with the deck
+/// reduced to deck_in_play plus a marker, so that a stage that changes another pair (the chicken's
+/// friction on the scallion) finds the peanut's piles of an earlier stage instead of running them
+/// again; a LIGGGHTS repeat keeps repeat_key(deck, spec, seed, engine, ranks), since an exported
+/// scene carries every material. run_virtual_tests looks a repeat up under this key, then under
+/// repeat_key (stores written before), and stores it under this key.
+std::string scene_repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long seed,
+                             const std::string& engine, int mpi_ranks);
+
 /// One JSON file per repeat in a directory (created when missing), written atomically (temp file +
 /// rename), so a kill at any moment leaves either the whole entry or none. An unreadable entry
 /// (e.g. from another version) counts as missing and is simulated again.
