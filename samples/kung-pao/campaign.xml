@@ -13,7 +13,8 @@
   then on the cluster boards root searches of 4-10 x 200 slides (0.03-0.3 s each); rolling friction 3 x 10 x 400 = 12000 cheap runs on PMMA, 9 x 10 x 100 = 9000 on cluster boards
   and 3 x 2 x 100 = 600 cross-checks; restitution 3 x 9 x 200 = 5400 drops on PMMA, 6 x 9 x 100 =
   5400 on boards; their second pass on PMMA, root searches of 4-9 x 400 and 4-9 x 1000 runs, and on
-  the cluster boards, of 4-9 x 200 (rolling) and 4-9 x 1000-1500 (drops), and a third pass of the boards' rolling, 4-8 x 200 each;
+  the cluster boards, of 4-9 x 200 (rolling) and 4-9 x 1000-1500 (drops), and a third pass of the boards' rolling, 4-8 x 200 each (the chicken-scallion pair's a compromise of
+  both ways, 7 x 2 x 1000 rolls); the peanut's rolling friction from 7 x 1000 rolls and 7 x 4 piles;
   surface energy 11 x 20 chicken piles (2 s each), 11 x 3 = 33 peanut and 7 x 8 = 56 scallion piles,
   then up to 5 x 3 + 17 x 3 + 5 x 10 = 116 mixture piles (and 10-60 to validate), 20-500 chicken and 10-80 scallion
   validation piles and 2 x 10 others. The peanut piles dominate (1100 small stiff peanuts on a 9 us
