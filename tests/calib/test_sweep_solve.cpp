@@ -194,6 +194,14 @@ TEST_CASE("repeat cache: a repeat's key follows what its scene feels, not the re
   CHECK(kept.interactions.size() == d.interactions.size() - 3);
   // LIGGGHTS exports every material: its key stays the whole deck's.
   CHECK(calib::scene_repeat_key(d, s, 1, "liggghts", 1) == calib::repeat_key(d, s, 1, "liggghts", 1));
+  // The per-case keys (the deck's text written once) are these keys, seed by seed.
+  for (const char* engine : {"bundled", "liggghts"}) {
+    const calib::RepeatKeys keys(d, s, engine, 2);
+    for (unsigned long seed : {1UL, 7UL}) {
+      CHECK(keys.scene(seed) == calib::scene_repeat_key(d, s, seed, engine, 2));
+      CHECK(keys.whole(seed) == calib::repeat_key(d, s, seed, engine, 2));
+    }
+  }
 }
 
 TEST_CASE("repeat cache: what the key leaves out does not change a repeat, bit for bit", "[sweep][cache]") {

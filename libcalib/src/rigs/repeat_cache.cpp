@@ -31,11 +31,15 @@ std::uint64_t fnv1a(std::string_view text, std::uint64_t h = 1469598103934665603
   return h;
 }
 
-/// The text a bundled repeat's key hashes (deck, spec, seed). Any change here changes every
-/// stored key: bump kKeyVersion instead when a result must be recomputed.
-std::string key_text(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
-  std::string text = kKeyVersion;
-  text += '\n' + io::write_deck_string(deck);
+/// The deck's part of a key's text: the costly part (the deck written as XML), the same for every
+/// seed of a case.
+std::string deck_text(const io::Deck& deck) { return std::string(kKeyVersion) + '\n' + io::write_deck_string(deck); }
+
+/// The text a bundled repeat's key hashes after deck_text (spec, seed; `deck` decides the board
+/// lines). Any change here changes every stored key: bump kKeyVersion instead when a result must
+/// be recomputed.
+std::string spec_text(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
+  std::string text;
   text += fmt::format("\nkind={}\nparticle={}\nsurface={}\nfunnel={}\nseed={}\n", spec.kind, spec.particle, spec.surface,
                       spec.funnel, seed);
   for (const auto& b : spec.blend) text += fmt::format("blend={}:{:.17g}\n", b.type, b.mass_fraction);
@@ -70,17 +74,27 @@ std::string key_text(const io::Deck& deck, const TestSpec& spec, unsigned long s
   return text;
 }
 
+std::string key_text(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
+  return deck_text(deck) + spec_text(deck, spec, seed);
+}
+
+/// The hash as a key: 16 hex digits.
+std::string hex(std::uint64_t h) { return fmt::format("{:016x}", h); }
+
+constexpr const char* kInPlay = "deck=in-play\n";
+constexpr const char* kEngineLine = "engine={}\nmpi_ranks={}\n";
+
 }  // namespace
 
 std::string repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
-  return fmt::format("{:016x}", fnv1a(key_text(deck, spec, seed)));
+  return hex(fnv1a(key_text(deck, spec, seed)));
 }
 
 std::string repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long seed, const std::string& engine,
                        int mpi_ranks) {
   if (engine == "bundled") return repeat_key(deck, spec, seed);
   // Appended after the bundled text, so the bundled keys stay what they were.
-  return fmt::format("{:016x}", fnv1a(key_text(deck, spec, seed) + fmt::format("engine={}\nmpi_ranks={}\n", engine, mpi_ranks)));
+  return hex(fnv1a(key_text(deck, spec, seed) + fmt::format(kEngineLine, engine, mpi_ranks)));
 }
 
 io::Deck deck_in_play(const io::Deck& deck, const TestSpec& spec) {
@@ -106,8 +120,23 @@ io::Deck deck_in_play(const io::Deck& deck, const TestSpec& spec) {
 
 std::string scene_repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long seed,
                              const std::string& engine, int mpi_ranks) {
-  if (engine != "bundled") return repeat_key(deck, spec, seed, engine, mpi_ranks);
-  return fmt::format("{:016x}", fnv1a(key_text(deck_in_play(deck, spec), spec, seed) + "deck=in-play\n"));
+  return RepeatKeys(deck, spec, engine, mpi_ranks).scene(seed);
+}
+
+RepeatKeys::RepeatKeys(const io::Deck& deck, const TestSpec& spec, std::string engine, int mpi_ranks)
+    : deck_(&deck), spec_(spec), engine_(std::move(engine)), mpi_ranks_(mpi_ranks) {
+  if (engine_ == "bundled") scene_deck_text_ = deck_text(deck_in_play(deck, spec));
+}
+
+std::string RepeatKeys::scene(unsigned long seed) const {
+  if (engine_ != "bundled") return whole(seed);
+  return hex(fnv1a(scene_deck_text_ + spec_text(*deck_, spec_, seed) + kInPlay));
+}
+
+std::string RepeatKeys::whole(unsigned long seed) const {
+  if (whole_deck_text_.empty()) whole_deck_text_ = deck_text(*deck_);
+  const std::string text = whole_deck_text_ + spec_text(*deck_, spec_, seed);
+  return hex(fnv1a(engine_ == "bundled" ? text : text + fmt::format(kEngineLine, engine_, mpi_ranks_)));
 }
 
 std::string repeat_to_json(const RepeatResult& r) {

@@ -315,16 +315,18 @@ std::vector<Measurement> run_virtual_tests(const std::vector<TestCase>& cases, c
     m.display_unit = std::string(rig.display_unit);
     m.spec = c.spec;
     m.repeats.resize(repeats);
+    std::optional<RepeatKeys> keys;  // made at the first repeat that needs a key, once per case
     for (std::size_t k = 0; k < repeats; ++k) {
       const unsigned long seed = options.seed + c.seed_offset + k;
       m.repeats[k].seed = seed;
       std::string key;
       if (options.cache) {
         // The key of what the scene feels; a store written before answers under the whole deck's.
-        key = scene_repeat_key(c.deck, c.spec, seed, options.engine, options.mpi_ranks);  // engines differ
+        if (!keys) keys.emplace(c.deck, c.spec, options.engine, options.mpi_ranks);  // engines differ
+        key = keys->scene(seed);
         auto hit = options.cache->find(key);
         if (!hit) {
-          const std::string whole = repeat_key(c.deck, c.spec, seed, options.engine, options.mpi_ranks);
+          const std::string whole = keys->whole(seed);
           if (whole != key) hit = options.cache->find(whole);
         }
         if (hit) {

@@ -70,6 +70,24 @@ io::Deck deck_in_play(const io::Deck& deck, const TestSpec& spec);
 std::string scene_repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long seed,
                              const std::string& engine, int mpi_ranks);
 
+/// scene_repeat_key and repeat_key for every seed of one case: the deck's text, the costly part of
+/// a key, is written once (the whole deck's only when asked for, as a store's fallback).
+class RepeatKeys {
+ public:
+  /// `deck` must outlive this object.
+  RepeatKeys(const io::Deck& deck, const TestSpec& spec, std::string engine, int mpi_ranks);
+  std::string scene(unsigned long seed) const;  ///< scene_repeat_key(deck, spec, seed, engine, ranks)
+  std::string whole(unsigned long seed) const;  ///< repeat_key(deck, spec, seed, engine, ranks)
+
+ private:
+  const io::Deck* deck_;
+  TestSpec spec_;
+  std::string engine_;
+  int mpi_ranks_;
+  std::string scene_deck_text_;
+  mutable std::string whole_deck_text_;
+};
+
 /// One JSON file per repeat in a directory (created when missing), written atomically (temp file +
 /// rename), so a kill at any moment leaves either the whole entry or none. An unreadable entry
 /// (e.g. from another version) counts as missing and is simulated again.
