@@ -112,6 +112,30 @@ TEST_CASE("a compromise whose minimum lies past the swept range takes the range'
   CHECK_THAT(c.message, Catch::Contains("at an end of the swept range"));
 }
 
+TEST_CASE("a compromise searches only where every sweep was fitted, and its plot draws that range",
+          "[compromise]") {
+  // The same two lines, the second fitted only up to 0.07 (its last three points not fitted):
+  // the minimum, past 0.1, is taken at 0.07, the end of the common range.
+  calib::SweepResult shorter = line_sweep(50, -50, 0, 0.042);
+  for (std::size_t i = 8; i < shorter.points.size(); ++i) shorter.points[i].fitted = false;
+  const std::vector<calib::SweepResult> sweeps = {line_sweep(100, -100, 0, 0.080), shorter};
+  const calib::Compromise c = calib::compromise(sweeps, {1e-3, 1e-3});
+  REQUIRE(c.ok);
+  CHECK(c.range_lo_si == 0.0);
+  CHECK(c.range_hi_si == Approx(0.07));
+  CHECK(c.estimate_si == Approx(0.07));
+  CHECK(c.at_range_end);
+  const calib::Plot p = calib::compromise_plot(sweeps, c);
+  REQUIRE(p.series.size() == 4);
+  CHECK(p.series[0].x.front() == 0.0);
+  CHECK(p.series[0].x.back() == Approx(0.07));
+  CHECK(p.series[3].x.size() == 8);  // the second test's fitted means only
+  // Each test's curve and its means share a colour, one colour per test.
+  CHECK(p.series[0].color == p.series[1].color);
+  CHECK(p.series[2].color == p.series[3].color);
+  CHECK(p.series[0].color != p.series[2].color);
+}
+
 TEST_CASE("a compromise refuses what it cannot weigh, saying why", "[compromise]") {
   const calib::SweepResult roll = line_sweep(108, -172, 0.8, 0.094);
   CHECK_THAT(calib::compromise({roll}, {1e-3}).message, Catch::Contains("two or more sweeps"));

@@ -98,6 +98,8 @@ Compromise compromise(const std::vector<SweepResult>& sweeps, const std::vector<
     out.message = "the sweeps' fitted ranges do not overlap";
     return out;
   }
+  out.range_lo_si = lo;
+  out.range_hi_si = hi;
   const auto cost = [&](double x) {
     double j = 0;
     for (std::size_t i = 0; i < curves.size(); ++i) {
@@ -161,11 +163,7 @@ Plot compromise_plot(const std::vector<SweepResult>& sweeps, const Compromise& c
   p.title = "Compromise on " + first.parameter;
   p.x_label = first.parameter + pu;
   p.y_label = "(reading - lab) / tolerance (within it: -1 .. +1)";
-  double lo = -INFINITY, hi = INFINITY;
-  for (const SweepResult& s : sweeps) {
-    const auto [a, b] = s.fitted_range_si();
-    lo = std::max(lo, a), hi = std::min(hi, b);
-  }
+  const double lo = c.range_lo_si, hi = c.range_hi_si;
   for (std::size_t i = 0; i < sweeps.size(); ++i) {
     const SweepResult& s = sweeps[i];
     const CompromiseTerm& t = c.terms[i];
@@ -179,9 +177,8 @@ Plot compromise_plot(const std::vector<SweepResult>& sweeps, const Compromise& c
     for (const SweepPoint& q : s.points)
       if (q.fitted) mx.push_back(q.parameter / pf), my.push_back((q.measurement.value - t.target_si) / t.tolerance_si);
     const std::string name = s.quantity + " (" + s.spec.kind + " " + s.spec.particle + " on " + s.spec.surface + ")";
-    // A test's means in its curve's colour (the plot's palette gives each series the next one).
-    static const char* const kColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9"};
-    const char* colour = kColours[i % 6];
+    // A test's means in its curve's colour (the plot's palette would give each series the next one).
+    const char* colour = plot_colour(i);
     p.add_line(name, x, y).color = colour;
     PlotSeries& means = p.add_scatter("", mx, my);
     means.color = colour;

@@ -16,6 +16,7 @@ namespace {
 
 // Colour-blind-safe palette (Okabe-Ito), in the order series are added.
 const char* const palette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000"};
+constexpr std::size_t palette_size = sizeof palette / sizeof palette[0];
 
 
 double nice_step(double span, int target) {
@@ -60,6 +61,8 @@ std::string xml_escape(std::string_view text) {
   }
   return out;
 }
+
+const char* plot_colour(std::size_t k) { return palette[k % palette_size]; }
 
 std::vector<double> nice_ticks(double lo, double hi, int target) {
   if (!std::isfinite(lo) || !std::isfinite(hi)) throw std::invalid_argument("nice_ticks needs finite limits");
@@ -199,9 +202,9 @@ std::string Plot::svg() const {
       legend_rows.push_back({r.label, r.color, true, r.dashed, false});
     }
   }
-  int next_colour = 0;
+  std::size_t next_colour = 0;
   for (const auto& s : series) {
-    const std::string colour = s.color.empty() ? palette[next_colour++ % 7] : s.color;
+    const std::string colour = s.color.empty() ? plot_colour(next_colour++) : s.color;
     if (s.kind == PlotSeries::Kind::line) {
       std::string path;
       bool pen_down = false;

@@ -15,6 +15,7 @@
 // that are not finite are skipped (a line is broken there).
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -25,6 +26,10 @@ namespace demcal::calib {
 /// About `target` evenly spaced tick positions with a step of 1, 2, 2.5 or 5 times a power of
 /// ten, from the largest multiple of the step <= lo to the smallest >= hi. lo == hi is widened.
 std::vector<double> nice_ticks(double lo, double hi, int target = 6);
+
+/// The palette's k-th colour (Okabe-Ito, colour-blind safe; it cycles): what the k-th series without
+/// a colour of its own is drawn in. For series that must share one colour (a curve and its points).
+const char* plot_colour(std::size_t k);
 
 /// Text safe inside XML/HTML text and attribute values (& < > " escaped).
 std::string xml_escape(std::string_view text);
