@@ -204,6 +204,10 @@ TEST_CASE("campaign: a compromise stage weighs two balls' rebounds, each in its 
   const auto& c = j["stages"][0]["compromise"];
   CHECK(c["estimate_si"].get<double>() == s.compromise->estimate_si);
   CHECK(c["terms"].size() == 2);
+  CHECK(c["range_si"][0].get<double>() == s.compromise->range_lo_si);
+  CHECK(c["range_si"][1].get<double>() == s.compromise->range_hi_si);
+  CHECK(s.compromise->range_lo_si < s.compromise->estimate_si);
+  CHECK(s.compromise->estimate_si < s.compromise->range_hi_si);
   CHECK(c["terms"][1]["misses_in_tolerances"].get<double>() < -1.0);  // (85.7 - 108) / 5.4: -4.1 tolerances
   // The report: both tests' sweeps, the table of misses (the 108 mm ball's row outside) and the plot.
   const std::string html = calib::campaign_report_html(r);

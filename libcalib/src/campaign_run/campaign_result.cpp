@@ -228,6 +228,7 @@ std::string CampaignResult::json() const {
                           {"message", c.message},
                           {"estimate_si", number(c.estimate_si)},
                           {"estimate_std_error_si", number(c.estimate_std_error_si)},
+                          {"range_si", {number(c.range_lo_si), number(c.range_hi_si)}},
                           {"at_range_end", c.at_range_end},
                           {"cost", number(c.cost)},
                           {"terms", terms}};
