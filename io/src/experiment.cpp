@@ -1,5 +1,5 @@
 // Experiment files: the reader of the experiment XML, its deck and its CSV recording
-// (experiment.hpp, ../shared/spec/experiment-format.md).
+// (experiment.hpp, docs/experiment-format.md).
 //
 // Shape of the reader, as the lab reader's: every check reports into one Diagnostics and reading
 // goes on, so one run shows every problem of the three files. The kind decides everything else (the

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <numbers>
 #include <string>
 
@@ -330,4 +332,31 @@ TEST_CASE("the diagnosis samples read, with the series the generator wrote", "[e
     }
   }
   CHECK(cases >= 8);
+}
+
+TEST_CASE("the example of docs/experiment-format.md is the air-drag sample, and reads", "[experiment]") {
+  const auto text = [](const std::filesystem::path& p) {
+    std::ifstream in(p);
+    REQUIRE(in);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::filesystem::path src(DEMCAL_SOURCE_DIR);
+  const std::string doc = text(src / "docs" / "experiment-format.md");
+  const auto begin = doc.find("```xml\n");
+  REQUIRE(begin != std::string::npos);
+  const auto end = doc.find("```", begin + 7);
+  const std::string example = doc.substr(begin + 7, end - begin - 7);
+  // The sample without its "made by" comment line.
+  const std::filesystem::path file = src / "samples" / "diagnosis" / "air-drag" / "experiment.xml";
+  std::string sample = text(file);
+  const auto c0 = sample.find("<!--"), c1 = sample.find("-->\n");
+  REQUIRE(c0 != std::string::npos);
+  REQUIRE(c1 != std::string::npos);
+  sample.erase(c0, c1 + 4 - c0);
+  CHECK(example == sample);
+  const io::Experiment e = io::read_experiment(file);
+  CHECK(e.kind == "drop");
+  CHECK(e.particle == "Puff");
+  CHECK(e.setup.at("drop_height") == Approx(0.5));
+  CHECK(e.noise.value == Approx(2e-4));
 }

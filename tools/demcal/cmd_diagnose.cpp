@@ -25,7 +25,7 @@ void add_diagnose(CLI::App& app) {
     std::vector<std::string> effects;
   };
   auto args = std::make_shared<Args>();
-  app.add_option("EXPERIMENT", args->experiment, "Experiment file (../shared/spec/experiment-format.md)")->required();
+  app.add_option("EXPERIMENT", args->experiment, "Experiment file (docs/experiment-format.md)")->required();
   app.add_option("-o,--out", args->out, "Folder for diagnosis.json, report.html and deck-diagnosed.xml")->required();
   app.add_flag("--json", args->json, "Print diagnosis.json on standard output instead of the text summary");
   app.add_option("--jobs", args->jobs, "Simulations at once (0 = all cores); results do not depend on it")

@@ -1,6 +1,6 @@
 // An experiment: one lab recording of a bench test and the deck and set-up to simulate it with.
 //
-// The file format is ../shared/spec/experiment-format.md (root <experiment format="demcal-experiment"
+// The file format is docs/experiment-format.md (root <experiment format="demcal-experiment"
 // version="1">): the deck file, the test kind with its particle type, board material and set-up,
 // the CSV recording and the tracking noise. read_experiment reads the experiment file, the deck it
 // names (with the deck reader) and the recording, checks them against each other and converts every

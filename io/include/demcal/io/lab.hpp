@@ -25,7 +25,7 @@
 
 namespace demcal::io {
 
-/// The four bench tests, named as in ../shared/spec/experiment-format.md.
+/// The four bench tests, named as in docs/experiment-format.md.
 enum class LabKind {
   sliding,  ///< inclined plane: the board angle at which the particle starts to slide (angle)
   rolling,  ///< ramp then flat board: distance rolled on the flat board (length)

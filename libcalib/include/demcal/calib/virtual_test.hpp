@@ -45,7 +45,7 @@ struct TestSpec {
   std::string particle;               ///< particle type; empty when `blend` is given
   std::vector<BlendComponent> blend;  ///< repose only: mixture by mass fractions summing to 1
   std::string surface;                ///< material of the board (equipment: a plate; bulk: a cluster board)
-  /// Set-up values by name, SI (names as in ../shared/spec/experiment-format.md: drop_height,
+  /// Set-up values by name, SI (names as in docs/experiment-format.md: drop_height,
   /// ramp_angle, release_distance, start_angle, tilt_rate, mass, lift_speed, ...). A value left out
   /// takes the rig's default (Rig::setup).
   std::map<std::string, double> setup;
