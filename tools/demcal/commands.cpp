@@ -28,7 +28,7 @@ const std::vector<Command>& commands() {
       {"doe", "Write a design of experiments (Box-Behnken, CCD, Plackett-Burman, factorial, LHS) as CSV", add_doe},
       {"rsm", "Fit a response surface with its ANOVA table to a design's results; optimise it", add_rsm},
       {"check", "Validate a deck and summarise materials, interactions, particle types and time step", add_check},
-      {"convert", "Rewrite a deck as normalised XML or export it as JSON", add_convert},
+      {"convert", "Rewrite a deck as normalised XML, or export it as JSON or as a LIGGGHTS input", add_convert},
       {"simulate", "Run a deck with the reference solver: particles.csv and ParaView files", add_simulate},
       {"bench", "Time the reference solver on the benchmark scene (spheres settling in a box)", add_bench},
   };

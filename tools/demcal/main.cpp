@@ -18,7 +18,9 @@ int main(int argc, char** argv) {
       "demcal"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "demcal 0.1.0");
-  app.footer("Exit codes: 0 success, 1 internal failure, 2 bad input, 3 unstable simulation.\n"
+  app.footer("Exit codes: 0 success; 1 no result (a calibration stage failed that nothing later replaced,\n"
+             "every repeat of a test failed, a curve could not be fitted) or an internal error; 2 bad\n"
+             "input (deck, lab, campaign, experiment or option: named); 3 unstable simulation.\n"
              "Run `demcal <command> --help` for the options of a command.");
   for (const auto& c : cli::commands()) {
     CLI::App* sub = app.add_subcommand(c.name, c.summary);
