@@ -2,7 +2,7 @@
 <!--
   The seed paper's calibration of Kung Pao chicken as a demcal campaign (format: docs/campaign-format.md).
   Song et al., "Calibration of DEM Parameters for Multi-Component Chinese Cuisine", Processes 2025,
-  13(7), 2241, read with /work/shared/seed/NOTES.md. Section numbers below are the paper's.
+  13(7), 2241, read with the corrections in README.md. Section numbers below are the paper's.
 
   Stages run in the order written; each starts from the deck as the earlier ones left it, as the
   paper did (3.4: "the rolling friction coefficients and static friction coefficients were set
@@ -685,7 +685,7 @@
        Tables 6-7: levels -1 / 0 / +1 = the steps either side of the best one (0.4 / 0.6 / 0.8,
        0.9 / 1.2 / 1.5, 0.6 / 1.0 / 1.4 in the paper); 12 edge runs + 5 centre runs = 17; one pile per
        run in the paper (the centre replicates give the pure error of Table 8), three here. Response:
-       the relative error, as Table 8's ANOVA (NOTES.md). Our mixture piles scatter by about 4-7 deg
+       the relative error, as Table 8's ANOVA (README.md, Reading the paper). Our mixture piles scatter by about 4-7 deg
        between seeds (five seeds at the ascent's second step: 27.4, 33.3, 26.0, 37.1, 43.4 deg),
        about as much as the paper's Table 7 spans. With one pile per run the full run's surface was
        not significant: the centre's five piles (0.2 / 0.6 / 0.2 J/m2) stood at 24.0-34.3 deg

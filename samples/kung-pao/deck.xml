@@ -2,7 +2,7 @@
 <!--
   Kung Pao chicken: diced chicken, peanuts and diced scallion, after
   Song et al., "Calibration of DEM Parameters for Multi-Component Chinese Cuisine",
-  Processes 2025, 13(7), 2241 (the seed paper; read with /work/shared/seed/NOTES.md).
+  Processes 2025, 13(7), 2241 (the seed paper; read with the corrections in README.md).
 
   This deck holds the paper's intrinsic properties and its calibrated EDEM 2023 values as
   START values for demcal's own calibration: our solver need not land on EDEM's numbers, it must
@@ -135,7 +135,7 @@
       <!-- rounded dice 17.32 x 14.62 x 13.26 mm, edge radius 3 mm: V = 3044.6 mm3, principal moments
            about x, y, z in kg m2 (grid integration, README) -->
       <mass-properties mass="3.3034 g" inertia="9.673e-8 1.1864e-7 1.2822e-7"/>
-      <!-- Scale factor ~ N(1, 1.32 / 17.32): the length's std / mean (NOTES; Table 1's CV row is
+      <!-- Scale factor ~ N(1, 1.32 / 17.32): the length's std / mean (README.md; Table 1's CV row is
            garbled). Caps: Table 1's min / max length over the mean, 13.24 / 17.32 and 21.16 / 17.32. -->
       <size-distribution type="normal" mean="1" std="0.0762" min="0.7644" max="1.2217" scale="radius"/>
     </particle-type>

@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
   Lab measurements of Kung Pao chicken (diced chicken, peanut, diced scallion), from
-  Song et al., Processes 2025, 13(7), 2241, read with /work/shared/seed/NOTES.md. Format:
+  Song et al., Processes 2025, 13(7), 2241, read with the corrections in README.md. Format:
   docs/lab-format.md. Each <measurement> is the mean over its trials; the set-ups are the paper's.
   Material names are those of samples/kung-pao/deck.xml. A bulk material as a surface means a
   "cluster board": a board covered with pieces of that material (the paper's Figure 5).
@@ -13,7 +13,7 @@
          texture analyser (3.2). Poisson's ratio: taken from the literature by the paper, not measured.
          Sizes: 50 pieces per material, vernier caliper (2.2); mean and std from the prose of 2.2 where
          it is right, min and max from Table 1 (whose column headers are garbled: chicken L, W; peanut
-         L, H; scallion L, H; NOTES.md). -->
+         L, H; scallion L, H; README.md). -->
     <material name="Chicken" density="1085 kg/m3" moisture="35.29 %" shear_modulus="1.19 MPa" poisson="0.45">
       <size axis="length" mean="17.32 mm" std="1.32 mm" min="13.24 mm" max="21.16 mm" samples="50"/>
       <size axis="width"  mean="14.62 mm" std="0.94 mm" min="9.66 mm"  max="20.92 mm" samples="50"/>
