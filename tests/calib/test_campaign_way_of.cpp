@@ -207,22 +207,33 @@ TEST_CASE("campaign: a pick-closer's plots are STAGE+K.svg, which no other stage
   std::string stages = kStages;
   const std::string solve_name = "name=\"pick-2\"";
   stages.replace(stages.find(solve_name), solve_name.size(), "name=\"pick-1\"");
+  stages = "\n  <preset name=\"pick-only\" stages=\"pick\"/>" + stages;
   const auto read = calib::read_campaign_string(campaign_text(stages), "w.xml");
   INFO(read.diagnostics.format());
   REQUIRE(read.campaign);
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("demcal-plot-names-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
+  // Plots an earlier run of another version of the campaign left: of a stage it no longer has, a
+  // third alternative of the pick-closer, and pick-1's as a pick-closer. Each would pass for this
+  // run's; a file that is no plot stays.
+  const std::filesystem::path plots = dir / "plots";
+  std::filesystem::create_directories(plots);
+  for (const char* name : {"gone.svg", "gone+1.svg", "pick+3.svg", "pick-1+1.svg", "notes.txt"})
+    io::write_file_atomic((plots / name).string(), "old");
   calib::CampaignOptions o;
   o.output_dir = dir.string();
   o.jobs = 1;
   const calib::CampaignResult r = calib::run_campaign(*read.campaign, two_ball_deck(), two_ball_lab(0.048), o);
   INFO(r.text());
   REQUIRE(r.stages.size() == 2);
-  const std::filesystem::path plots = dir / "plots";
-  std::size_t files = 0;
-  for (const auto& e : std::filesystem::directory_iterator(plots)) files += e.path().extension() == ".svg";
-  CHECK(files == 3);  // nothing overwritten
+  const auto svgs = [&] {
+    std::size_t files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(plots)) files += e.path().extension() == ".svg";
+    return files;
+  };
+  CHECK(svgs() == 3);  // nothing overwritten, nothing left of the earlier run
+  CHECK(std::filesystem::exists(plots / "notes.txt"));
   CHECK(std::filesystem::exists(plots / "pick+1.svg"));
   CHECK(std::filesystem::exists(plots / "pick+2.svg"));
   REQUIRE(std::filesystem::exists(plots / "pick-1.svg"));
@@ -234,6 +245,13 @@ TEST_CASE("campaign: a pick-closer's plots are STAGE+K.svg, which no other stage
   const std::string report = io::read_file((dir / "report.html").string());
   CHECK(report.find("pick+1.svg") == std::string::npos);
   CHECK(report.find("<svg") != std::string::npos);
+  // A preset's run into the same folder leaves the plots of the stages it does not run.
+  o.resume = true;
+  o.preset = "pick-only";
+  const calib::CampaignResult again = calib::run_campaign(*read.campaign, two_ball_deck(), two_ball_lab(0.048), o);
+  CHECK(again.stages.size() == 1);
+  CHECK(svgs() == 3);
+  CHECK(io::read_file((plots / "pick-1.svg").string()) == r.stages[1].solve->plot().svg());
   std::filesystem::remove_all(dir);
 }
 

@@ -2,9 +2,14 @@
 // the on-disk store, partial results written after every stage (results.json, the stage's plots,
 // now and then the report), the calibrated deck and the final report at the end.
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <filesystem>
+#include <functional>
+#include <set>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -98,7 +103,33 @@ void record_failures(StageOutcome& o) {
 /// a pick-closer's alternatives and a compromise's tests as STAGE+K.svg: '+' is no stage-name character (letters, digits, '-', '_', '.';
 /// docs/campaign-format.md), so no other stage's plot has that name, as "pc-1.svg" could (a
 /// later stage named pc-1 overwrote the first alternative of pick-closer pc).
+/// The stage a file of plots/ is the plot of: its name without ".svg" and a "+K" suffix; "" for
+/// a file that is no SVG.
+std::string plot_stage(const fs::path& file) {
+  if (file.extension() != ".svg") return "";
+  const std::string stem = file.stem().string();
+  const auto plus = stem.rfind('+');
+  if (plus == std::string::npos || plus + 1 == stem.size()) return stem;
+  for (std::size_t i = plus + 1; i < stem.size(); ++i)
+    if (!std::isdigit(static_cast<unsigned char>(stem[i]))) return stem;
+  return stem.substr(0, plus);
+}
+
+/// A plot left by an earlier run that this one does not rewrite passes for this run's: a stage's
+/// STAGE+K.svg from when it was a pick-closer, or the plot of a stage the campaign file no longer
+/// has. So each stage removes its own before writing them (a failed stage writes none), and the
+/// run first removes every SVG of plots/ that is no stage's of the campaign file: all its stages,
+/// whatever the preset, since a preset's run shares the folder with the whole campaign's.
+void remove_plots_if(const fs::path& out_dir, const std::function<bool(const std::string&)>& of) {
+  std::error_code ec;
+  std::vector<fs::path> gone;
+  for (auto it = fs::directory_iterator(out_dir / "plots", ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+    if (const std::string stage = plot_stage(it->path()); !stage.empty() && of(stage)) gone.push_back(it->path());
+  for (const fs::path& f : gone) fs::remove(f, ec);
+}
+
 void write_stage_plots(const fs::path& out_dir, const StageOutcome& s) {
+  remove_plots_if(out_dir, [&](const std::string& stage) { return stage == s.stage->name; });
   for (std::size_t k = 0; k < s.sweeps.size(); ++k)
     s.sweeps[k].plot().write(
         (out_dir / "plots" / fmt::format("{}{}.svg", s.stage->name, s.sweeps.size() > 1 ? fmt::format("+{}", k + 1) : ""))
@@ -168,6 +199,9 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
   std::error_code ec;
   fs::create_directories(out_dir / "plots", ec);
   if (ec) throw std::runtime_error(fmt::format("{}: cannot create the folder: {}", (out_dir / "plots").string(), ec.message()));
+  std::set<std::string> stage_names;
+  for (const CampaignStage& st : file.stages) stage_names.insert(st.name);
+  remove_plots_if(out_dir, [&](const std::string& stage) { return !stage_names.count(stage); });
 
   result.initial_deck = deck;
   io::Deck working = deck;
