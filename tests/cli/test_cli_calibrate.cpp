@@ -271,6 +271,47 @@ TEST_CASE("demcal calibrate --deck: the same stages on another deck, such as a c
   CHECK(!fs::exists(dir + "/none"));
 }
 
+TEST_CASE("demcal calibrate --reuse: a check of a run's deck takes what the run simulated from its store",
+          "[cli][calibrate]") {
+  const std::string dir = demcal::test::fresh_temp_dir("reuse-option");
+  const std::string campaign = sample_campaign(dir + "/campaign.xml", "reuse option", R"(  <defaults repeats="4" seed="1"/>
+  <preset name="check" stages="check"/>
+  <stage name="check" method="validate" tolerance="5 %">
+    <measurement kind="drop" particle="Peanut" surface="PMMA"/>
+    <measurement kind="drop" particle="Chicken" surface="PMMA"/>
+  </stage>
+)");
+  const auto run = run_demcal("calibrate " + campaign + " -o " + dir + "/run --no-report");
+  INFO(run.out << run.err);
+  REQUIRE(run.exit_code == 0);
+  // The check on the run's calibrated deck, reusing the run's store: nothing simulated again, the
+  // same readings to the last digit, and the entries copied, so the check resumes on its own.
+  const std::string check = "calibrate " + campaign + " --preset check --deck " + dir + "/run/calibrated-deck.xml";
+  const auto reused = run_demcal(check + " -o " + dir + "/check --no-report --reuse " + dir + "/run");
+  INFO(reused.out << reused.err);
+  REQUIRE(reused.exit_code == 0);
+  const auto j_run = nlohmann::json::parse(slurp(dir + "/run/results.json"));
+  const auto j_check = nlohmann::json::parse(slurp(dir + "/check/results.json"));
+  CHECK(j_check["simulations"] == 8);
+  CHECK(j_check["reused"] == 8);
+  for (int k = 0; k < 2; ++k)
+    CHECK(j_check["stages"][0]["comparisons"][k]["simulated_si"].get<double>() ==
+          j_run["stages"][0]["comparisons"][k]["simulated_si"].get<double>());
+  std::size_t copied = 0;
+  for (const auto& e : fs::directory_iterator(dir + "/check/simulations")) copied += e.path().extension() == ".json";
+  CHECK(copied == 8);
+  fs::remove_all(dir + "/run/simulations");
+  const auto alone = run_demcal(check + " -o " + dir + "/check --no-report --resume --json");
+  REQUIRE(alone.exit_code == 0);
+  CHECK(nlohmann::json::parse(alone.out)["reused"] == 8);
+
+  // A folder that holds no run: exit 2 naming it, and nothing written.
+  const auto none = run_demcal(check + " -o " + dir + "/other --reuse " + dir + "/run");
+  CHECK(none.exit_code == 2);
+  CHECK(none.err.find(dir + "/run: no simulations/ folder") != std::string::npos);
+  CHECK(!fs::exists(dir + "/other"));
+}
+
 TEST_CASE("demcal calibrate --liggghts: an executable the shell cannot run, or a folder, is exit code 2", "[cli][calibrate]") {
   // Nothing runs on LIGGGHTS here: a script whose #! interpreter is missing, and a folder.
   const std::string dir = demcal::test::fresh_temp_dir("liggghts-not-runnable");

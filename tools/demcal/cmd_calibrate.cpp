@@ -1,6 +1,9 @@
-// demcal calibrate CAMPAIGN.xml -o DIR [--preset quick] [--deck DECK] [--jobs N] [--resume] [--liggghts PATH] [--no-report] [--json]
+// demcal calibrate CAMPAIGN.xml -o DIR [--preset quick] [--deck DECK] [--jobs N] [--resume] [--reuse EARLIER]
+//     [--liggghts PATH] [--no-report] [--json]
 #include <cstdio>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <fmt/core.h>
 
@@ -17,6 +20,7 @@ void add_calibrate(CLI::App& app) {
     int jobs = 0;
     bool resume = false, no_report = false, json = false;
     std::string liggghts;
+    std::vector<std::string> reuse;
   };
   auto a = std::make_shared<Args>();
   app.description(
@@ -41,7 +45,9 @@ void add_calibrate(CLI::App& app) {
       "Re-running the lab tests on a calibrated deck: --deck runs the campaign on another deck than\n"
       "the one it names, so the Kung Pao sample's validation stages alone on a run's result are\n"
       "  demcal calibrate samples/kung-pao/campaign.xml --preset validations \\\n"
-      "      --deck DIR/calibrated-deck.xml -o DIR-check");
+      "      --deck DIR/calibrated-deck.xml -o DIR-check --reuse DIR\n"
+      "(--reuse DIR: the simulations the run already made on that deck, its validation stages' on\n"
+      "the final values, come from its store instead of being made again).");
   app.add_option("campaign", a->campaign, "Campaign file (XML)")->required();
   app.add_option("-o,--output", a->out, "Output folder")->required();
   app.add_option("--preset", a->preset, "A preset of the campaign file, e.g. quick (fewer repeats and points)")
@@ -54,6 +60,12 @@ void add_calibrate(CLI::App& app) {
   app.add_option("--jobs", a->jobs, "Simulations at once (default 0 = all cores; results do not depend on it)")
       ->check(CLI::Range(0, 1024));
   app.add_flag("--resume", a->resume, "Continue a run in DIR, reusing its finished simulations");
+  app.add_option("--reuse", a->reuse,
+                 "Also take finished simulations from EARLIER, another run's output folder (read only; "
+                 "repeatable): what is found there is not simulated again, and is copied into DIR")
+      ->type_name("EARLIER")
+      ->allow_extra_args(false)
+      ->take_all();
   app.add_option("--liggghts", a->liggghts,
                  "Stages with engine=\"liggghts\": the LIGGGHTS executable (default: liggghts on PATH); one the "
                  "shell cannot run stops the campaign (exit code 2, nothing of that stage kept: --resume once it runs)");
@@ -68,6 +80,7 @@ void add_calibrate(CLI::App& app) {
     o.preset = a->preset;
     o.jobs = a->jobs;
     o.resume = a->resume;
+    o.reuse = a->reuse;
     o.liggghts_command = a->liggghts;
     o.write_report = !a->no_report;
     std::unique_ptr<JobProgressBar> bar;

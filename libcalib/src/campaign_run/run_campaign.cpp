@@ -179,6 +179,12 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
   result.output_dir = options.output_dir;
   result.liggghts_executable = check_engines(result.campaign, options);  // before anything is written
   const fs::path out_dir(options.output_dir), store_dir = out_dir / "simulations";
+  for (const std::string& earlier : options.reuse) {  // before anything is written
+    std::error_code e;
+    if (!fs::is_directory(fs::path(earlier) / "simulations", e))
+      throw std::invalid_argument(fmt::format(
+          "{}: no simulations/ folder in it: expected the output folder of an earlier demcal calibrate run", earlier));
+  }
   const campaign_run::OutputFolderLock lock(options.output_dir);  // held until the outputs are written
   refuse_other_campaign(out_dir, result.campaign);
   if (has_entries(store_dir) && !options.resume)
@@ -195,6 +201,7 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
           sub.string(), sub == store_dir ? "simulations" : "plots"));
   }
   auto store = std::make_shared<DirectoryRepeatCache>(store_dir.string());
+  for (const std::string& earlier : options.reuse) store->add_fallback((fs::path(earlier) / "simulations").string());
   store->remove_stale_temp_files();  // of an earlier run's interrupted writes: safe under the lock
   std::error_code ec;
   fs::create_directories(out_dir / "plots", ec);

@@ -8,6 +8,7 @@
 #include <limits>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -217,19 +218,36 @@ int DirectoryRepeatCache::remove_stale_temp_files() {
   return removed;
 }
 
-std::optional<RepeatResult> DirectoryRepeatCache::find(const std::string& key) {
-  const std::filesystem::path file = std::filesystem::path(directory_) / (key + ".json");
+void DirectoryRepeatCache::add_fallback(std::string directory) {
   std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) return std::nullopt;
-  try {
-    RepeatResult r = repeat_from_json(io::read_file(file.string()));
-    const std::lock_guard<std::mutex> lock(mutex_);
-    ++hits_;
-    count_once(key, r.wall_time);
-    return r;
-  } catch (const std::exception&) {
-    return std::nullopt;  // damaged or foreign entry: simulate again and overwrite it
-  }
+  if (!std::filesystem::is_directory(directory, ec))
+    throw std::invalid_argument(fmt::format("{}: not a folder of finished simulations", directory));
+  fallbacks_.push_back(std::move(directory));
+}
+
+std::optional<RepeatResult> DirectoryRepeatCache::find(const std::string& key) {
+  const std::string leaf = key + ".json";
+  const auto read = [&](const std::string& dir) -> std::optional<std::pair<std::string, RepeatResult>> {
+    const std::filesystem::path file = std::filesystem::path(dir) / leaf;
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec)) return std::nullopt;
+    try {
+      std::string text = io::read_file(file.string());
+      RepeatResult r = repeat_from_json(text);
+      return std::make_pair(std::move(text), std::move(r));
+    } catch (const std::exception&) {
+      return std::nullopt;  // damaged or foreign entry: simulate again and overwrite it
+    }
+  };
+  auto found = read(directory_);
+  for (std::size_t i = 0; !found && i < fallbacks_.size(); ++i)
+    if ((found = read(fallbacks_[i])))
+      io::write_file_atomic((std::filesystem::path(directory_) / leaf).string(), found->first);
+  if (!found) return std::nullopt;
+  const std::lock_guard<std::mutex> lock(mutex_);
+  ++hits_;
+  count_once(key, found->second.wall_time);
+  return std::move(found->second);
 }
 
 void DirectoryRepeatCache::store(const std::string& key, const RepeatResult& result) {

@@ -58,6 +58,12 @@ struct CampaignOptions {
   /// simulations is refused (so that two campaigns are not mixed by mistake); with it or without,
   /// so is a folder whose results.json is of a campaign of another name.
   bool resume = false;
+  /// Output folders of earlier runs whose finished simulations (FOLDER/simulations) answer too,
+  /// read only, after this run's own store (DirectoryRepeatCache::add_fallback): a check of a
+  /// calibrated deck (a preset of validation stages on a run's calibrated-deck.xml) simulates only
+  /// what its run did not. What is found there is copied into this run's store. A folder without
+  /// simulations/ is refused (std::invalid_argument) before anything is written.
+  std::vector<std::string> reuse;
   /// Write report.html (self-contained) next to results.json.
   bool write_report = true;
   /// While the campaign runs, report.html (and the finished stages' plots) is rewritten as a stage

@@ -19,6 +19,7 @@
 #include <optional>
 #include <string>
 #include <unordered_set>
+#include <vector>
 
 #include "demcal/calib/virtual_test.hpp"
 
@@ -97,6 +98,12 @@ class DirectoryRepeatCache : public RepeatCache {
   std::optional<RepeatResult> find(const std::string& key) override;
   void store(const std::string& key, const RepeatResult& result) override;
   const std::string& directory() const { return directory_; }
+  /// Also answer from `directory`, another run's store, read only: looked up after this store's
+  /// own entries and the fallbacks added before it. An entry found there is copied here, so that
+  /// this store alone answers the next time (a run that reused another's resumes without it).
+  /// Call before the store is shared between threads. Throws std::invalid_argument when
+  /// `directory` is not a folder.
+  void add_fallback(std::string directory);
   /// Removes what a write interrupted by a kill or Ctrl-C left in the directory: the temporary
   /// files of io::write_file_atomic for an entry, `.KEY.json.tmp-XXXXXX` (KEY 16 hex digits,
   /// XXXXXX mkstemp's six letters or digits), and nothing else: no other file, nothing in a
@@ -114,6 +121,7 @@ class DirectoryRepeatCache : public RepeatCache {
   /// Counts a key's time the first time it is seen. Caller holds mutex_.
   void count_once(const std::string& key, double wall_time);
   std::string directory_;
+  std::vector<std::string> fallbacks_;
   mutable std::mutex mutex_;
   std::unordered_set<std::string> seen_;
   /// Nanoseconds, an integer: the sum is the same in whatever order threads add to it.
