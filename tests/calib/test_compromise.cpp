@@ -149,8 +149,11 @@ TEST_CASE("a compromise refuses what it cannot weigh, saying why", "[compromise]
   calib::SweepResult paper = roll;
   paper.direction = calib::SweepOptions::Direction::parameter_of_measurement;
   CHECK_THAT(calib::compromise({roll, paper}, {1e-3, 1e-3}).message, Catch::Contains("response curves"));
-  for (const auto& c : {calib::compromise({roll, paper}, {1e-3, 1e-3}), calib::compromise({roll}, {1e-3})})
+  for (const auto& c : {calib::compromise({roll, paper}, {1e-3, 1e-3}), calib::compromise({roll}, {1e-3})}) {
     CHECK_FALSE(c.ok);
+    CHECK(std::isnan(c.range_lo_si));  // no range was searched
+    CHECK(std::isnan(c.range_hi_si));
+  }
 }
 
 TEST_CASE("campaign: a compromise stage weighs two balls' rebounds, each in its tolerance", "[campaign][compromise]") {

@@ -12,6 +12,7 @@
 #include "demcal/calib/param_path.hpp"
 #include "demcal/io/deck_xml.hpp"
 #include "demcal/calib/repeat_cache.hpp"
+#include "demcal/io/atomic_file.hpp"
 #include "demcal/calib/solve.hpp"
 #include "demcal/calib/sweep.hpp"
 #include "deck_builders.hpp"
@@ -202,6 +203,36 @@ TEST_CASE("repeat cache: a repeat's key follows what its scene feels, not the re
       CHECK(keys.whole(seed) == calib::repeat_key(d, s, seed, engine, 2));
     }
   }
+  // What no rig's scene has: the deck's geometry (a mesh's path, which a calibrated deck writes
+  // relative to its folder), its particles, its name. The same key without them.
+  io::Deck staged = d;
+  staged.name = "another name";
+  io::Geometry board;
+  board.name = "board";
+  board.kind = io::Geometry::Kind::mesh;
+  board.material = "Steel";
+  board.file = "meshes/board.stl";
+  staged.geometries.push_back(board);
+  io::ExplicitParticle p;
+  p.type = "Ball";
+  p.position = {0, 0, 0.1};
+  staged.particles.push_back(p);
+  CHECK(calib::scene_repeat_key(staged, s, 1, "bundled", 1) == k);
+  CHECK(calib::repeat_key(staged, s, 1) != calib::repeat_key(d, s, 1));
+  io::Deck moved = staged;  // the same deck written into a run's folder
+  moved.geometries[0].file = "../../meshes/board.stl";
+  CHECK(calib::scene_repeat_key(moved, s, 1, "bundled", 1) == k);
+  CHECK(calib::repeat_key(moved, s, 1) != calib::repeat_key(staged, s, 1));
+  // Stores written before answer under their keys, in order: the deck reduced to its materials
+  // with the rest kept (these two pinned from 8622b37, which wrote them), then the whole deck's.
+  const calib::RepeatKeys keys(d, s, "bundled", 1);
+  const std::vector<std::string> seed1 = keys.earlier(1), seed7 = keys.earlier(7);
+  REQUIRE(seed1.size() == 2);
+  CHECK(seed1[0] == "4e905d4ea43a1251");
+  CHECK(seed1[1] == calib::repeat_key(d, s, 1));
+  CHECK(seed7[0] == "b8c20406fe0c72e7");
+  CHECK(seed1[0] != k);
+  CHECK(calib::RepeatKeys(d, s, "liggghts", 1).earlier(1).empty());
 }
 
 TEST_CASE("repeat cache: what the key leaves out does not change a repeat, bit for bit", "[sweep][cache]") {
@@ -231,7 +262,46 @@ TEST_CASE("repeat cache: a store written under the whole deck's key still answer
   const calib::Measurement m = calib::run_virtual_test(ball_deck(), drop_spec(), o);
   CHECK(m.value == 0.0123);  // not simulated: a drop rebounds about 25 mm here
   CHECK(store->hits() == 1);
+  // And under the key of the deck reduced to its materials alone (stores of 366dd50 .. 8622b37).
   std::filesystem::remove_all(dir);
+  auto again = std::make_shared<calib::DirectoryRepeatCache>(dir);
+  again->store(calib::RepeatKeys(ball_deck(), drop_spec(), "bundled", 1).earlier(1).at(0), r);
+  o.cache = again;
+  CHECK(calib::run_virtual_test(ball_deck(), drop_spec(), o).value == 0.0123);
+  CHECK(again->hits() == 1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("repeat cache: another run's store answers as a fallback, copied into this one", "[sweep][cache]") {
+  const std::string mine = temp_dir("fallback-mine"), theirs = temp_dir("fallback-theirs");
+  std::filesystem::remove_all(mine);
+  std::filesystem::remove_all(theirs);
+  calib::RepeatResult r;
+  r.seed = 1;
+  r.ok = true;
+  r.result.value = 0.0456;
+  const std::string key = calib::scene_repeat_key(ball_deck(), drop_spec(), 1, "bundled", 1);
+  calib::DirectoryRepeatCache(theirs).store(key, r);
+  auto store = std::make_shared<calib::DirectoryRepeatCache>(mine);
+  CHECK_THROWS_AS(store->add_fallback(mine + "/none"), std::invalid_argument);
+  store->add_fallback(theirs);
+  calib::TestOptions o;
+  o.jobs = 1;
+  o.cache = store;
+  CHECK(calib::run_virtual_test(ball_deck(), drop_spec(), o).value == 0.0456);
+  CHECK(store->hits() == 1);
+  CHECK(std::filesystem::exists(std::filesystem::path(mine) / (key + ".json")));  // copied here
+  // A damaged entry there is a miss: the repeat is simulated and kept here, theirs untouched.
+  std::filesystem::remove(std::filesystem::path(mine) / (key + ".json"));
+  io::write_file_atomic((std::filesystem::path(theirs) / (key + ".json")).string(), "{broken");
+  const double simulated = calib::run_virtual_test(ball_deck(), drop_spec(), o).value;
+  CHECK(simulated > 0.01);  // a real rebound (about 25 mm), not the stored 0.0456
+  CHECK(simulated != 0.0456);
+  CHECK(io::read_file((std::filesystem::path(theirs) / (key + ".json")).string()) == "{broken");
+  CHECK(calib::repeat_from_json(io::read_file((std::filesystem::path(mine) / (key + ".json")).string())).result.value ==
+        simulated);
+  std::filesystem::remove_all(mine);
+  std::filesystem::remove_all(theirs);
 }
 
 TEST_CASE("sweep: the drop's restitution read off at a rebound height (h = e^2 H)", "[sweep][slow]") {

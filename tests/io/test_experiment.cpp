@@ -5,11 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <numbers>
 #include <string>
 
+#include "demcal/io/atomic_file.hpp"
 #include "demcal/io/experiment.hpp"
 
 using namespace demcal;
@@ -335,11 +334,7 @@ TEST_CASE("the diagnosis samples read, with the series the generator wrote", "[e
 }
 
 TEST_CASE("the example of docs/experiment-format.md is the air-drag sample, and reads", "[experiment]") {
-  const auto text = [](const std::filesystem::path& p) {
-    std::ifstream in(p);
-    REQUIRE(in);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  };
+  const auto text = [](const std::filesystem::path& p) { return io::read_file(p.string()); };
   const std::filesystem::path src(DEMCAL_SOURCE_DIR);
   const std::string doc = text(src / "docs" / "experiment-format.md");
   const auto begin = doc.find("```xml\n");

@@ -62,8 +62,9 @@ void add_calibrate(CLI::App& app) {
   app.add_flag("--resume", a->resume, "Continue a run in DIR, reusing its finished simulations");
   app.add_option("--reuse", a->reuse,
                  "Also take finished simulations from EARLIER, another run's output folder (read only; "
-                 "repeatable): what is found there is not simulated again, and is copied into DIR")
+                 "repeat the option for more): what is found there is not simulated again, and is copied into DIR")
       ->type_name("EARLIER")
+      ->expected(1)
       ->allow_extra_args(false)
       ->take_all();
   app.add_option("--liggghts", a->liggghts,

@@ -99,10 +99,6 @@ void record_failures(StageOutcome& o) {
       if (!r.ok) o.add_failure(r.failure);
 }
 
-/// The stage's plots (each sweep, a solve's search, a compromise's misses) as DIR/plots/STAGE.svg,
-/// a pick-closer's alternatives and a compromise's tests as STAGE+K.svg: '+' is no stage-name character (letters, digits, '-', '_', '.';
-/// docs/campaign-format.md), so no other stage's plot has that name, as "pc-1.svg" could (a
-/// later stage named pc-1 overwrote the first alternative of pick-closer pc).
 /// The stage a file of plots/ is the plot of: its name without ".svg" and a "+K" suffix; "" for
 /// a file that is no SVG.
 std::string plot_stage(const fs::path& file) {
@@ -128,6 +124,10 @@ void remove_plots_if(const fs::path& out_dir, const std::function<bool(const std
   for (const fs::path& f : gone) fs::remove(f, ec);
 }
 
+/// The stage's plots (each sweep, a solve's search, a compromise's misses) as DIR/plots/STAGE.svg,
+/// a pick-closer's alternatives and a compromise's tests as STAGE+K.svg: '+' is no stage-name character (letters, digits, '-', '_', '.';
+/// docs/campaign-format.md), so no other stage's plot has that name, as "pc-1.svg" could (a
+/// later stage named pc-1 overwrote the first alternative of pick-closer pc).
 void write_stage_plots(const fs::path& out_dir, const StageOutcome& s) {
   remove_plots_if(out_dir, [&](const std::string& stage) { return stage == s.stage->name; });
   for (std::size_t k = 0; k < s.sweeps.size(); ++k)

@@ -82,7 +82,11 @@ std::string key_text(const io::Deck& deck, const TestSpec& spec, unsigned long s
 /// The hash as a key: 16 hex digits.
 std::string hex(std::uint64_t h) { return fmt::format("{:016x}", h); }
 
-constexpr const char* kInPlay = "deck=in-play\n";
+// The scene keys' markers: in-play-2 since its deck left out the geometry, particles, factories
+// and name that no rig's scene has; "in-play" (the reduction to the materials in play alone) is
+// looked up after it, so that a store written between the two still answers.
+constexpr const char* kInPlay = "deck=in-play-2\n";
+constexpr const char* kInPlayMaterials = "deck=in-play\n";
 constexpr const char* kEngineLine = "engine={}\nmpi_ranks={}\n";
 
 }  // namespace
@@ -98,7 +102,11 @@ std::string repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long
   return hex(fnv1a(key_text(deck, spec, seed) + fmt::format(kEngineLine, engine, mpi_ranks)));
 }
 
-io::Deck deck_in_play(const io::Deck& deck, const TestSpec& spec) {
+namespace {
+
+/// deck_in_play as it was before in-play-2: the materials in play and what hangs on them, the
+/// rest of the deck whole.
+io::Deck materials_in_play(const io::Deck& deck, const TestSpec& spec) {
   std::set<std::string> materials = {spec.surface, spec.funnel};
   const auto material_of = [&](const std::string& type) {
     for (const io::ParticleType& t : deck.particle_types)
@@ -119,6 +127,19 @@ io::Deck deck_in_play(const io::Deck& deck, const TestSpec& spec) {
   return out;
 }
 
+}  // namespace
+
+io::Deck deck_in_play(const io::Deck& deck, const TestSpec& spec) {
+  io::Deck out = materials_in_play(deck, spec);
+  // What every rig's scene discards (scene_deck): a mesh's path, which a calibrated deck writes
+  // relative to its own folder, must not make its repeats miss.
+  out.name.clear();
+  out.geometries.clear();
+  out.particles.clear();
+  out.factories.clear();
+  return out;
+}
+
 std::string scene_repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long seed,
                              const std::string& engine, int mpi_ranks) {
   return RepeatKeys(deck, spec, engine, mpi_ranks).scene(seed);
@@ -132,6 +153,12 @@ RepeatKeys::RepeatKeys(const io::Deck& deck, const TestSpec& spec, std::string e
 std::string RepeatKeys::scene(unsigned long seed) const {
   if (engine_ != "bundled") return whole(seed);
   return hex(fnv1a(scene_deck_text_ + spec_text(*deck_, spec_, seed) + kInPlay));
+}
+
+std::vector<std::string> RepeatKeys::earlier(unsigned long seed) const {
+  if (engine_ != "bundled") return {};
+  if (materials_deck_text_.empty()) materials_deck_text_ = deck_text(materials_in_play(*deck_, spec_));
+  return {hex(fnv1a(materials_deck_text_ + spec_text(*deck_, spec_, seed) + kInPlayMaterials)), whole(seed)};
 }
 
 std::string RepeatKeys::whole(unsigned long seed) const {
@@ -241,8 +268,11 @@ std::optional<RepeatResult> DirectoryRepeatCache::find(const std::string& key) {
   };
   auto found = read(directory_);
   for (std::size_t i = 0; !found && i < fallbacks_.size(); ++i)
-    if ((found = read(fallbacks_[i])))
-      io::write_file_atomic((std::filesystem::path(directory_) / leaf).string(), found->first);
+    if ((found = read(fallbacks_[i]))) try {
+        io::write_file_atomic((std::filesystem::path(directory_) / leaf).string(), found->first);
+      } catch (const std::exception&) {
+        // The copy only spares a later run the fallback: the repeat is found, and stays there.
+      }
   if (!found) return std::nullopt;
   const std::lock_guard<std::mutex> lock(mutex_);
   ++hits_;

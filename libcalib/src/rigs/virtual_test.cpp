@@ -321,14 +321,13 @@ std::vector<Measurement> run_virtual_tests(const std::vector<TestCase>& cases, c
       m.repeats[k].seed = seed;
       std::string key;
       if (options.cache) {
-        // The key of what the scene feels; a store written before answers under the whole deck's.
+        // The key of what the scene feels; a store written before answers under its earlier keys.
         if (!keys) keys.emplace(c.deck, c.spec, options.engine, options.mpi_ranks);  // engines differ
         key = keys->scene(seed);
         auto hit = options.cache->find(key);
-        if (!hit) {
-          const std::string whole = keys->whole(seed);
-          if (whole != key) hit = options.cache->find(whole);
-        }
+        if (!hit)
+          for (const std::string& earlier : keys->earlier(seed))
+            if (earlier != key && (hit = options.cache->find(earlier))) break;
         if (hit) {
           m.repeats[k] = *hit;
           continue;

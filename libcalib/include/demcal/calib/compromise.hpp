@@ -18,6 +18,7 @@
 //   // c.estimate_si, c.terms[i].reading_si, c.terms[i].misses (in tolerances)
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -46,8 +47,9 @@ struct Compromise {
   /// included; the lab values are taken as exact. NaN when a curve is a monotone regression or
   /// has no covariance, and at an end of the range, where the condition does not hold.
   double estimate_std_error_si = 0.0;
-  /// The common fitted range (SI) the minimum was searched in: the overlap of every sweep's.
-  double range_lo_si = 0.0, range_hi_si = 0.0;
+  /// The common fitted range (SI) the minimum was searched in: the overlap of every sweep's. NaN
+  /// when there is none (no overlap, or a sweep refused before it).
+  double range_lo_si = NAN, range_hi_si = NAN;
   bool at_range_end = false;   ///< the minimum lies on an end of that range
   double cost = 0.0;           ///< J at the estimate
   std::vector<CompromiseTerm> terms;  ///< in the order of the sweeps

@@ -57,9 +57,10 @@ std::string repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long
 /// The deck as far as a test's scene can feel it: the materials of the tested particle type (or
 /// the blend's), of the surface and of its board's pieces, every equipment material (a ramp, a
 /// funnel, a plate the rigs may choose), the particle types of those materials, and the
-/// interactions and model pair rows among them; physics, simulation settings, geometry and the
-/// deck's name whole. A superset of what a rig uses: nothing outside it enters the scene (the
-/// time step comes from the particle types in the scene too), so its results do not depend on it.
+/// interactions and model pair rows among them; physics and simulation settings whole; no
+/// geometry, particles, factories or name, which every rig replaces with its own. A superset of
+/// what a rig uses: nothing outside it enters the scene (the time step comes from the particle
+/// types in the scene too), so its results do not depend on it.
 io::Deck deck_in_play(const io::Deck& deck, const TestSpec& spec);
 
 /// The key a repeat is stored under: on the bundled engine, repeat_key's text with the deck
@@ -67,18 +68,23 @@ io::Deck deck_in_play(const io::Deck& deck, const TestSpec& spec);
 /// friction on the scallion) finds the peanut's piles of an earlier stage instead of running them
 /// again; a LIGGGHTS repeat keeps repeat_key(deck, spec, seed, engine, ranks), since an exported
 /// scene carries every material. run_virtual_tests looks a repeat up under this key, then under
-/// repeat_key (stores written before), and stores it under this key.
+/// RepeatKeys::earlier's (stores written before), and stores it under this key.
 std::string scene_repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long seed,
                              const std::string& engine, int mpi_ranks);
 
 /// scene_repeat_key and repeat_key for every seed of one case: the deck's text, the costly part of
-/// a key, is written once (the whole deck's only when asked for, as a store's fallback).
+/// a key, is written once (the earlier keys' only when asked for, as a store's fallback).
 class RepeatKeys {
  public:
   /// `deck` must outlive this object.
   RepeatKeys(const io::Deck& deck, const TestSpec& spec, std::string engine, int mpi_ranks);
   std::string scene(unsigned long seed) const;  ///< scene_repeat_key(deck, spec, seed, engine, ranks)
   std::string whole(unsigned long seed) const;  ///< repeat_key(deck, spec, seed, engine, ranks)
+  /// The keys stores written before scene() was this key hold the repeat under, in the order to
+  /// look them up after it: the key of the deck reduced to its materials in play with its
+  /// geometry, particles and name kept (written from 366dd50 to 8622b37), then whole(). None on
+  /// LIGGGHTS, whose scene key is whole().
+  std::vector<std::string> earlier(unsigned long seed) const;
 
  private:
   const io::Deck* deck_;
@@ -86,6 +92,7 @@ class RepeatKeys {
   std::string engine_;
   int mpi_ranks_;
   std::string scene_deck_text_;
+  mutable std::string materials_deck_text_;
   mutable std::string whole_deck_text_;
 };
 
