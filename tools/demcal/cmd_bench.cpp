@@ -23,8 +23,9 @@ void add_bench(CLI::App& app) {
   auto args = std::make_shared<Args>();
   app.description(
       "Time the reference solver on the benchmark scene (refsolver/include/demcal/refsolver/bench.hpp;\n"
-      "the same scene for LIGGGHTS is samples/bench/): N soft spheres of radius 3 mm on a jittered lattice in a square box, settling\n"
-      "under gravity with Hertz-Mindlin, friction and rolling friction, time step 2e-5 s, no output.\n"
+      "the same scene for LIGGGHTS is samples/bench/): N soft spheres of radius 3 mm on a jittered\n"
+      "lattice in a square box, settling under gravity with Hertz-Mindlin, friction and rolling\n"
+      "friction, time step 2e-5 s, no output.\n"
       "Prints sphere-steps per second, contacts per second and the wall time of the stepping loop.\n"
       "--engine liggghts also exports the same deck (demcal convert --to liggghts), runs it on LIGGGHTS\n"
       "(--mpi N ranks) in the same session and prints both engines' figures side by side.");
