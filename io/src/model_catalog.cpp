@@ -1,5 +1,5 @@
 // The model catalogue (model_catalog.hpp): one row per physics model a deck may name.
-// Formulas and their sources: ../shared/reference/edem-contact-models.md.
+// Formulas and their sources: docs/contact-laws.md.
 #include "demcal/io/model_catalog.hpp"
 
 #include <limits>

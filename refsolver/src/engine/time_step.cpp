@@ -1,4 +1,5 @@
-// Rayleigh and Hertz times (formulas: ../shared/reference/edem-contact-models.md, "Time step").
+// Rayleigh and Hertz times: the Rayleigh time as EDEM's help gives it,
+// pi R sqrt(rho / G) / (0.1631 nu + 0.8766), and the Hertz contact duration of a normal impact.
 #include "demcal/refsolver/time_step.hpp"
 
 #include <cmath>

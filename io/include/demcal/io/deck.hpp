@@ -5,7 +5,7 @@
 // behaviour beyond small look-ups, so a deck can be built in code, compared, copied and changed by
 // parameter path (libcalib) without touching XML.
 //
-// The layout follows ../shared/spec/deck-format.md (contract, version 1) and EDEM's Creator tree:
+// The layout follows docs/deck-format.md (the contract, version 1) and EDEM's Creator tree:
 // materials, interactions per unordered pair, physics chains, particle types (multi-sphere templates
 // with size distributions), geometries with kinematics, explicit particles and factories, and the
 // simulation settings.

@@ -1,4 +1,4 @@
-// Reading and writing the deck as EDEM-style XML (../shared/spec/deck-format.md, version 1).
+// Reading and writing the deck as EDEM-style XML (docs/deck-format.md: the deck specification, version 1).
 //
 // The reader collects every problem of a file (errors and warnings, with file and line) and
 // returns the deck only when there is no error. Unknown elements and attributes are warnings, so a
