@@ -14,6 +14,7 @@
 
 #include "campaign_test_support.hpp"
 #include "demcal/calib/campaign.hpp"
+#include "demcal/calib/svg_plot.hpp"
 #include "demcal/io/atomic_file.hpp"
 
 using namespace demcal;
@@ -216,11 +217,17 @@ TEST_CASE("campaign: a pick-closer's plots are STAGE+K.svg, which no other stage
   std::filesystem::remove_all(dir);
   // Plots an earlier run of another version of the campaign left: of a stage it no longer has, a
   // third alternative of the pick-closer, and pick-1's as a pick-closer. Each would pass for this
-  // run's; a file that is no plot stays.
+  // run's; a file that is no plot stays, and so does an SVG demcal did not write (a user's).
   const std::filesystem::path plots = dir / "plots";
   std::filesystem::create_directories(plots);
-  for (const char* name : {"gone.svg", "gone+1.svg", "pick+3.svg", "pick-1+1.svg", "notes.txt"})
-    io::write_file_atomic((plots / name).string(), "old");
+  calib::Plot old;
+  old.add_line("old", {0, 1}, {0, 1});
+  REQUIRE(calib::is_demcal_plot(old.svg()));
+  for (const char* name : {"gone.svg", "gone+1.svg", "pick+3.svg", "pick-1+1.svg"}) old.write((plots / name).string());
+  io::write_file_atomic((plots / "notes.txt").string(), "old");
+  const std::string mine = "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\"/>\n";
+  REQUIRE_FALSE(calib::is_demcal_plot(mine));
+  for (const char* name : {"gone+2.svg", "pick.svg"}) io::write_file_atomic((plots / name).string(), mine);
   calib::CampaignOptions o;
   o.output_dir = dir.string();
   o.jobs = 1;
@@ -232,8 +239,10 @@ TEST_CASE("campaign: a pick-closer's plots are STAGE+K.svg, which no other stage
     for (const auto& e : std::filesystem::directory_iterator(plots)) files += e.path().extension() == ".svg";
     return files;
   };
-  CHECK(svgs() == 3);  // nothing overwritten, nothing left of the earlier run
+  CHECK(svgs() == 5);  // nothing overwritten, nothing left of the earlier run's plots
   CHECK(std::filesystem::exists(plots / "notes.txt"));
+  CHECK(io::read_file((plots / "gone+2.svg").string()) == mine);  // a user's SVG, left alone
+  CHECK(io::read_file((plots / "pick.svg").string()) == mine);
   CHECK(std::filesystem::exists(plots / "pick+1.svg"));
   CHECK(std::filesystem::exists(plots / "pick+2.svg"));
   REQUIRE(std::filesystem::exists(plots / "pick-1.svg"));
@@ -250,7 +259,7 @@ TEST_CASE("campaign: a pick-closer's plots are STAGE+K.svg, which no other stage
   o.preset = "pick-only";
   const calib::CampaignResult again = calib::run_campaign(*read.campaign, two_ball_deck(), two_ball_lab(0.048), o);
   CHECK(again.stages.size() == 1);
-  CHECK(svgs() == 3);
+  CHECK(svgs() == 5);
   CHECK(io::read_file((plots / "pick-1.svg").string()) == r.stages[1].solve->plot().svg());
   std::filesystem::remove_all(dir);
 }

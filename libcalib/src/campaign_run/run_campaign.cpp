@@ -5,6 +5,7 @@
 #include <cctype>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <set>
 #include <stdexcept>
@@ -17,6 +18,7 @@
 #include "demcal/calib/liggghts_engine.hpp"
 #include "demcal/calib/param_path.hpp"
 #include "demcal/calib/repeat_cache.hpp"
+#include "demcal/calib/svg_plot.hpp"
 #include "demcal/io/atomic_file.hpp"
 #include "demcal/io/deck_xml.hpp"
 #include "output_lock.hpp"
@@ -111,16 +113,27 @@ std::string plot_stage(const fs::path& file) {
   return stem.substr(0, plus);
 }
 
+/// Whether `file` is a plot demcal wrote (is_demcal_plot): an SVG a user keeps in plots/ is never
+/// removed, whatever its name.
+bool written_by_demcal(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string head(256, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  return is_demcal_plot(head);
+}
+
 /// A plot left by an earlier run that this one does not rewrite passes for this run's: a stage's
 /// STAGE+K.svg from when it was a pick-closer, or the plot of a stage the campaign file no longer
-/// has. So each stage removes its own before writing them (a failed stage writes none), and the
-/// run first removes every SVG of plots/ that is no stage's of the campaign file: all its stages,
-/// whatever the preset, since a preset's run shares the folder with the whole campaign's.
+/// has. So each stage removes its own before writing them, and the run first removes every plot
+/// of plots/ that is no stage's of the campaign file: all its stages, whatever the preset, since a
+/// preset's run shares the folder with the whole campaign's. Only demcal's own plots go.
 void remove_plots_if(const fs::path& out_dir, const std::function<bool(const std::string&)>& of) {
   std::error_code ec;
   std::vector<fs::path> gone;
   for (auto it = fs::directory_iterator(out_dir / "plots", ec); !ec && it != fs::directory_iterator(); it.increment(ec))
-    if (const std::string stage = plot_stage(it->path()); !stage.empty() && of(stage)) gone.push_back(it->path());
+    if (const std::string stage = plot_stage(it->path()); !stage.empty() && of(stage) && written_by_demcal(it->path()))
+      gone.push_back(it->path());
   for (const fs::path& f : gone) fs::remove(f, ec);
 }
 

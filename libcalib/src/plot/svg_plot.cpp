@@ -64,6 +64,11 @@ std::string xml_escape(std::string_view text) {
 
 const char* plot_colour(std::size_t k) { return palette[k % palette_size]; }
 
+bool is_demcal_plot(std::string_view svg_text) {
+  // The marker is on the second line, after the XML declaration's 38 characters.
+  return svg_text.substr(0, 256).find(kPlotMarker) != std::string_view::npos;
+}
+
 std::vector<double> nice_ticks(double lo, double hi, int target) {
   if (!std::isfinite(lo) || !std::isfinite(hi)) throw std::invalid_argument("nice_ticks needs finite limits");
   if (lo > hi) std::swap(lo, hi);
@@ -130,12 +135,13 @@ std::string Plot::svg() const {
 
   std::string o = fmt::format(
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      "{6}\n"
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
       "font-family=\"DejaVu Sans, Arial, sans-serif\" font-size=\"13\">\n"
       "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       "<defs><clipPath id=\"plot-area\"><rect x=\"{2:.2f}\" y=\"{3:.2f}\" width=\"{4:.2f}\" height=\"{5:.2f}\"/>"
       "</clipPath></defs>\n",
-      width, height, left, top, right - left, bottom - top);
+      width, height, left, top, right - left, bottom - top, kPlotMarker);
   if (!title.empty())
     o += fmt::format("<text x=\"{:.1f}\" y=\"28\" text-anchor=\"middle\" font-size=\"16\" font-weight=\"bold\">{}</text>\n",
                      0.5 * (left + right), xml_escape(title));

@@ -48,7 +48,8 @@ struct Compromise {
   /// has no covariance, and at an end of the range, where the condition does not hold.
   double estimate_std_error_si = 0.0;
   /// The common fitted range (SI) the minimum was searched in: the overlap of every sweep's. NaN
-  /// when there is none (no overlap, or a sweep refused before it).
+  /// when there is none (no overlap, or a sweep refused before it). compromise_plot draws the
+  /// curves over it: a Compromise put together by hand needs it set to be plotted.
   double range_lo_si = NAN, range_hi_si = NAN;
   bool at_range_end = false;   ///< the minimum lies on an end of that range
   double cost = 0.0;           ///< J at the estimate

@@ -62,6 +62,12 @@ struct PlotBand {
   std::string color = "#ffd8a8";  ///< fill, drawn under the data
 };
 
+/// The comment every Plot::svg() carries on its second line: a campaign clears only the stale
+/// plots it wrote from DIR/plots, never an SVG a user put there (is_demcal_plot).
+inline constexpr const char* kPlotMarker = "<!-- demcal plot -->";
+/// Whether an SVG document's first lines carry kPlotMarker.
+bool is_demcal_plot(std::string_view svg_text);
+
 struct Plot {
   std::string title, x_label, y_label;
   int width = 760, height = 500;  ///< px
@@ -79,6 +85,7 @@ struct Plot {
   PlotReferenceLine& add_vertical_line(double x, std::string label);
 
   /// The SVG document. Throws std::invalid_argument when a series' x and y differ in length.
+  /// Its second line is kPlotMarker, before the <svg> element (so not in a report that embeds it).
   std::string svg() const;
   /// Write svg() to `path` atomically (io::write_file_atomic); throws std::runtime_error on failure.
   void write(const std::string& path) const;
