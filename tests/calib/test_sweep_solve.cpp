@@ -291,6 +291,15 @@ TEST_CASE("repeat cache: another run's store answers as a fallback, copied into 
   CHECK(calib::run_virtual_test(ball_deck(), drop_spec(), o).value == 0.0456);
   CHECK(store->hits() == 1);
   CHECK(std::filesystem::exists(std::filesystem::path(mine) / (key + ".json")));  // copied here
+  CHECK(store->failed_copies() == 0);
+  // A copy that cannot be written (a folder stands where the entry goes) is still a hit, recorded.
+  std::filesystem::remove(std::filesystem::path(mine) / (key + ".json"));
+  std::filesystem::create_directory(std::filesystem::path(mine) / (key + ".json"));
+  CHECK(calib::run_virtual_test(ball_deck(), drop_spec(), o).value == 0.0456);
+  CHECK(store->hits() == 2);
+  CHECK(store->failed_copies() == 1);
+  CHECK_FALSE(store->failed_copy_reason().empty());
+  std::filesystem::remove(std::filesystem::path(mine) / (key + ".json"));
   // A damaged entry there is a miss: the repeat is simulated and kept here, theirs untouched.
   std::filesystem::remove(std::filesystem::path(mine) / (key + ".json"));
   io::write_file_atomic((std::filesystem::path(theirs) / (key + ".json")).string(), "{broken");

@@ -300,6 +300,16 @@ TEST_CASE("demcal calibrate --reuse: a check of a run's deck takes what the run 
   std::size_t copied = 0;
   for (const auto& e : fs::directory_iterator(dir + "/check/simulations")) copied += e.path().extension() == ".json";
   CHECK(copied == 8);
+  CHECK(j_check["uncopied"] == 0);
+  // An entry that cannot be copied (a folder where it goes) is still reused, and the check says so.
+  fs::create_directories(dir + "/blocked/simulations/" + fs::directory_iterator(dir + "/run/simulations")->path().filename().string());
+  const auto blocked = run_demcal(check + " -o " + dir + "/blocked --no-report --resume --reuse " + dir + "/run");
+  INFO(blocked.out << blocked.err);
+  REQUIRE(blocked.exit_code == 0);
+  const auto j_blocked = nlohmann::json::parse(slurp(dir + "/blocked/results.json"));
+  CHECK(j_blocked["reused"] == 8);
+  CHECK(j_blocked["uncopied"] == 1);
+  CHECK((blocked.out + blocked.err).find("1 simulation found in a --reuse folder could not be copied") != std::string::npos);
   fs::remove_all(dir + "/run/simulations");
   const auto alone = run_demcal(check + " -o " + dir + "/check --no-report --resume --json");
   REQUIRE(alone.exit_code == 0);

@@ -169,6 +169,10 @@ std::string CampaignResult::text() const {
     }
   s += fmt::format("{} simulations ({} reused from the store), wall time {:.1f} s, simulation time {}; outputs in {}\n",
                    simulations, reused, wall_time, simulation_time_text(simulation_seconds), output_dir);
+  if (uncopied > 0)
+    s += fmt::format("warning: {} simulation{} found in a --reuse folder could not be copied into this run's store "
+                     "(the first: {}); a resume without that folder simulates {} again\n",
+                     uncopied, uncopied == 1 ? "" : "s", uncopied_reason, uncopied == 1 ? "it" : "them");
   return s;
 }
 
@@ -180,6 +184,7 @@ std::string CampaignResult::json() const {
   j["lab"] = campaign.lab_path;
   j["simulations"] = simulations;
   j["reused"] = reused;
+  j["uncopied"] = uncopied;
   j["failed_stages"] = failed_stages;
   j["superseded_stages"] = superseded_stages;
   j["wall_time"] = wall_time;

@@ -279,6 +279,8 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
                              (stage.engine == "liggghts" ? std::max(1, stage.mpi_ranks) : 1);
     result.simulations += out.simulations;
     result.reused += out.reused;
+    result.uncopied = store->failed_copies();
+    result.uncopied_reason = store->failed_copy_reason();
     result.simulation_seconds += out.simulation_seconds;
     result.stages.push_back(std::move(out));
     campaign_run::mark_superseded(result);

@@ -270,8 +270,10 @@ std::optional<RepeatResult> DirectoryRepeatCache::find(const std::string& key) {
   for (std::size_t i = 0; !found && i < fallbacks_.size(); ++i)
     if ((found = read(fallbacks_[i]))) try {
         io::write_file_atomic((std::filesystem::path(directory_) / leaf).string(), found->first);
-      } catch (const std::exception&) {
+      } catch (const std::exception& e) {
         // The copy only spares a later run the fallback: the repeat is found, and stays there.
+        const std::lock_guard<std::mutex> lock(mutex_);
+        if (failed_copies_++ == 0) failed_copy_reason_ = e.what();
       }
   if (!found) return std::nullopt;
   const std::lock_guard<std::mutex> lock(mutex_);
@@ -290,6 +292,16 @@ void DirectoryRepeatCache::store(const std::string& key, const RepeatResult& res
 void DirectoryRepeatCache::count_once(const std::string& key, double wall_time) {
   if (seen_.insert(key).second && std::isfinite(wall_time) && wall_time > 0)
     seen_nanoseconds_ += std::llround(wall_time * 1e9);
+}
+
+int DirectoryRepeatCache::failed_copies() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return failed_copies_;
+}
+
+std::string DirectoryRepeatCache::failed_copy_reason() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return failed_copy_reason_;
 }
 
 double DirectoryRepeatCache::distinct_seconds() const {

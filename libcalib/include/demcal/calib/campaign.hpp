@@ -210,6 +210,10 @@ struct CampaignResult {
   std::vector<StageOutcome> stages;
   int simulations = 0;              ///< over all stages
   int reused = 0;                   ///< simulations found in the store (not simulated again)
+  /// Of those, found in a CampaignOptions::reuse folder but not copied into this run's store
+  /// (DirectoryRepeatCache::failed_copies): a run without that folder simulates them again.
+  int uncopied = 0;
+  std::string uncopied_reason;      ///< what the first of them failed on
   int failed_stages = 0;
   int superseded_stages = 0;        ///< of failed_stages, those a later stage superseded (superseded_by)
   double wall_time = 0.0;           ///< s

@@ -111,6 +111,10 @@ class DirectoryRepeatCache : public RepeatCache {
   /// Call before the store is shared between threads. Throws std::invalid_argument when
   /// `directory` is not a folder.
   void add_fallback(std::string directory);
+  /// Entries found in a fallback that could not be copied here (a full disk, say): still hits,
+  /// but a run without that fallback would simulate them again. What the first one failed on.
+  int failed_copies() const;
+  std::string failed_copy_reason() const;
   /// Removes what a write interrupted by a kill or Ctrl-C left in the directory: the temporary
   /// files of io::write_file_atomic for an entry, `.KEY.json.tmp-XXXXXX` (KEY 16 hex digits,
   /// XXXXXX mkstemp's six letters or digits), and nothing else: no other file, nothing in a
@@ -129,6 +133,8 @@ class DirectoryRepeatCache : public RepeatCache {
   void count_once(const std::string& key, double wall_time);
   std::string directory_;
   std::vector<std::string> fallbacks_;
+  int failed_copies_ = 0;
+  std::string failed_copy_reason_;
   mutable std::mutex mutex_;
   std::unordered_set<std::string> seen_;
   /// Nanoseconds, an integer: the sum is the same in whatever order threads add to it.
