@@ -1,6 +1,7 @@
 // The output folder of a campaign run: a folder holding another campaign's run is refused before
 // anything in it changes, while the same campaign on another deck or preset resumes there; a
-// resumed run clears the temporary files an interrupted run's store writes left, and only those.
+// resumed run clears the temporary files an interrupted run's store writes left, and only those;
+// runs.json keeps every run's wall time.
 #include <catch2/catch.hpp>
 
 #include <fcntl.h>
@@ -13,6 +14,8 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "campaign_test_support.hpp"
 #include "demcal/calib/campaign.hpp"
@@ -179,4 +182,46 @@ TEST_CASE("campaign: a file where the run keeps its simulations or plots is bad 
     CHECK(text_of(tmp.dir / sub) == "not a folder");
     CHECK_FALSE(fs::exists(tmp.dir / "results.json"));
   }
+}
+
+TEST_CASE("campaign: runs.json counts every run into the folder, so a campaign run in parts says what the whole took",
+          "[campaign][output]") {
+  const io::Deck deck = test::campaign_ball_deck();
+  const io::LabData lab = test::ball_drop_lab(0.075);
+  const Scratch tmp("ledger");
+  const calib::CampaignFile a = drop_campaign("camp A", "a.xml");
+  const calib::CampaignResult first = calib::run_campaign(a, deck, lab, options_in(tmp.dir));
+  REQUIRE(first.runs.size() == 1);
+  CHECK(first.runs[0].finished);
+  CHECK(first.runs[0].jobs == 1);
+  CHECK(first.runs[0].wall_time == first.wall_time);
+  CHECK(first.runs[0].started.size() == 20);  // 2026-12-25T02:00:00Z
+  CHECK(first.runs[0].started.back() == 'Z');
+
+  // A killed part: its ledger entry as the last rewrite left it (not finished, 1 h).
+  nlohmann::json ledger = nlohmann::json::parse(text_of(tmp.dir / "runs.json"));
+  REQUIRE(ledger["runs"].size() == 1);
+  ledger["runs"].push_back({{"started", "2026-12-24T20:00:00Z"}, {"wall_time", 3600.0}, {"jobs", 2},
+                            {"preset", "first"}, {"finished", false}});
+  io::write_file_atomic((tmp.dir / "runs.json").string(), ledger.dump());
+  const calib::CampaignResult resumed = calib::run_campaign(a, deck, lab, options_in(tmp.dir, true));
+  REQUIRE(resumed.runs.size() == 3);
+  CHECK(resumed.runs[0].wall_time == first.wall_time);
+  CHECK(resumed.runs[1].wall_time == 3600.0);
+  CHECK_FALSE(resumed.runs[1].finished);
+  CHECK(resumed.runs[1].preset == "first");
+  CHECK(resumed.runs[2].finished);
+  CHECK(resumed.wall_time_all_runs() == Approx(first.wall_time + 3600.0 + resumed.wall_time));
+  const nlohmann::json results = nlohmann::json::parse(text_of(tmp.dir / "results.json"));
+  CHECK(results["runs"].size() == 3);
+  CHECK(results["wall_time_all_runs"].get<double>() == Approx(resumed.wall_time_all_runs()));
+  CHECK(nlohmann::json::parse(text_of(tmp.dir / "runs.json"))["runs"].size() == 3);
+  CHECK(resumed.text().find("over the folder's 3 runs") != std::string::npos);
+
+  // A ledger of another campaign, or no ledger at all, counts nothing earlier.
+  ledger["campaign"] = "camp B";
+  io::write_file_atomic((tmp.dir / "runs.json").string(), ledger.dump());
+  CHECK(calib::run_campaign(a, deck, lab, options_in(tmp.dir, true)).runs.size() == 1);
+  io::write_file_atomic((tmp.dir / "runs.json").string(), "not json");
+  CHECK(calib::run_campaign(a, deck, lab, options_in(tmp.dir, true)).runs.size() == 1);
 }

@@ -25,13 +25,14 @@ namespace {
 const std::string kCampaign = std::string(DEMCAL_TEST_DATA_DIR) + "/campaign-run/drop-campaign.xml";
 
 /// results.json without what legitimately differs between two runs of the same campaign: wall
-/// times, how many simulations came from the store, and what the simulations cost (a repeat run
-/// again after a kill takes its own time).
+/// times, the runs into the folder (a resumed campaign has more), how many simulations came from
+/// the store, and what the simulations cost (a repeat run again after a kill takes its own time).
 nlohmann::json stable(nlohmann::json j) {
   if (j.is_object()) {
     nlohmann::json out = nlohmann::json::object();
     for (auto& [k, v] : j.items())
-      if (k != "wall_time" && k != "reused" && k != "simulation_seconds") out[k] = stable(v);
+      if (k != "wall_time" && k != "wall_time_all_runs" && k != "runs" && k != "reused" && k != "simulation_seconds")
+        out[k] = stable(v);
     return out;
   }
   if (j.is_array()) {
@@ -134,6 +135,13 @@ TEST_CASE("demcal calibrate: killed at any moment, --resume finishes with the sa
     const auto resumed = run_demcal("calibrate " + kCampaign + " -o " + killed + " --resume --jobs 2");
     REQUIRE(resumed.exit_code == 0);
     CHECK(results(killed) == reference);
+    // The runs into the folder: the killed one (unless it was killed before its first stage began,
+    // when runs.json is first written), not finished, then the resumed one.
+    const auto runs = nlohmann::json::parse(slurp(killed + "/results.json"))["runs"];
+    REQUIRE((runs.size() == 1 || runs.size() == 2));
+    CHECK(runs.back()["finished"] == true);
+    if (status == 0) CHECK(runs.size() == 2);  // it ended before the kill: two finished runs
+    if (runs.size() == 2) CHECK(runs[0]["finished"] == (status == 0));
   }
   // A store that lost entries (every other file deleted) is completed the same way.
   int k = 0;

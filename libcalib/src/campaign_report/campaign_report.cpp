@@ -153,7 +153,10 @@ std::string campaign_report_html(const CampaignResult& result) {
                                 : fmt::format("{} ({} failed{})", result.stages.size(), result.failed_stages,
                                               superseded)},
                  {"simulations", fmt::format("{} ({} found in the store)", result.simulations, result.reused)},
-                 {"wall time", fmt::format("{:.1f} s", result.wall_time)},
+                 {"wall time", result.runs.size() > 1
+                                   ? fmt::format("{:.1f} s this run; {} over the folder's {} runs (runs.json)", result.wall_time,
+                                                 duration_text(result.wall_time_all_runs()), result.runs.size())
+                                   : fmt::format("{:.1f} s", result.wall_time)},
                  {"simulation time", simulation_time_text(result.simulation_seconds) +
                                          " (what the campaign costs: each simulation's own time, those found in "
                                          "the store as they ran)"},

@@ -107,10 +107,18 @@ std::string StageOutcome::failures_text(std::size_t shown) const {
   return t;
 }
 
-std::string simulation_time_text(double seconds) {
-  if (seconds < 120.0) return fmt::format("{:.1f} s on one core", seconds);
-  if (seconds < 7200.0) return fmt::format("{:.1f} min on one core", seconds / 60.0);
-  return fmt::format("{:.{}f} h on one core", seconds / 3600.0, seconds < 36000.0 ? 2 : 1);
+std::string duration_text(double seconds) {
+  if (seconds < 120.0) return fmt::format("{:.1f} s", seconds);
+  if (seconds < 7200.0) return fmt::format("{:.1f} min", seconds / 60.0);
+  return fmt::format("{:.{}f} h", seconds / 3600.0, seconds < 36000.0 ? 2 : 1);
+}
+
+std::string simulation_time_text(double seconds) { return duration_text(seconds) + " on one core"; }
+
+double CampaignResult::wall_time_all_runs() const {
+  double sum = 0.0;
+  for (const CampaignRun& r : runs) sum += r.wall_time;
+  return runs.empty() ? wall_time : sum;
 }
 
 std::string StageOutcome::summary() const {
@@ -167,8 +175,11 @@ std::string CampaignResult::text() const {
                        r.simulated.value * f, r.simulated.std_error * f, r.simulated.display_unit, 100 * r.relative_error,
                        verdict);
     }
-  s += fmt::format("{} simulations ({} reused from the store), wall time {:.1f} s, simulation time {}; outputs in {}\n",
-                   simulations, reused, wall_time, simulation_time_text(simulation_seconds), output_dir);
+  s += fmt::format("{} simulations ({} reused from the store), wall time {:.1f} s{}, simulation time {}; outputs in {}\n",
+                   simulations, reused, wall_time,
+                   runs.size() > 1 ? fmt::format(" ({} over the folder's {} runs)", duration_text(wall_time_all_runs()), runs.size())
+                                   : "",
+                   simulation_time_text(simulation_seconds), output_dir);
   if (uncopied > 0)
     s += fmt::format("warning: {} simulation{} found in a --reuse folder could not be copied into this run's store "
                      "(the first: {}); a resume without that folder simulates {} again\n",
@@ -188,6 +199,11 @@ std::string CampaignResult::json() const {
   j["failed_stages"] = failed_stages;
   j["superseded_stages"] = superseded_stages;
   j["wall_time"] = wall_time;
+  j["wall_time_all_runs"] = wall_time_all_runs();
+  j["runs"] = ordered_json::array();
+  for (const CampaignRun& r : runs)
+    j["runs"].push_back({{"started", r.started}, {"wall_time", r.wall_time}, {"jobs", r.jobs}, {"preset", r.preset},
+                         {"finished", r.finished}});
   j["simulation_seconds"] = simulation_seconds;
   if (!liggghts_executable.empty()) j["liggghts"] = liggghts_executable;
   j["changes"] = ordered_json::object();

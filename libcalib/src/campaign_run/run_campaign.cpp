@@ -22,6 +22,7 @@
 #include "demcal/io/atomic_file.hpp"
 #include "demcal/io/deck_xml.hpp"
 #include "output_lock.hpp"
+#include "run_ledger.hpp"
 #include "stage_context.hpp"
 
 namespace demcal::calib {
@@ -213,6 +214,7 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
           "{} is a file, not a folder: the run keeps its {} there; move it or choose another output folder",
           sub.string(), sub == store_dir ? "simulations" : "plots"));
   }
+  campaign_run::RunLedger ledger(out_dir, file.name, options.resume, options.jobs, options.preset);
   auto store = std::make_shared<DirectoryRepeatCache>(store_dir.string());
   for (const std::string& earlier : options.reuse) store->add_fallback((fs::path(earlier) / "simulations").string());
   store->remove_stale_temp_files();  // of an earlier run's interrupted writes: safe under the lock
@@ -241,10 +243,11 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
     c.test.jobs = options.jobs;
     c.test.cache = store;
     c.test.liggghts_command = result.liggghts_executable;  // the one resolved above, for every stage
-    if (options.progress)
-      c.test.progress = [&](const JobProgress& p) {
+    c.test.progress = [&](const JobProgress& p) {
+      ledger.update(seconds_since(t0), false);  // a long stage killed midway still counts its time
+      if (options.progress)
         options.progress(CampaignProgress{static_cast<int>(i), static_cast<int>(campaign.stages.size()), stage.name, p});
-      };
+    };
     StageOutcome out;
     out.stage = &stage;
     const io::Deck before = working;
@@ -286,6 +289,8 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
     campaign_run::mark_superseded(result);
     result.final_deck = working;
     result.wall_time = seconds_since(t0);
+    ledger.update(result.wall_time, false, 0.0);
+    result.runs = ledger.runs();
     // What is finished is on disk after every stage, not only at the end.
     io::write_file_atomic((out_dir / "results.json").string(), result.json());
     write_stage_plots(out_dir, result.stages.back());
@@ -306,6 +311,8 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
   wo.relative_to = out_dir.string();
   io::write_file_atomic((out_dir / "calibrated-deck.xml").string(), io::write_deck_string(working, wo));
   result.wall_time = seconds_since(t0);
+  ledger.update(result.wall_time, true);
+  result.runs = ledger.runs();
   io::write_file_atomic((out_dir / "results.json").string(), result.json());
   if (options.write_report) io::write_file_atomic((out_dir / "report.html").string(), campaign_report_html(result));
   return result;

@@ -200,9 +200,20 @@ struct StageOutcome {
 /// "LIGGGHTS, 2 MPI ranks".
 std::string stage_engine_text(const CampaignStage& s);
 
-/// How summaries and the report write a simulation time (StageOutcome::simulation_seconds):
-/// "42.0 s", "12.5 min" or "3.91 h", then " on one core".
+/// How summaries and the report write a length of time: "42.0 s", "12.5 min" or "3.91 h".
+std::string duration_text(double seconds);
+/// A simulation time (StageOutcome::simulation_seconds): duration_text, then " on one core".
 std::string simulation_time_text(double seconds);
+
+/// One run of a campaign into its output folder (DIR/runs.json): a campaign run in parts lists
+/// each part.
+struct CampaignRun {
+  std::string started;     ///< UTC, ISO 8601 ("2026-12-25T02:00:00Z")
+  double wall_time = 0.0;  ///< s; of a killed run, up to the last rewrite of runs.json (30 s at most before the kill)
+  int jobs = 0;            ///< CampaignOptions::jobs as given (0 = all cores)
+  std::string preset;      ///< "" = the whole campaign
+  bool finished = false;   ///< false: killed, or still running
+};
 
 struct CampaignResult {
   CampaignFile campaign;            ///< as run (preset applied)
@@ -216,8 +227,13 @@ struct CampaignResult {
   std::string uncopied_reason;      ///< what the first of them failed on
   int failed_stages = 0;
   int superseded_stages = 0;        ///< of failed_stages, those a later stage superseded (superseded_by)
-  double wall_time = 0.0;           ///< s
+  double wall_time = 0.0;           ///< s, of this run
   double simulation_seconds = 0.0;  ///< s, over all stages (StageOutcome::simulation_seconds)
+  /// Every run into the output folder, this one last: a resumed campaign's earlier parts (from
+  /// DIR/runs.json, when resumed), so that what the whole took is known.
+  std::vector<CampaignRun> runs;
+  /// The sum of the runs' wall times, s.
+  double wall_time_all_runs() const;
   std::string output_dir;
   /// The LIGGGHTS executable the liggghts stages ran (resolved path); empty when none did.
   std::string liggghts_executable;

@@ -1,0 +1,89 @@
+// RunLedger: DIR/runs.json, every run of a campaign into one folder with its wall time.
+#include "run_ledger.hpp"
+
+#include <chrono>
+#include <ctime>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "demcal/io/atomic_file.hpp"
+
+namespace demcal::calib::campaign_run {
+
+namespace {
+
+std::string utc_now() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  return fmt::format("{:04}-{:02}-{:02}T{:02}:{:02}:{:02}Z", tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday,
+                     tm.tm_hour, tm.tm_min, tm.tm_sec);
+}
+
+/// The runs of an earlier ledger of `campaign`; none when it is unreadable or another campaign's.
+std::vector<CampaignRun> read_runs(const std::filesystem::path& file, const std::string& campaign) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) return {};
+  std::vector<CampaignRun> runs;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(io::read_file(file.string()));
+    if (j.at("campaign").get<std::string>() != campaign) return {};
+    for (const auto& r : j.at("runs")) {
+      CampaignRun run;
+      run.started = r.at("started").get<std::string>();
+      run.wall_time = r.at("wall_time").get<double>();
+      run.jobs = r.at("jobs").get<int>();
+      run.preset = r.at("preset").get<std::string>();
+      run.finished = r.at("finished").get<bool>();
+      runs.push_back(std::move(run));
+    }
+  } catch (const std::exception&) {
+    return {};  // not a ledger (a user's file, another version's): this run starts a new one
+  }
+  return runs;
+}
+
+}  // namespace
+
+RunLedger::RunLedger(std::filesystem::path out_dir, const std::string& campaign, bool resume, int jobs,
+                     const std::string& preset)
+    : file_(std::move(out_dir) / kFileName), campaign_(campaign) {
+  if (resume) runs_ = read_runs(file_, campaign_);
+  CampaignRun now;
+  now.started = utc_now();
+  now.jobs = jobs;
+  now.preset = preset;
+  runs_.push_back(std::move(now));
+}
+
+void RunLedger::update(double wall_time, bool finished, double interval) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  runs_.back().wall_time = wall_time;
+  runs_.back().finished = finished;
+  if (finished || written_at_ < 0 || wall_time - written_at_ >= interval) {
+    write();
+    written_at_ = wall_time;
+  }
+}
+
+std::vector<CampaignRun> RunLedger::runs() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return runs_;
+}
+
+void RunLedger::write() {
+  nlohmann::ordered_json j;
+  j["campaign"] = campaign_;
+  j["runs"] = nlohmann::ordered_json::array();
+  for (const CampaignRun& r : runs_)
+    j["runs"].push_back({{"started", r.started}, {"wall_time", r.wall_time}, {"jobs", r.jobs},
+                         {"preset", r.preset}, {"finished", r.finished}});
+  try {
+    io::write_file_atomic(file_.string(), j.dump(1) + "\n");
+  } catch (const std::exception&) {
+    // Kept in memory; the next update tries again, and results.json has the same list.
+  }
+}
+
+}  // namespace demcal::calib::campaign_run
