@@ -8,11 +8,13 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -194,7 +196,7 @@ TEST_CASE("campaign: runs.json counts every run into the folder, so a campaign r
   REQUIRE(first.runs.size() == 1);
   CHECK(first.runs[0].finished);
   CHECK(first.runs[0].jobs == 1);
-  CHECK(first.runs[0].wall_time == first.wall_time);
+  CHECK(first.runs[0].wall_time == first.wall_time);  // the same figure, to the digit
   CHECK(first.runs[0].started.size() == 20);  // 2026-12-25T02:00:00Z
   CHECK(first.runs[0].started.back() == 'Z');
 
@@ -217,6 +219,28 @@ TEST_CASE("campaign: runs.json counts every run into the folder, so a campaign r
   CHECK(results["wall_time_all_runs"].get<double>() == Approx(resumed.wall_time_all_runs()));
   CHECK(nlohmann::json::parse(text_of(tmp.dir / "runs.json"))["runs"].size() == 3);
   CHECK(resumed.text().find("over the folder's 3 runs") != std::string::npos);
+
+  // While a stage runs, the file is rewritten from a thread of its own (one simulation may take
+  // an hour): a progress report that waits 1 s finds this run's time there.
+  const Scratch fresh("ledger-heartbeat");
+  calib::CampaignOptions slow = options_in(fresh.dir);
+  slow.runs_interval = 0.05;
+  double seen = -1.0;
+  bool seen_finished = true;
+  slow.progress = [&](const calib::CampaignProgress&) {
+    if (seen >= 0) return;  // the first report, before the first simulation
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    const auto j = nlohmann::json::parse(text_of(fresh.dir / "runs.json"));
+    seen = j["runs"].back()["wall_time"].get<double>();
+    seen_finished = j["runs"].back()["finished"].get<bool>();
+  };
+  const calib::CampaignResult watched = calib::run_campaign(a, deck, lab, slow);
+  CHECK(seen >= 0.9);
+  CHECK_FALSE(seen_finished);
+  REQUIRE(watched.runs.size() == 1);
+  CHECK(watched.runs[0].wall_time >= 1.0);
+  CHECK(watched.runs[0].finished);
+  CHECK(watched.runs_error.empty());
 
   // A ledger of another campaign, or no ledger at all, counts nothing earlier.
   ledger["campaign"] = "camp B";

@@ -223,7 +223,13 @@ TEST_CASE("campaign: a pick-closer's plots are STAGE+K.svg, which no other stage
   calib::Plot old;
   old.add_line("old", {0, 1}, {0, 1});
   REQUIRE(calib::is_demcal_plot(old.svg()));
-  for (const char* name : {"gone.svg", "gone+1.svg", "pick+3.svg", "pick-1+1.svg"}) old.write((plots / name).string());
+  for (const char* name : {"gone.svg", "pick+3.svg", "pick-1+1.svg"}) old.write((plots / name).string());
+  // And one as Plot::svg() wrote it before the marker (the first run of this version resumes such folders).
+  std::string legacy = old.svg();
+  legacy.erase(legacy.find(calib::kPlotMarker), std::string(calib::kPlotMarker).size() + 1);
+  REQUIRE(legacy.find("demcal") == std::string::npos);
+  REQUIRE(calib::is_demcal_plot(legacy));
+  io::write_file_atomic((plots / "gone+1.svg").string(), legacy);
   io::write_file_atomic((plots / "notes.txt").string(), "old");
   const std::string mine = "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\"/>\n";
   REQUIRE_FALSE(calib::is_demcal_plot(mine));

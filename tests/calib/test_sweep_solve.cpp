@@ -299,7 +299,11 @@ TEST_CASE("repeat cache: another run's store answers as a fallback, copied into 
   CHECK(store->hits() == 2);
   CHECK(store->failed_copies() == 1);
   CHECK_FALSE(store->failed_copy_reason().empty());
+  CHECK(calib::run_virtual_test(ball_deck(), drop_spec(), o).value == 0.0456);  // asked again: one entry
+  CHECK(store->failed_copies() == 1);
   std::filesystem::remove(std::filesystem::path(mine) / (key + ".json"));
+  CHECK(calib::run_virtual_test(ball_deck(), drop_spec(), o).value == 0.0456);  // copied now: none left
+  CHECK(store->failed_copies() == 0);
   // A damaged entry there is a miss: the repeat is simulated and kept here, theirs untouched.
   std::filesystem::remove(std::filesystem::path(mine) / (key + ".json"));
   io::write_file_atomic((std::filesystem::path(theirs) / (key + ".json")).string(), "{broken");

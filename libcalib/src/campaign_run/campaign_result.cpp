@@ -180,6 +180,9 @@ std::string CampaignResult::text() const {
                    runs.size() > 1 ? fmt::format(" ({} over the folder's {} runs)", duration_text(wall_time_all_runs()), runs.size())
                                    : "",
                    simulation_time_text(simulation_seconds), output_dir);
+  if (!runs_error.empty())
+    s += fmt::format("warning: {}/runs.json could not be written ({}): the wall time of this run is not kept for the next\n",
+                     output_dir, runs_error);
   if (uncopied > 0)
     s += fmt::format("warning: {} simulation{} found in a --reuse folder could not be copied into this run's store "
                      "(the first: {}); a resume without that folder simulates {} again\n",

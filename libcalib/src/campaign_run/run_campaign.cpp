@@ -34,6 +34,7 @@ bool CampaignOptions::IsValid(std::string* error) const {
   if (output_dir.empty()) e = "no output folder given";
   else if (jobs < 0) e = fmt::format("jobs must be >= 0 (0 = all cores), got {}", jobs);
   else if (!(report_interval >= 0)) e = fmt::format("report_interval must be >= 0 s, got {}", report_interval);
+  else if (!(runs_interval > 0 && runs_interval < 1e9)) e = fmt::format("runs_interval must be > 0 s, got {}", runs_interval);
   if (error) *error = e;
   return e.empty();
 }
@@ -117,8 +118,10 @@ std::string plot_stage(const fs::path& file) {
 /// Whether `file` is a plot demcal wrote (is_demcal_plot): an SVG a user keeps in plots/ is never
 /// removed, whatever its name.
 bool written_by_demcal(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return false;  // a FIFO would block the read
   std::ifstream in(file, std::ios::binary);
-  std::string head(256, '\0');
+  std::string head(kPlotHeadBytes, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
   return is_demcal_plot(head);
@@ -214,7 +217,8 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
           "{} is a file, not a folder: the run keeps its {} there; move it or choose another output folder",
           sub.string(), sub == store_dir ? "simulations" : "plots"));
   }
-  campaign_run::RunLedger ledger(out_dir, file.name, options.resume, options.jobs, options.preset);
+  campaign_run::RunLedger ledger(out_dir, file.name, options.resume, options.jobs, options.preset, t0,
+                                options.runs_interval);
   auto store = std::make_shared<DirectoryRepeatCache>(store_dir.string());
   for (const std::string& earlier : options.reuse) store->add_fallback((fs::path(earlier) / "simulations").string());
   store->remove_stale_temp_files();  // of an earlier run's interrupted writes: safe under the lock
@@ -243,11 +247,10 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
     c.test.jobs = options.jobs;
     c.test.cache = store;
     c.test.liggghts_command = result.liggghts_executable;  // the one resolved above, for every stage
-    c.test.progress = [&](const JobProgress& p) {
-      ledger.update(seconds_since(t0), false);  // a long stage killed midway still counts its time
-      if (options.progress)
+    if (options.progress)
+      c.test.progress = [&](const JobProgress& p) {
         options.progress(CampaignProgress{static_cast<int>(i), static_cast<int>(campaign.stages.size()), stage.name, p});
-    };
+      };
     StageOutcome out;
     out.stage = &stage;
     const io::Deck before = working;
@@ -289,8 +292,9 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
     campaign_run::mark_superseded(result);
     result.final_deck = working;
     result.wall_time = seconds_since(t0);
-    ledger.update(result.wall_time, false, 0.0);
+    ledger.write_now();
     result.runs = ledger.runs();
+    result.runs_error = ledger.write_error();
     // What is finished is on disk after every stage, not only at the end.
     io::write_file_atomic((out_dir / "results.json").string(), result.json());
     write_stage_plots(out_dir, result.stages.back());
@@ -311,8 +315,9 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
   wo.relative_to = out_dir.string();
   io::write_file_atomic((out_dir / "calibrated-deck.xml").string(), io::write_deck_string(working, wo));
   result.wall_time = seconds_since(t0);
-  ledger.update(result.wall_time, true);
+  ledger.finish(result.wall_time);
   result.runs = ledger.runs();
+  result.runs_error = ledger.write_error();
   io::write_file_atomic((out_dir / "results.json").string(), result.json());
   if (options.write_report) io::write_file_atomic((out_dir / "report.html").string(), campaign_report_html(result));
   return result;

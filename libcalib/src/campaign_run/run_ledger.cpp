@@ -1,7 +1,6 @@
 // RunLedger: DIR/runs.json, every run of a campaign into one folder with its wall time.
 #include "run_ledger.hpp"
 
-#include <chrono>
 #include <ctime>
 
 #include <fmt/format.h>
@@ -47,32 +46,66 @@ std::vector<CampaignRun> read_runs(const std::filesystem::path& file, const std:
 }  // namespace
 
 RunLedger::RunLedger(std::filesystem::path out_dir, const std::string& campaign, bool resume, int jobs,
-                     const std::string& preset)
-    : file_(std::move(out_dir) / kFileName), campaign_(campaign) {
+                     const std::string& preset, std::chrono::steady_clock::time_point start, double interval)
+    : file_(std::move(out_dir) / kFileName), campaign_(campaign), start_(start) {
   if (resume) runs_ = read_runs(file_, campaign_);
   CampaignRun now;
   now.started = utc_now();
   now.jobs = jobs;
   now.preset = preset;
   runs_.push_back(std::move(now));
+  const auto period = std::chrono::duration<double>(interval);
+  heartbeat_ = std::thread([this, period] {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!wake_.wait_for(lock, period, [this] { return stop_; })) write_locked(elapsed());
+  });
 }
 
-void RunLedger::update(double wall_time, bool finished, double interval) {
-  const std::lock_guard<std::mutex> lock(mutex_);
-  runs_.back().wall_time = wall_time;
-  runs_.back().finished = finished;
-  if (finished || written_at_ < 0 || wall_time - written_at_ >= interval) {
-    write();
-    written_at_ = wall_time;
+RunLedger::~RunLedger() {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const bool unfinished = !stop_;
+    stop_ = true;
+    if (unfinished) write_locked(elapsed());
   }
+  wake_.notify_all();
+  heartbeat_.join();
+}
+
+void RunLedger::write_now() {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (!stop_) write_locked(elapsed());
+}
+
+void RunLedger::finish(double wall_time) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (stop_) return;
+    runs_.back().finished = true;
+    write_locked(wall_time);  // the run's own figure, to the digit (results.json's wall_time)
+    stop_ = true;
+  }
+  wake_.notify_all();
 }
 
 std::vector<CampaignRun> RunLedger::runs() const {
   const std::lock_guard<std::mutex> lock(mutex_);
-  return runs_;
+  std::vector<CampaignRun> r = runs_;
+  if (!stop_) r.back().wall_time = elapsed();
+  return r;
 }
 
-void RunLedger::write() {
+std::string RunLedger::write_error() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return write_error_;
+}
+
+double RunLedger::elapsed() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void RunLedger::write_locked(double wall_time) {
+  runs_.back().wall_time = wall_time;
   nlohmann::ordered_json j;
   j["campaign"] = campaign_;
   j["runs"] = nlohmann::ordered_json::array();
@@ -81,8 +114,8 @@ void RunLedger::write() {
                          {"preset", r.preset}, {"finished", r.finished}});
   try {
     io::write_file_atomic(file_.string(), j.dump(1) + "\n");
-  } catch (const std::exception&) {
-    // Kept in memory; the next update tries again, and results.json has the same list.
+  } catch (const std::exception& e) {
+    if (write_error_.empty()) write_error_ = e.what();  // tried again at the next write
   }
 }
 

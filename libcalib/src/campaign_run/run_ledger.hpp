@@ -4,8 +4,12 @@
 // rewritten as the run goes, so a killed run counts up to the last rewrite.
 #pragma once
 
+#include <chrono>
+#include <condition_variable>
 #include <filesystem>
 #include <mutex>
+#include <string>
+#include <thread>
 #include <vector>
 
 #include "demcal/calib/campaign.hpp"
@@ -18,26 +22,40 @@ class RunLedger {
   static constexpr const char* kFileName = "runs.json";
 
   /// Takes the earlier runs from DIR/runs.json when `resume` (none when the file is missing, is
-  /// not a ledger or names another campaign: a ledger only counts this campaign's runs), then
-  /// adds this run, started now. Writes nothing yet.
+  /// not a ledger or names another campaign: a ledger only counts this campaign's runs), adds this
+  /// run, started now, and rewrites the file every `interval` s from a thread of its own until
+  /// finish() or destruction, whatever the stages are doing (one simulation may take an hour).
+  /// `start`: when the run started (its wall times count from it).
   RunLedger(std::filesystem::path out_dir, const std::string& campaign, bool resume, int jobs,
-            const std::string& preset);
+            const std::string& preset, std::chrono::steady_clock::time_point start, double interval);
+  /// Stops the rewrites; a run that did not finish (an error ends it) is written once more.
+  ~RunLedger();
+  RunLedger(const RunLedger&) = delete;
+  RunLedger& operator=(const RunLedger&) = delete;
 
-  /// This run's wall time so far. Rewrites runs.json (atomically) when `finished` or when at
-  /// least `interval` s have passed since the last rewrite; a write that fails is left for the
-  /// next one (the ledger is a record, not a result).
-  void update(double wall_time, bool finished, double interval = 30.0);
+  /// Rewrites the file now (a stage ended).
+  void write_now();
+  /// This run is finished, after `wall_time` s: rewritten so, and no more after.
+  void finish(double wall_time);
 
-  /// Every run, earlier ones first, this one last.
+  /// Every run, earlier ones first, this one last (its wall time as of now).
   std::vector<CampaignRun> runs() const;
+  /// What the first write that failed failed on ("" = none failed). A failed write is tried
+  /// again at the next; the ledger is a record, not a result, so the run goes on.
+  std::string write_error() const;
 
  private:
-  void write();
+  double elapsed() const;                 ///< s since start_
+  void write_locked(double wall_time);    ///< this run's wall time so far; caller holds mutex_
   std::filesystem::path file_;
   std::string campaign_;
+  std::chrono::steady_clock::time_point start_;
   mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stop_ = false;
   std::vector<CampaignRun> runs_;
-  double written_at_ = -1.0;  ///< this run's wall time at the last rewrite; < 0 = never written
+  std::string write_error_;
+  std::thread heartbeat_;
 };
 
 }  // namespace demcal::calib::campaign_run

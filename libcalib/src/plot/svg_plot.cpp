@@ -66,7 +66,14 @@ const char* plot_colour(std::size_t k) { return palette[k % palette_size]; }
 
 bool is_demcal_plot(std::string_view svg_text) {
   // The marker is on the second line, after the XML declaration's 38 characters.
-  return svg_text.substr(0, 256).find(kPlotMarker) != std::string_view::npos;
+  const std::string_view head = svg_text.substr(0, kPlotHeadBytes);
+  if (head.find(kPlotMarker) != std::string_view::npos) return true;
+  // Plot::svg() before the marker (demcal 34825e8 and earlier): the declaration, then the <svg>
+  // element with its font, then the white page and the plot area's clip path, every time.
+  return head.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" ", 0) == 0 &&
+         head.find("font-family=\"DejaVu Sans, Arial, sans-serif\" font-size=\"13\">\n"
+                   "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<defs><clipPath id=\"plot-area\">") !=
+             std::string_view::npos;
 }
 
 std::vector<double> nice_ticks(double lo, double hi, int target) {

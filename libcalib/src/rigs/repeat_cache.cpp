@@ -270,10 +270,13 @@ std::optional<RepeatResult> DirectoryRepeatCache::find(const std::string& key) {
   for (std::size_t i = 0; !found && i < fallbacks_.size(); ++i)
     if ((found = read(fallbacks_[i]))) try {
         io::write_file_atomic((std::filesystem::path(directory_) / leaf).string(), found->first);
+        const std::lock_guard<std::mutex> lock(mutex_);
+        failed_copies_.erase(key);  // copied at a later ask: here now
       } catch (const std::exception& e) {
         // The copy only spares a later run the fallback: the repeat is found, and stays there.
         const std::lock_guard<std::mutex> lock(mutex_);
-        if (failed_copies_++ == 0) failed_copy_reason_ = e.what();
+        if (failed_copy_reason_.empty()) failed_copy_reason_ = e.what();
+        failed_copies_.insert(key);
       }
   if (!found) return std::nullopt;
   const std::lock_guard<std::mutex> lock(mutex_);
@@ -296,7 +299,7 @@ void DirectoryRepeatCache::count_once(const std::string& key, double wall_time) 
 
 int DirectoryRepeatCache::failed_copies() const {
   const std::lock_guard<std::mutex> lock(mutex_);
-  return failed_copies_;
+  return static_cast<int>(failed_copies_.size());
 }
 
 std::string DirectoryRepeatCache::failed_copy_reason() const {

@@ -71,6 +71,10 @@ struct CampaignOptions {
   /// long as that rewrite took (so a large report costs at most a tenth of the run); it is always
   /// written at the end. A run of hours can be looked at before it finishes. 0 = after every stage.
   double report_interval = 60.0;
+  /// DIR/runs.json (every run into the folder with its wall time, CampaignResult::runs) is
+  /// rewritten this often, s, from a thread of its own, and as each stage ends: a killed run
+  /// counts its time up to at most this long before the kill.
+  double runs_interval = 30.0;
   /// The LIGGGHTS executable of the stages with engine="liggghts": a path, or a name looked up on
   /// PATH ("" = "liggghts"); TestOptions::liggghts_command. Unused when no stage runs on LIGGGHTS.
   std::string liggghts_command;
@@ -209,10 +213,10 @@ std::string simulation_time_text(double seconds);
 /// each part.
 struct CampaignRun {
   std::string started;     ///< UTC, ISO 8601 ("2026-12-25T02:00:00Z")
-  double wall_time = 0.0;  ///< s; of a killed run, up to the last rewrite of runs.json (30 s at most before the kill)
+  double wall_time = 0.0;  ///< s; of a killed run, up to the last rewrite of runs.json (CampaignOptions::runs_interval)
   int jobs = 0;            ///< CampaignOptions::jobs as given (0 = all cores)
   std::string preset;      ///< "" = the whole campaign
-  bool finished = false;   ///< false: killed, or still running
+  bool finished = false;   ///< false: killed, stopped by an error, or still running
 };
 
 struct CampaignResult {
@@ -232,6 +236,7 @@ struct CampaignResult {
   /// Every run into the output folder, this one last: a resumed campaign's earlier parts (from
   /// DIR/runs.json, when resumed), so that what the whole took is known.
   std::vector<CampaignRun> runs;
+  std::string runs_error;           ///< why runs.json could not be written ("" = it was)
   /// The sum of the runs' wall times, s.
   double wall_time_all_runs() const;
   std::string output_dir;

@@ -111,8 +111,9 @@ class DirectoryRepeatCache : public RepeatCache {
   /// Call before the store is shared between threads. Throws std::invalid_argument when
   /// `directory` is not a folder.
   void add_fallback(std::string directory);
-  /// Entries found in a fallback that could not be copied here (a full disk, say): still hits,
-  /// but a run without that fallback would simulate them again. What the first one failed on.
+  /// Entries found in a fallback that could not be copied here (a full disk, say), each once and
+  /// none that a later ask copied: still hits, but a run without that fallback would simulate
+  /// them again. What the first failed copy failed on.
   int failed_copies() const;
   std::string failed_copy_reason() const;
   /// Removes what a write interrupted by a kill or Ctrl-C left in the directory: the temporary
@@ -133,7 +134,7 @@ class DirectoryRepeatCache : public RepeatCache {
   void count_once(const std::string& key, double wall_time);
   std::string directory_;
   std::vector<std::string> fallbacks_;
-  int failed_copies_ = 0;
+  std::unordered_set<std::string> failed_copies_;
   std::string failed_copy_reason_;
   mutable std::mutex mutex_;
   std::unordered_set<std::string> seen_;

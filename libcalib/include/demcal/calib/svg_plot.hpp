@@ -65,8 +65,10 @@ struct PlotBand {
 /// The comment every Plot::svg() carries on its second line: a campaign clears only the stale
 /// plots it wrote from DIR/plots, never an SVG a user put there (is_demcal_plot).
 inline constexpr const char* kPlotMarker = "<!-- demcal plot -->";
-/// Whether an SVG document's first lines carry kPlotMarker.
+/// Whether an SVG document is a Plot::svg(): its first kPlotHeadBytes carry kPlotMarker, or open
+/// as Plot::svg() did before it had the marker.
 bool is_demcal_plot(std::string_view svg_text);
+inline constexpr std::size_t kPlotHeadBytes = 512;
 
 struct Plot {
   std::string title, x_label, y_label;
