@@ -8,6 +8,7 @@
 #include "demcal/calib/campaign.hpp"
 #include "demcal/calib/param_path.hpp"
 #include "json_number.hpp"
+#include "run_ledger.hpp"
 
 namespace demcal::calib {
 
@@ -203,10 +204,7 @@ std::string CampaignResult::json() const {
   j["superseded_stages"] = superseded_stages;
   j["wall_time"] = wall_time;
   j["wall_time_all_runs"] = wall_time_all_runs();
-  j["runs"] = ordered_json::array();
-  for (const CampaignRun& r : runs)
-    j["runs"].push_back({{"started", r.started}, {"wall_time", r.wall_time}, {"jobs", r.jobs}, {"preset", r.preset},
-                         {"finished", r.finished}});
+  j["runs"] = campaign_run::runs_json(runs);
   j["simulation_seconds"] = simulation_seconds;
   if (!liggghts_executable.empty()) j["liggghts"] = liggghts_executable;
   j["changes"] = ordered_json::object();

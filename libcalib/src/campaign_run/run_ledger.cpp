@@ -4,7 +4,6 @@
 #include <ctime>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "demcal/io/atomic_file.hpp"
 
@@ -44,6 +43,14 @@ std::vector<CampaignRun> read_runs(const std::filesystem::path& file, const std:
 }
 
 }  // namespace
+
+nlohmann::ordered_json runs_json(const std::vector<CampaignRun>& runs) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (const CampaignRun& r : runs)
+    a.push_back({{"started", r.started}, {"wall_time", r.wall_time}, {"jobs", r.jobs}, {"preset", r.preset},
+                 {"finished", r.finished}});
+  return a;
+}
 
 RunLedger::RunLedger(std::filesystem::path out_dir, const std::string& campaign, bool resume, int jobs,
                      const std::string& preset, std::chrono::steady_clock::time_point start, double interval)
@@ -108,10 +115,7 @@ void RunLedger::write_locked(double wall_time) {
   runs_.back().wall_time = wall_time;
   nlohmann::ordered_json j;
   j["campaign"] = campaign_;
-  j["runs"] = nlohmann::ordered_json::array();
-  for (const CampaignRun& r : runs_)
-    j["runs"].push_back({{"started", r.started}, {"wall_time", r.wall_time}, {"jobs", r.jobs},
-                         {"preset", r.preset}, {"finished", r.finished}});
+  j["runs"] = runs_json(runs_);
   try {
     io::write_file_atomic(file_.string(), j.dump(1) + "\n");
   } catch (const std::exception& e) {

@@ -12,9 +12,14 @@
 #include <thread>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "demcal/calib/campaign.hpp"
 
 namespace demcal::calib::campaign_run {
+
+/// The runs as runs.json and results.json write them: [{started, wall_time, jobs, preset, finished}].
+nlohmann::ordered_json runs_json(const std::vector<CampaignRun>& runs);
 
 class RunLedger {
  public:
