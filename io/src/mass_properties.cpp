@@ -531,6 +531,16 @@ MassProperties effective_mass_properties(const ParticleType& type, double densit
   return compute_mass_properties(type.spheres, density);
 }
 
+int symmetric_top_axis(const Vec3& I) {
+  const auto close = [](double x, double y) { return std::abs(x - y) <= 1e-9 * std::max(x, y); };
+  const bool e01 = close(I[0], I[1]), e12 = close(I[1], I[2]), e02 = close(I[0], I[2]);
+  if (e01 && e12) return -1;
+  if (e12) return 0;
+  if (e02) return 1;
+  if (e01) return 2;
+  return -1;
+}
+
 MassProperties scaled(const MassProperties& m, double s) {
   MassProperties out = m;
   const double s3 = s * s * s, s5 = s3 * s * s;

@@ -235,6 +235,36 @@ TEST_CASE("repeat cache: a repeat's key follows what its scene feels, not the re
   CHECK(calib::RepeatKeys(d, s, "liggghts", 1).earlier(1).empty());
 }
 
+TEST_CASE("repeat cache: repeats of symmetric tops miss since their rotation is exact; others keep their keys",
+          "[sweep][cache]") {
+  // Two clumps of the Bulk material: a Pod (three spheres on a line: a symmetric top) and a Wedge
+  // (three spheres off a line: three distinct moments). The pinned keys are what e4968fc, whose
+  // engine turned every clump by NO_SQUISH's splitting, wrote: the Pod's must have changed, the
+  // Wedge's not.
+  io::Deck pod = ball_deck();
+  io::ParticleType t;
+  t.name = "Pod";
+  t.material = "Bulk";
+  t.spheres = {io::Sphere{{-0.004, 0, 0}, 0.003, 0.003}, io::Sphere{{0, 0, 0}, 0.004, 0.004},
+               io::Sphere{{0.004, 0, 0}, 0.003, 0.003}};
+  pod.particle_types = {t};
+  io::Deck wedge = pod;
+  wedge.particle_types[0].name = "Wedge";
+  wedge.particle_types[0].spheres[2].position = {0.002, 0.004, 0.001};
+  calib::TestSpec s = drop_spec();
+  s.particle = "Pod";
+  const std::string pod_key = calib::scene_repeat_key(pod, s, 1, "bundled", 1);
+  // The scene key, the materials-only key and the whole deck's, as e4968fc wrote them.
+  CHECK(pod_key != "68678d0a3afc6ab0");
+  CHECK(calib::RepeatKeys(pod, s, "bundled", 1).earlier(1)[0] != "94095a8610d443db");
+  CHECK(calib::repeat_key(pod, s, 1) != "de18beae18c3c51b");
+  s.particle = "Wedge";
+  CHECK(calib::scene_repeat_key(wedge, s, 1, "bundled", 1) == "5728775f710d7af1");
+  // LIGGGHTS turns the Pod as it did: its key is the same with and without the line.
+  s.particle = "Pod";
+  CHECK(calib::repeat_key(pod, s, 1, "liggghts", 1) == "3ce0e39bc86358f7");
+}
+
 TEST_CASE("repeat cache: what the key leaves out does not change a repeat, bit for bit", "[sweep][cache]") {
   // The premise of scene_repeat_key, on the engine: the Ball's drop with the other material's
   // pairs at 0.5 and at 0.9 gives the same rebound to the last bit.

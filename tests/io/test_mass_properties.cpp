@@ -220,6 +220,30 @@ TEST_CASE("mass properties: three and five spheres in a line match slice integra
   }
 }
 
+TEST_CASE("mass properties: a template symmetric about an axis is a symmetric top", "[mass]") {
+  CHECK(symmetric_top_axis({1, 2, 2}) == 0);
+  CHECK(symmetric_top_axis({2, 1, 2}) == 1);
+  CHECK(symmetric_top_axis({2, 2, 1}) == 2);
+  CHECK(symmetric_top_axis({1, 1, 1}) == -1);
+  CHECK(symmetric_top_axis({1, 2, 3}) == -1);
+  CHECK(symmetric_top_axis({1, 2, 2 * (1 + 1e-12)}) == 0);  // the integration's round-off
+  CHECK(symmetric_top_axis({1, 2, 2 * (1 + 1e-6)}) == -1);  // a real asymmetry
+  // Five spheres on a tilted line: the integration leaves the two transverse moments apart by
+  // round-off only, and the top's axis is the line.
+  const Vector3d u = Vector3d(0.3, -1, 0.7).normalized();
+  const std::vector<double> xs{0.0, 1.1, 1.9, 3.0, 3.4}, rs{1.0, 0.8, 0.9, 0.6, 0.5};
+  std::vector<Sphere> line;
+  for (std::size_t i = 0; i < xs.size(); ++i) line.push_back(sph(xs[i] * u, rs[i]));
+  const auto m = compute_mass_properties(line, 1.0);
+  const int k = symmetric_top_axis(m.principal_inertia);
+  REQUIRE(k >= 0);
+  const Eigen::Quaterniond q(m.principal_axes[0], m.principal_axes[1], m.principal_axes[2],
+                             m.principal_axes[3]);
+  CHECK(std::abs((q * Vector3d::Unit(k)).dot(u)) == Approx(1.0).epsilon(1e-12));
+  // A general cluster is not.
+  CHECK(symmetric_top_axis(compute_mass_properties(five_spheres(), 1.0).principal_inertia) == -1);
+}
+
 TEST_CASE("mass properties: a general 5-sphere cluster matches line integration", "[mass]") {
   const auto& s = five_spheres();
   // The line method's own error, measured on one sphere at the same grid spacing.

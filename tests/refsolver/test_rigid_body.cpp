@@ -1,8 +1,11 @@
 // Rigid-body rotation: NO_SQUISH conserves energy and world angular momentum of a free
-// asymmetric body, shows the intermediate-axis flip, and a template is taken to its principal frame.
+// asymmetric body, shows the intermediate-axis flip, a symmetric top follows its closed form, and a
+// template is taken to its principal frame.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
+#include <string>
 
 #include "demcal/io/mass_properties.hpp"
 #include "demcal/refsolver/solver.hpp"
@@ -79,6 +82,83 @@ TEST_CASE("spin about the intermediate axis flips (Dzhanibekov effect)", "[rigid
   INFO("flip at t = " << t_flip);
   CHECK(t_flip > 0.5);
   CHECK(t_flip < 6.0);
+}
+
+TEST_CASE("a torque-free symmetric top precesses as the closed form says, at any step",
+          "[rigid_body]") {
+  // Two equal moments I about the axes other than k: the symmetry axis turns about the constant
+  // world angular momentum L at |L| / I (the space cone), and in the body frame L turns about
+  // e_k at -kappa, kappa = (1/I_k - 1/I) L_k (the body cone). 2000 steps of |w| dt = 0.04 turn
+  // the body by about 80 rad: NO_SQUISH's splitting drifts from this by O((w dt)^2) a step, about
+  // 0.1 rad in all; the exact top rotation keeps it to round-off.
+  for (int k = 0; k < 3; ++k) {
+    for (const double I_k : {0.5, 5.0}) {  // prolate and oblate
+      io::Vec3 inertia{2.0, 2.0, 2.0};
+      inertia[k] = I_k;
+      io::Deck d = free_body(inertia, {3.0, -1.0, 2.0});
+      Options o;
+      o.time_step = 1e-2;
+      System s(d, o);
+      const State& st = s.state();
+      const Quat q0 = st.bodies.orientation[0];
+      const Vec3 Lb0 = st.bodies.angular_momentum[0];
+      const Vec3 Lw = q0 * Lb0;  // the spin's; s.angular_momentum() adds the orbital m x x v
+      const Vec3 L_total = s.angular_momentum();
+      const Vec3 e_k = Vec3::Unit(k);
+      const double I = 2.0, kappa = (1.0 / I_k - 1.0 / I) * Lb0[k];
+      for (int n = 0; n < 2000; ++n) s.step();
+      const double t = s.time();
+      const Vec3 axis = Eigen::AngleAxisd(Lw.norm() / I * t, Lw.normalized()) * (q0 * e_k);
+      const Vec3 Lb = Eigen::AngleAxisd(-kappa * t, e_k) * Lb0;
+      INFO("axis k = " << k << ", I_k = " << I_k);
+      CHECK((st.bodies.orientation[0] * e_k - axis).norm() < 1e-9);
+      CHECK((st.bodies.angular_momentum[0] - Lb).norm() < 1e-9 * Lb0.norm());
+      CHECK((st.bodies.orientation[0] * st.bodies.angular_momentum[0] - Lw).norm() <
+            1e-12 * Lw.norm());
+      CHECK((s.angular_momentum() - L_total).norm() < 1e-12 * L_total.norm());
+    }
+  }
+}
+
+TEST_CASE("symmetric tops turned four at a time are the same bits as one at a time",
+          "[rigid_body]") {
+  // Five tops (axes 0, 1, 2, 0, 1) in one deck: the engine turns the first four side by side and
+  // the fifth alone; each alone in its own deck is turned alone.
+  const std::array<io::Vec3, 5> inertia{{{1, 2, 2}, {2, 1, 2}, {2, 2, 1}, {3, 1, 1}, {1, 3, 1}}};
+  const std::array<io::Vec3, 5> omega{{{3, -1, 2}, {0.5, 4, -1}, {-2, 1, 1}, {1, 1, 5}, {2, -3, 0}}};
+  io::Deck all = free_body(inertia[0], omega[0]);
+  for (int b = 1; b < 5; ++b) {
+    io::Deck one = free_body(inertia[b], omega[b]);
+    one.particle_types[0].name = all.particle_types[0].name + std::to_string(b);
+    one.particles[0].type = one.particle_types[0].name;
+    one.particles[0].position[0] += 0.1 * b;
+    all.particle_types.push_back(one.particle_types[0]);
+    all.particles.push_back(one.particles[0]);
+  }
+  Options o;
+  o.time_step = 1e-3;
+  System s(all, o);
+  for (int n = 0; n < 500; ++n) s.step();
+  for (int b = 0; b < 5; ++b) {
+    io::Deck one = free_body(inertia[b], omega[b]);
+    System t(one, o);
+    for (int n = 0; n < 500; ++n) t.step();
+    INFO("body " << b);
+    CHECK(s.state().bodies.orientation[b].coeffs() == t.state().bodies.orientation[0].coeffs());
+    CHECK(s.state().bodies.angular_momentum[b] == t.state().bodies.angular_momentum[0]);
+  }
+}
+
+TEST_CASE("moments a symmetric template's integration leaves 1e-12 apart are made equal",
+          "[rigid_body]") {
+  System s(free_body({2.0, 1.0, 2.0 * (1 + 1e-12)}, {1, 2, 3}));
+  const Vec3 I = s.state().body_constants.inertia[0];
+  CHECK(I[0] == I[2]);
+  CHECK(I[0] == Approx(2.0).epsilon(1e-11));
+  CHECK(I[1] == 1.0);
+  // 1e-6 apart is a real asymmetry: left as it is.
+  System t(free_body({2.0, 1.0, 2.0 * (1 + 1e-6)}, {1, 2, 3}));
+  CHECK(t.state().body_constants.inertia[0][2] == 2.0 * (1 + 1e-6));
 }
 
 TEST_CASE("a single sphere is the one-sphere case: free flight with constant spin",

@@ -15,6 +15,7 @@
 
 #include "demcal/io/atomic_file.hpp"
 #include "demcal/io/deck_xml.hpp"
+#include "demcal/io/mass_properties.hpp"
 #include "json_number.hpp"
 
 namespace demcal::calib {
@@ -39,7 +40,7 @@ std::string deck_text(const io::Deck& deck) { return std::string(kKeyVersion) + 
 /// The text a bundled repeat's key hashes after deck_text (spec, seed; `deck` decides the board
 /// lines). Any change here changes every stored key: bump kKeyVersion instead when a result must
 /// be recomputed.
-std::string spec_text(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
+std::string spec_text(const io::Deck& deck, const TestSpec& spec, unsigned long seed, bool tops) {
   std::string text;
   text += fmt::format("\nkind={}\nparticle={}\nsurface={}\nfunnel={}\nseed={}\n", spec.kind, spec.particle, spec.surface,
                       spec.funnel, seed);
@@ -72,11 +73,37 @@ std::string spec_text(const io::Deck& deck, const TestSpec& spec, unsigned long 
   // board served every drop before): those drops must miss, flat boards keep their keys.
   if (spec.kind == "drop" && spec.setup.count("board_random_share") && spec.setup.at("board_random_share") > 0.0)
     text += "drop=askew-board-per-repeat\n";
+  // A symmetric top (two equal principal moments: the peanut, the scallion) turns by its exact
+  // free rotation since this line (NO_SQUISH's splitting before), on the bundled engine: `tops`,
+  // turns_a_symmetric_top. Scenes of spheres and of asymmetric pieces (the chicken's) keep their
+  // keys.
+  if (tops) text += "rotation=exact-symmetric-top\n";
   return text;
 }
 
-std::string key_text(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
-  return deck_text(deck) + spec_text(deck, spec, seed);
+io::Deck materials_in_play(const io::Deck& deck, const TestSpec& spec);
+
+/// Whether a particle type is a symmetric top (io::symmetric_top_axis).
+bool is_symmetric_top(const io::ParticleType& t, double density) {
+  try {
+    return io::symmetric_top_axis(io::effective_mass_properties(t, density).principal_inertia) >= 0;
+  } catch (const std::invalid_argument&) {
+    return false;  // a template without mass properties: no scene of it runs, whatever its key
+  }
+}
+
+/// Whether a particle type of the materials in play is a symmetric top, which the bundled engine
+/// turns by its exact rotation.
+bool turns_a_symmetric_top(const io::Deck& deck, const TestSpec& spec) {
+  const io::Deck d = materials_in_play(deck, spec);
+  for (const io::ParticleType& t : d.particle_types)
+    for (const io::Material& m : d.materials)
+      if (m.name == t.material && m.density > 0.0 && is_symmetric_top(t, m.density)) return true;
+  return false;
+}
+
+std::string key_text(const io::Deck& deck, const TestSpec& spec, unsigned long seed, bool tops) {
+  return deck_text(deck) + spec_text(deck, spec, seed, tops);
 }
 
 /// The hash as a key: 16 hex digits.
@@ -92,14 +119,14 @@ constexpr const char* kEngineLine = "engine={}\nmpi_ranks={}\n";
 }  // namespace
 
 std::string repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
-  return hex(fnv1a(key_text(deck, spec, seed)));
+  return hex(fnv1a(key_text(deck, spec, seed, turns_a_symmetric_top(deck, spec))));
 }
 
 std::string repeat_key(const io::Deck& deck, const TestSpec& spec, unsigned long seed, const std::string& engine,
                        int mpi_ranks) {
   if (engine == "bundled") return repeat_key(deck, spec, seed);
   // Appended after the bundled text, so the bundled keys stay what they were.
-  return hex(fnv1a(key_text(deck, spec, seed) + fmt::format(kEngineLine, engine, mpi_ranks)));
+  return hex(fnv1a(key_text(deck, spec, seed, false) + fmt::format(kEngineLine, engine, mpi_ranks)));
 }
 
 namespace {
@@ -147,23 +174,26 @@ std::string scene_repeat_key(const io::Deck& deck, const TestSpec& spec, unsigne
 
 RepeatKeys::RepeatKeys(const io::Deck& deck, const TestSpec& spec, std::string engine, int mpi_ranks)
     : deck_(&deck), spec_(spec), engine_(std::move(engine)), mpi_ranks_(mpi_ranks) {
-  if (engine_ == "bundled") scene_deck_text_ = deck_text(deck_in_play(deck, spec));
+  if (engine_ == "bundled") {
+    scene_deck_text_ = deck_text(deck_in_play(deck, spec));
+    tops_ = turns_a_symmetric_top(deck, spec);
+  }
 }
 
 std::string RepeatKeys::scene(unsigned long seed) const {
   if (engine_ != "bundled") return whole(seed);
-  return hex(fnv1a(scene_deck_text_ + spec_text(*deck_, spec_, seed) + kInPlay));
+  return hex(fnv1a(scene_deck_text_ + spec_text(*deck_, spec_, seed, tops_) + kInPlay));
 }
 
 std::vector<std::string> RepeatKeys::earlier(unsigned long seed) const {
   if (engine_ != "bundled") return {};
   if (materials_deck_text_.empty()) materials_deck_text_ = deck_text(materials_in_play(*deck_, spec_));
-  return {hex(fnv1a(materials_deck_text_ + spec_text(*deck_, spec_, seed) + kInPlayMaterials)), whole(seed)};
+  return {hex(fnv1a(materials_deck_text_ + spec_text(*deck_, spec_, seed, tops_) + kInPlayMaterials)), whole(seed)};
 }
 
 std::string RepeatKeys::whole(unsigned long seed) const {
   if (whole_deck_text_.empty()) whole_deck_text_ = deck_text(*deck_);
-  const std::string text = whole_deck_text_ + spec_text(*deck_, spec_, seed);
+  const std::string text = whole_deck_text_ + spec_text(*deck_, spec_, seed, tops_);
   return hex(fnv1a(engine_ == "bundled" ? text : text + fmt::format(kEngineLine, engine_, mpi_ranks_)));
 }
 

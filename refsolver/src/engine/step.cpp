@@ -333,30 +333,41 @@ void System::Impl::step() {
   const double h = 0.5 * dt;
   // Kick (half step) and drift. A body with equal principal moments is kicked in the world frame
   // (its world angular momentum is constant during the free rotation), so only its body-frame
-  // momentum needs one rotation; the others take NO_SQUISH's body-frame path.
+  // momentum needs one rotation; a symmetric top (two equal moments) turns exactly in two
+  // rotations; the others take NO_SQUISH's body-frame path.
   // Values are computed into locals and stored once: reading back a Vec3 just stored (as a 16 +
   // 8 byte pair) through a differently aligned load stalls store forwarding, which made this loop
   // cost as much as the rotations.
-  // The others' free rotations run kRotationBatch at a time, side by side
-  // (integrator::free_rotation_split: the same operations per body, so the same bits).
+  // The free rotations of tops and of the others run kRotationBatch at a time, side by side
+  // (integrator::rotate_symmetric_tops, free_rotation_split: the same operations per body, so
+  // the same bits however the bodies fall into batches).
   constexpr int kRotationBatch = 4;
-  Quat* batch_q[kRotationBatch];
-  Vec3* batch_L[kRotationBatch];
-  const Vec3* batch_inv[kRotationBatch];
-  int batch_body[kRotationBatch];
-  int batched = 0;
-  const auto finish_rotations = [&] {
-    if (batched == kRotationBatch)
-      integrator::free_rotation_split<kRotationBatch>(batch_q, batch_L, batch_inv, dt);
+  struct Batch {
+    Quat* q[kRotationBatch];
+    Vec3* L[kRotationBatch];
+    const Vec3* inv[kRotationBatch];
+    int axis[kRotationBatch];
+    int body[kRotationBatch];
+    int n = 0;
+  };
+  Batch tops, others;
+  const auto finish = [&](Batch& r, bool top) {
+    if (r.n == kRotationBatch && top)
+      integrator::rotate_symmetric_tops<kRotationBatch>(r.q, r.L, r.inv, r.axis, dt);
+    else if (r.n == kRotationBatch)
+      integrator::free_rotation_split<kRotationBatch>(r.q, r.L, r.inv, dt);
     else
-      for (int k = 0; k < batched; ++k)
-        integrator::free_rotation(*batch_q[k], *batch_L[k], *batch_inv[k], dt);
-    for (int k = 0; k < batched; ++k) {
-      const int i = batch_body[k];
+      for (int k = 0; k < r.n; ++k)
+        if (top)
+          integrator::rotate_symmetric_top(*r.q[k], *r.L[k], *r.inv[k], r.axis[k], dt);
+        else
+          integrator::free_rotation(*r.q[k], *r.L[k], *r.inv[k], dt);
+    for (int k = 0; k < r.n; ++k) {
+      const int i = r.body[k];
       b.angular_velocity[i] = integrator::world_angular_velocity(
           b.orientation[i], b.angular_momentum[i], bc.inv_inertia[i]);
     }
-    batched = 0;
+    r.n = 0;
   };
   for_each_free_body(nb, [&](std::size_t i) {
     const Vec3 v = b.velocity[i] + (h * bc.inv_mass[i]) * b.force[i];
@@ -373,13 +384,17 @@ void System::Impl::step() {
       return;
     }
     integrator::angular_kick(b.orientation[i], b.angular_momentum[i], b.torque[i], h);
-    batch_q[batched] = &b.orientation[i];
-    batch_L[batched] = &b.angular_momentum[i];
-    batch_inv[batched] = &bc.inv_inertia[i];
-    batch_body[batched] = static_cast<int>(i);
-    if (++batched == kRotationBatch) finish_rotations();
+    const int axis = top_axis[i];
+    Batch& r = axis >= 0 ? tops : others;
+    r.q[r.n] = &b.orientation[i];
+    r.L[r.n] = &b.angular_momentum[i];
+    r.inv[r.n] = &bc.inv_inertia[i];
+    r.axis[r.n] = axis;
+    r.body[r.n] = static_cast<int>(i);
+    if (++r.n == kRotationBatch) finish(r, axis >= 0);
   });
-  finish_rotations();
+  finish(tops, true);
+  finish(others, false);
   ++steps;
   t = static_cast<double>(steps) * dt;
   walls.set_time(t);

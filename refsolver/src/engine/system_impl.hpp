@@ -99,6 +99,9 @@ struct System::Impl {
   // Bodies with equal principal moments (single spheres): integrated with their world angular
   // momentum L_world (kept here, consistent with st.bodies.angular_momentum = R^T L_world).
   std::vector<unsigned char> isotropic;
+  // Per body, the axis of a symmetric top (two equal principal moments; -1 for none or three):
+  // rotated exactly in two steps (integrator::rotate_symmetric_top) instead of NO_SQUISH's five.
+  std::vector<signed char> top_axis;
   std::vector<Vec3> L_world;
   std::vector<double> sphere_wall_range;  // per sphere, largest wall interaction range
   double dt = 0.0, duration = 0.0, save_interval = 0.0;

@@ -10,6 +10,8 @@
 // its axis k and the body-frame momentum by -phi about the same axis, so the world angular momentum
 // is conserved to round-off and the quaternion stays unit length. Torques enter as half kicks of
 // the world angular momentum around the free rotation (the Verlet "kick-drift-kick" pattern).
+// Bodies with three equal moments (spheres) and symmetric tops (two equal: most food templates)
+// have closed-form free rotations, used instead of the splitting: exact, and cheaper.
 #pragma once
 
 #include <cmath>
@@ -76,6 +78,80 @@ inline void free_rotation(Quat& q, Vec3& L, const Vec3& inv_inertia, double h) {
   rotate_about_axis(q, L, inv_inertia, 1, 0.5 * h);
   rotate_about_axis(q, L, inv_inertia, 2, 0.5 * h);
   q.normalize();
+}
+
+/// Exact free rotation for time h of N symmetric tops side by side, body b with equal moments I
+/// on the two axes other than k[b]. A top's body-frame angular velocity is w = L / I + kappa e_k,
+/// kappa = (1/I_k - 1/I) L_k (L_k is constant), so its attitude is R(h) = R exp(h [L/I]x)
+/// exp(h kappa [e_k]x) and L turns by -kappa h about e_k (Euler's equations: dL/dt = L x w =
+/// -kappa e_k x L). Differentiating, dR/dt = R [exp(-kappa t [e_k]x) L / I + kappa e_k]x = R [w]x.
+/// Two rotations instead of the splitting's five, and no splitting error: any step h gives the
+/// exact motion. Each body's operations are one dependency chain, so N of them are issued phase
+/// by phase (as free_rotation_split); N = 1 is the same operations, so the same bits.
+template <int N>
+inline void rotate_symmetric_tops(Quat* const q[N], Vec3* const L[N], const Vec3* const inv[N],
+                                  const int k[N], double h) {
+  double pw[N], px[N], py[N], pz[N];  // exp(h [L/I]x) = (cos |x|, sin|x|/|x| x), x = L h / (2 I)
+  double ch[N], sh[N];                // exp(h kappa [e_k]x) = (cos(phi/2), sin(phi/2) e_k)
+  for (int b = 0; b < N; ++b) {
+    const Vec3& l = *L[b];
+    const int kb = k[b], a = (kb + 1) % 3;
+    const double s = inv[b]->coeff(a) * 0.5 * h;
+    const double x0 = l.x() * s, x1 = l.y() * s, x2 = l.z() * s;
+    double c, sinc;
+    cos_sinc(x0 * x0 + x1 * x1 + x2 * x2, c, sinc);
+    pw[b] = c;
+    px[b] = sinc * x0;
+    py[b] = sinc * x1;
+    pz[b] = sinc * x2;
+    const double half = 0.5 * (inv[b]->coeff(kb) - inv[b]->coeff(a)) * l[kb] * h;
+    double c2, sinc2;
+    cos_sinc(half * half, c2, sinc2);
+    ch[b] = c2;
+    sh[b] = sinc2 * half;
+  }
+  for (int b = 0; b < N; ++b) {
+    // e = p r, r = (ch, sh e_k): with u = sh e_k, e = (pw ch - p.u, pw u + ch p + p x u).
+    const double c = ch[b], t = sh[b];
+    double ew = pw[b] * c, ex = px[b] * c, ey = py[b] * c, ez = pz[b] * c;
+    switch (k[b]) {
+      case 0:
+        ew -= px[b] * t, ex += pw[b] * t, ey += pz[b] * t, ez -= py[b] * t;
+        break;
+      case 1:
+        ew -= py[b] * t, ey += pw[b] * t, ez += px[b] * t, ex -= pz[b] * t;
+        break;
+      default:
+        ew -= pz[b] * t, ez += pw[b] * t, ex += py[b] * t, ey -= px[b] * t;
+        break;
+    }
+    // q <- q e, written out, then one Newton step for 1/sqrt(|q|^2) (the exact rotations keep
+    // |q| = 1 up to round-off; rotate_isotropic says why that suffices).
+    Quat& qb = *q[b];
+    const double qw = qb.w(), qx = qb.x(), qy = qb.y(), qz = qb.z();
+    const double nw = qw * ew - qx * ex - qy * ey - qz * ez;
+    const double nx = qw * ex + qx * ew + (qy * ez - qz * ey);
+    const double ny = qw * ey + qy * ew + (qz * ex - qx * ez);
+    const double nz = qw * ez + qz * ew + (qx * ey - qy * ex);
+    const double f = 0.5 * (3.0 - (nw * nw + nx * nx + ny * ny + nz * nz));
+    qb = Quat(nw * f, nx * f, ny * f, nz * f);
+    // L turns by -phi about e_k: cos phi = 1 - 2 sin^2(phi/2), sin phi = 2 sin(phi/2) cos(phi/2).
+    const int a = (k[b] + 1) % 3, bb = (k[b] + 2) % 3;
+    const double cp = 1.0 - 2.0 * t * t, sp = 2.0 * t * c;
+    Vec3& l = *L[b];
+    const double La = l[a], Lb = l[bb];
+    l[a] = La * cp + Lb * sp;
+    l[bb] = Lb * cp - La * sp;
+  }
+}
+
+/// rotate_symmetric_tops for one body.
+inline void rotate_symmetric_top(Quat& q, Vec3& L, const Vec3& inv_inertia, int k, double h) {
+  Quat* qs[1] = {&q};
+  Vec3* Ls[1] = {&L};
+  const Vec3* is[1] = {&inv_inertia};
+  const int ks[1] = {k};
+  rotate_symmetric_tops<1>(qs, Ls, is, ks, h);
 }
 
 /// free_rotation of N bodies with unequal principal moments (the splitting branch) side by side:

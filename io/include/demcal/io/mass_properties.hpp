@@ -26,6 +26,13 @@ MassProperties compute_mass_properties(const std::vector<Sphere>& spheres, doubl
 /// Mass properties used for a particle type: the deck's when given, otherwise computed.
 MassProperties effective_mass_properties(const ParticleType& type, double density);
 
+/// The principal axis (0, 1, 2) of a symmetric top: the one whose moment differs from the two
+/// others when those two agree to 1 part in 1e9, else -1 (also for three such moments). A
+/// template laid out symmetrically about an axis (spheres on a line, a ring) has two equal
+/// moments, which compute_mass_properties leaves about 1e-12 apart. The reference solver turns a
+/// symmetric top by its exact free rotation, with those two moments made equal.
+int symmetric_top_axis(const Vec3& principal_inertia);
+
 /// Mass properties at a scale s: mass and volume * s^3, inertia * s^5, centre of mass * s.
 MassProperties scaled(const MassProperties& m, double s);
 

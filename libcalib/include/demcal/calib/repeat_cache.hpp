@@ -92,6 +92,7 @@ class RepeatKeys {
   std::string engine_;
   int mpi_ranks_;
   std::string scene_deck_text_;
+  bool tops_ = false;  // a symmetric top in the bundled scene (the key's rotation line)
   mutable std::string materials_deck_text_;
   mutable std::string whole_deck_text_;
 };
