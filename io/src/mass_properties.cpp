@@ -533,12 +533,9 @@ MassProperties effective_mass_properties(const ParticleType& type, double densit
 
 int symmetric_top_axis(const Vec3& I) {
   const auto close = [](double x, double y) { return std::abs(x - y) <= 1e-9 * std::max(x, y); };
-  const bool e01 = close(I[0], I[1]), e12 = close(I[1], I[2]), e02 = close(I[0], I[2]);
-  if (e01 && e12) return -1;
-  if (e12) return 0;
-  if (e02) return 1;
-  if (e01) return 2;
-  return -1;
+  const bool e12 = close(I[1], I[2]), e02 = close(I[0], I[2]), e01 = close(I[0], I[1]);
+  if (e12 + e02 + e01 != 1) return -1;  // no two alike, or nearly a sphere
+  return e12 ? 0 : e02 ? 1 : 2;
 }
 
 MassProperties scaled(const MassProperties& m, double s) {

@@ -239,8 +239,8 @@ TEST_CASE("repeat cache: repeats of symmetric tops miss since their rotation is 
           "[sweep][cache]") {
   // Two clumps of the Bulk material: a Pod (three spheres on a line: a symmetric top) and a Wedge
   // (three spheres off a line: three distinct moments). The pinned keys are what e4968fc, whose
-  // engine turned every clump by NO_SQUISH's splitting, wrote: the Pod's must have changed, the
-  // Wedge's not.
+  // engine turned every clump by NO_SQUISH's splitting, wrote (computed by this code without the
+  // rotation line): the Pod's must have changed, the Wedge's not.
   io::Deck pod = ball_deck();
   io::ParticleType t;
   t.name = "Pod";
@@ -263,6 +263,25 @@ TEST_CASE("repeat cache: repeats of symmetric tops miss since their rotation is 
   // LIGGGHTS turns the Pod as it did: its key is the same with and without the line.
   s.particle = "Pod";
   CHECK(calib::repeat_key(pod, s, 1, "liggghts", 1) == "3ce0e39bc86358f7");
+  // A blend with the Pod in it turns a top; a Wedge on a board of fixed Pods does not (board
+  // pieces never turn).
+  io::Deck both = pod;
+  both.particle_types.push_back(wedge.particle_types[0]);
+  calib::TestSpec mix;
+  mix.kind = "repose";
+  mix.surface = "Steel";
+  mix.blend = {{"Wedge", 0.5}, {"Pod", 0.5}};
+  CHECK(calib::scene_repeat_key(both, mix, 1, "bundled", 1) != "80a5fdca0c687757");
+  io::Deck board = both;
+  board.materials.push_back(test::material("Shell", io::MaterialType::bulk, 0.25, 2e7, 1500.0));
+  board.interactions.push_back(test::interaction("Shell", "Bulk", 0.4, 0.5, 0.1));
+  board.interactions.push_back(test::interaction("Shell", "Steel", 0.4, 0.5, 0.1));
+  board.interactions.push_back(test::interaction("Shell", "Shell", 0.4, 0.5, 0.1));
+  board.particle_types[0].material = "Shell";  // the Pod: the Shell board's pieces
+  calib::TestSpec on_board = drop_spec();
+  on_board.particle = "Wedge";
+  on_board.surface = "Shell";
+  CHECK(calib::scene_repeat_key(board, on_board, 1, "bundled", 1) == "7e123d7666599c77");
 }
 
 TEST_CASE("repeat cache: what the key leaves out does not change a repeat, bit for bit", "[sweep][cache]") {

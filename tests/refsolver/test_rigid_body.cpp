@@ -89,8 +89,8 @@ TEST_CASE("a torque-free symmetric top precesses as the closed form says, at any
   // Two equal moments I about the axes other than k: the symmetry axis turns about the constant
   // world angular momentum L at |L| / I (the space cone), and in the body frame L turns about
   // e_k at -kappa, kappa = (1/I_k - 1/I) L_k (the body cone). 2000 steps of |w| dt = 0.04 turn
-  // the body by about 80 rad: NO_SQUISH's splitting drifts from this by O((w dt)^2) a step, about
-  // 0.1 rad in all; the exact top rotation keeps it to round-off.
+  // the body by about 80 rad: NO_SQUISH's splitting drifts from this by O((w dt)^2) a step, its
+  // axis 3e-4 to 1e-2 off at the end (measured); the exact top rotation keeps it to round-off.
   for (int k = 0; k < 3; ++k) {
     for (const double I_k : {0.5, 5.0}) {  // prolate and oblate
       io::Vec3 inertia{2.0, 2.0, 2.0};

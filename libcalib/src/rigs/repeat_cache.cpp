@@ -1,6 +1,7 @@
 // Finished repeats on disk: one JSON file per key, written atomically.
 #include "demcal/calib/repeat_cache.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -81,8 +82,6 @@ std::string spec_text(const io::Deck& deck, const TestSpec& spec, unsigned long 
   return text;
 }
 
-io::Deck materials_in_play(const io::Deck& deck, const TestSpec& spec);
-
 /// Whether a particle type is a symmetric top (io::symmetric_top_axis).
 bool is_symmetric_top(const io::ParticleType& t, double density) {
   try {
@@ -92,13 +91,16 @@ bool is_symmetric_top(const io::ParticleType& t, double density) {
   }
 }
 
-/// Whether a particle type of the materials in play is a symmetric top, which the bundled engine
-/// turns by its exact rotation.
+/// Whether a piece that moves in the scene, the tested type or a blend's, is a symmetric top,
+/// which the bundled engine turns by its exact rotation. A cluster board's pieces are fixed: they
+/// never turn, so a chicken on a peanut board keeps its results and its key.
 bool turns_a_symmetric_top(const io::Deck& deck, const TestSpec& spec) {
-  const io::Deck d = materials_in_play(deck, spec);
-  for (const io::ParticleType& t : d.particle_types)
-    for (const io::Material& m : d.materials)
-      if (m.name == t.material && m.density > 0.0 && is_symmetric_top(t, m.density)) return true;
+  std::vector<std::string> moving = {spec.particle};
+  for (const BlendComponent& b : spec.blend) moving.push_back(b.type);
+  for (const io::ParticleType& t : deck.particle_types)
+    if (std::find(moving.begin(), moving.end(), t.name) != moving.end())
+      for (const io::Material& m : deck.materials)
+        if (m.name == t.material && is_symmetric_top(t, m.density)) return true;
   return false;
 }
 

@@ -200,11 +200,14 @@ struct Builder {
     const long id = static_cast<long>(bc.mass.size());
     Vec3 inertia = v3(m.principal_inertia);
     // A symmetric template's two moments, equal but for the integration's round-off, made equal
-    // so that its rotation is the exact symmetric top's (integrator::rotate_symmetric_top).
-    if (const int k = io::symmetric_top_axis(m.principal_inertia); k >= 0) {
-      const int a = (k + 1) % 3, b = (k + 2) % 3;
+    // so that its rotation is the exact symmetric top's (integrator::rotate_symmetric_tops).
+    // Decided on the template, as the store's keys decide it (calib repeat_cache.cpp).
+    const int top = io::symmetric_top_axis(t.mass.principal_inertia);
+    if (top >= 0) {
+      const int a = (top + 1) % 3, b = (top + 2) % 3;
       inertia[a] = inertia[b] = 0.5 * (inertia[a] + inertia[b]);
     }
+    s.top_axis.push_back(static_cast<signed char>(top));
     const Quat q = (q_template * t.principal_axes).normalized();
     bc.id.push_back(id);
     bc.type.push_back(type);
@@ -541,14 +544,11 @@ void System::Impl::build(const io::Deck& d, const Options& o) {
                                  st.sphere_constants.contact_radius[i], 0.0));
   body_mean_inertia.resize(nb);
   isotropic.resize(nb);
-  top_axis.resize(nb);
   L_world.resize(nb);
   for (std::size_t i = 0; i < nb; ++i) {
     const Vec3& inv = st.body_constants.inv_inertia[i];
     body_mean_inertia[i] = st.body_constants.inertia[i].mean();
     isotropic[i] = inv[0] == inv[1] && inv[1] == inv[2];
-    const Vec3& I = st.body_constants.inertia[i];
-    top_axis[i] = static_cast<signed char>(isotropic[i] ? -1 : io::symmetric_top_axis({I[0], I[1], I[2]}));
     L_world[i] = st.bodies.orientation[i] * st.bodies.angular_momentum[i];
   }
 

@@ -10,7 +10,7 @@
 // its axis k and the body-frame momentum by -phi about the same axis, so the world angular momentum
 // is conserved to round-off and the quaternion stays unit length. Torques enter as half kicks of
 // the world angular momentum around the free rotation (the Verlet "kick-drift-kick" pattern).
-// Bodies with three equal moments (spheres) and symmetric tops (two equal: most food templates)
+// Bodies with three equal moments (spheres) and symmetric tops (two equal: the peanut, the scallion)
 // have closed-form free rotations, used instead of the splitting: exact, and cheaper.
 #pragma once
 

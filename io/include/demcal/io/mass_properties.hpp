@@ -26,8 +26,9 @@ MassProperties compute_mass_properties(const std::vector<Sphere>& spheres, doubl
 /// Mass properties used for a particle type: the deck's when given, otherwise computed.
 MassProperties effective_mass_properties(const ParticleType& type, double density);
 
-/// The principal axis (0, 1, 2) of a symmetric top: the one whose moment differs from the two
-/// others when those two agree to 1 part in 1e9, else -1 (also for three such moments). A
+/// The principal axis (0, 1, 2) of a symmetric top: when exactly one pair of the three moments
+/// agrees to 1 part in 1e9, the axis of the third moment; else -1 (no pair, or more: nearly a
+/// sphere, which the solver turns as it turns any other body). A
 /// template laid out symmetrically about an axis (spheres on a line, a ring) has two equal
 /// moments, which compute_mass_properties leaves about 1e-12 apart. The reference solver turns a
 /// symmetric top by its exact free rotation, with those two moments made equal.
