@@ -228,6 +228,7 @@ TEST_CASE("mass properties: a template symmetric about an axis is a symmetric to
   CHECK(symmetric_top_axis({1, 2, 3}) == -1);
   CHECK(symmetric_top_axis({1, 2, 2 * (1 + 1e-12)}) == 0);  // the integration's round-off
   CHECK(symmetric_top_axis({1, 2, 2 * (1 + 1e-6)}) == -1);  // a real asymmetry
+  CHECK(symmetric_top_axis({1, 1 + 0.6e-9, 1 + 1.2e-9}) == -1);  // two pairs alike: nearly a sphere
   // Five spheres on a tilted line: the integration leaves the two transverse moments apart by
   // round-off only, and the top's axis is the line.
   const Vector3d u = Vector3d(0.3, -1, 0.7).normalized();
