@@ -35,19 +35,24 @@ inline void cos_sinc(double x2, double& c, double& sinc) {
   sinc = std::sin(x) / x;
 }
 
-/// Exact free rotation about body axis k for time h: q <- q (cos phi/2, sin phi/2 e_k) and
-/// L <- rot_k(-phi) L, phi = L_k / I_k h. cos phi and sin phi come from the half angle
-/// (cos phi = 1 - 2 sin^2 phi/2, sin phi = 2 sin phi/2 cos phi/2).
-inline void rotate_about_axis(Quat& q, Vec3& L, const Vec3& inv_inertia, int k, double h) {
-  const double half = 0.5 * L[k] * inv_inertia[k] * h;
-  double ch, sinc;
-  cos_sinc(half * half, ch, sinc);
-  const double sh = sinc * half;
+/// L <- rot_k(-phi) L, from the half angle's sin sh and cos ch: cos phi = 1 - 2 sh^2 and
+/// sin phi = 2 sh ch (one turn of the body-frame momentum for rotate_about_axis and the tops).
+inline void turn_momentum_about_axis(Vec3& L, int k, double sh, double ch) {
   const double c = 1.0 - 2.0 * sh * sh, s = 2.0 * sh * ch;
   const int a = (k + 1) % 3, b = (k + 2) % 3;  // the two other axes, right-handed (a, b, k)
   const double La = L[a], Lb = L[b];
   L[a] = La * c + Lb * s;
   L[b] = Lb * c - La * s;
+}
+
+/// Exact free rotation about body axis k for time h: q <- q (cos phi/2, sin phi/2 e_k) and
+/// L <- rot_k(-phi) L, phi = L_k / I_k h.
+inline void rotate_about_axis(Quat& q, Vec3& L, const Vec3& inv_inertia, int k, double h) {
+  const double half = 0.5 * L[k] * inv_inertia[k] * h;
+  double ch, sinc;
+  cos_sinc(half * half, ch, sinc);
+  const double sh = sinc * half;
+  turn_momentum_about_axis(L, k, sh, ch);
   Quat r(ch, 0, 0, 0);
   r.vec()[k] = sh;
   q = q * r;
@@ -135,13 +140,7 @@ inline void rotate_symmetric_tops(Quat* const q[N], Vec3* const L[N], const Vec3
     const double nz = qw * ez + qz * ew + (qx * ey - qy * ex);
     const double f = 0.5 * (3.0 - (nw * nw + nx * nx + ny * ny + nz * nz));
     qb = Quat(nw * f, nx * f, ny * f, nz * f);
-    // L turns by -phi about e_k: cos phi = 1 - 2 sin^2(phi/2), sin phi = 2 sin(phi/2) cos(phi/2).
-    const int a = (k[b] + 1) % 3, bb = (k[b] + 2) % 3;
-    const double cp = 1.0 - 2.0 * t * t, sp = 2.0 * t * c;
-    Vec3& l = *L[b];
-    const double La = l[a], Lb = l[bb];
-    l[a] = La * cp + Lb * sp;
-    l[bb] = Lb * cp - La * sp;
+    turn_momentum_about_axis(*L[b], k[b], t, c);  // L turns by -phi about e_k
   }
 }
 
