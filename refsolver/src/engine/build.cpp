@@ -62,6 +62,10 @@ struct Template {
   double bounding_radius = 0.0;  // scale 1
   double min_radius = 0.0;       // smallest physical radius, scale 1
   double min_contact_radius = 0.0;
+  // The body axis whose moment differs from the two equal others (a symmetric top: the peanut,
+  // the scallion), else -1. Decided on the template, as the store's keys decide it (calib
+  // repeat_cache.cpp).
+  int top_axis = -1;
 };
 
 int material_index(const io::Deck& deck, const std::string& name) {
@@ -85,6 +89,7 @@ Template make_template(const io::Deck& deck, const io::ParticleType& type) {
         "particle type '{}': mass properties must be positive (mass {} kg, inertia {} {} {} kg m2)",
         type.name, t.mass.mass, I[0], I[1], I[2]));
   t.principal_axes = q4(t.mass.principal_axes);
+  t.top_axis = io::symmetric_top_axis(I);
   const Quat to_body = t.principal_axes.conjugate();
   const Vec3 com = v3(t.mass.centre_of_mass);
   t.min_radius = t.min_contact_radius = std::numeric_limits<double>::infinity();
@@ -199,10 +204,9 @@ struct Builder {
     auto& sc = s.st.sphere_constants;
     const long id = static_cast<long>(bc.mass.size());
     Vec3 inertia = v3(m.principal_inertia);
-    // A symmetric template's two moments, equal but for the integration's round-off, made equal
-    // so that its rotation is the exact symmetric top's (integrator::rotate_symmetric_tops).
-    // Decided on the template, as the store's keys decide it (calib repeat_cache.cpp).
-    const int top = io::symmetric_top_axis(t.mass.principal_inertia);
+    // A symmetric top's two moments, equal but for the integration's round-off, made equal so
+    // that its rotation is the exact symmetric top's (integrator::rotate_symmetric_tops).
+    const int top = t.top_axis;
     if (top >= 0) {
       const int a = (top + 1) % 3, b = (top + 2) % 3;
       inertia[a] = inertia[b] = 0.5 * (inertia[a] + inertia[b]);
