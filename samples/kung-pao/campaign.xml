@@ -16,7 +16,7 @@
   the cluster boards, of 4-9 x 200 (rolling) and 4-9 x 1000-1500 (drops), and a third pass of the boards' rolling, 4-8 x 200 each (the chicken-scallion pair's a compromise of
   both ways, 7 x 2 x 1000 rolls); the peanut's rolling friction from 7 x 1000 rolls and 7 x 4 piles;
   surface energy 11 x 20 chicken piles (2 s each), 11 x 3 = 33 peanut and 7 x 8 = 56 scallion piles,
-  then up to 5 x 3 + 17 x 3 + 5 x 10 = 116 mixture piles (and 10-60 to validate), 20-500 chicken and 10-80 scallion
+  then up to 5 x 3 + 17 x 3 + 5 x 10 = 116 mixture piles (and 10-160 to validate), 20-500 chicken and 10-80 scallion
   validation piles and 2 x 10 others. The peanut piles dominate (1100 small stiff peanuts on a 9 us
   step: 2.5-3.5 minutes each on one core); a mixture pile costs about 75 s, a scallion pile 40 s. The preset "quick" runs 2 repeats, 5 points
   per sweep, 2 centre points and 2 candidate optima instead: about a tenth of the simulations.
@@ -713,11 +713,14 @@
        scatters by 3.4 to 6.5 deg between seeds (the standard deviations of the full run's 10-pile
        means at the five candidate optima and at this validation), so 10 piles know the mean to
        +- 2.1 to 4 deg (95 %), worse than the 1 deg: the row is undecided and runs the piles its spread
-       asks for, up to 60 (about 75 s each on one core: at most 65 more minutes on one core). With
-       4-6 deg between piles, 60 know the mean to +- 1.0 to 1.5 deg. The peanut pile (27.42 +- 0.60 deg
-       from 10 in the full run) decides at 10; were it undecided, it too would run up to 60, at 3 minutes each. -->
+       asks for, up to 160 (about 75 s each on one core). Up to 60, as this stage ran first, left the
+       whole run's mixture row undecided: 60 piles at the calibrated deck, 6.0 deg apart (standard
+       deviation), knew the mean only to +- 1.5 deg, and 140 would know it to 1 deg; 160 know a spread
+       of 6.5 deg to 1 deg. At most 3 more core-hours; a row that decides sooner stops sooner. The
+       peanut pile (27.42 +- 0.60 deg from 10 in the full run) decides at 10; were it undecided, it
+       would run up to the stage's 60, at 3 minutes each. -->
   <stage name="validation" method="validate" repeats="10" max-repeats="60" seed="101" tolerance="1 deg" note="4.3.2, Figure 14">
-    <measurement kind="repose" blend="Chicken Peanut Scallion" surface="PMMA"/>
+    <measurement kind="repose" blend="Chicken Peanut Scallion" surface="PMMA" max-repeats="160"/>
     <measurement kind="repose" particle="Peanut" surface="PMMA"/>
   </stage>
   <!-- The single-material piles that are cheap enough to run until they decide: a scallion pile

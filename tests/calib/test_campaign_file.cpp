@@ -163,7 +163,11 @@ TEST_CASE("the sample's stages are the paper's procedure", "[campaign]") {
 
   const auto& v = stage(c, "validation");
   CHECK(v.measurements.size() == 2);  // the mixture and peanut piles; chicken's and scallion's apart
-  CHECK(v.max_repeats == 60);  // the mixture pile scatters by 4-7 deg: 10 piles leave it undecided
+  CHECK(v.max_repeats == 60);  // the peanut pile's cap, should it be undecided (3 minutes a pile)
+  // The mixture pile scatters by 6 deg: 60 piles left it undecided, 140 decide it.
+  CHECK(v.measurements.at(0).blend.size() == 3);
+  CHECK(v.measurements.at(0).max_repeats == 160);
+  CHECK_FALSE(v.measurements.at(1).max_repeats);
   CHECK(stage(c, "validation-scallion-pile").max_repeats == 80);
   REQUIRE(v.tolerance);
   CHECK_FALSE(v.tolerance->relative);  // the issue's 1 deg on every angle of repose
@@ -540,6 +544,9 @@ TEST_CASE("a preset may run a subset of the stages, never one without what it bu
   }
   CHECK(measured == sample().lab->measurements.size());
   CHECK(stage(checks, "validation-chicken-pile").max_repeats == 500);
+  CHECK(stage(checks, "validation").measurements.at(0).max_repeats == 160);
+  // A preset's repeats cap a measurement's max-repeats as they cap the stage's.
+  CHECK(stage(calib::apply_preset(c, "quick"), "validation").measurements.at(0).max_repeats == 2);
   CHECK(stage(checks, "validation-boards-sliding").settings.size() == stage(c, "validation-boards-sliding").settings.size());
   // The sliding stages measure a body that cannot roll (their own <set>, not the deck's value).
   REQUIRE(first.stages[0].settings.size() == 1);

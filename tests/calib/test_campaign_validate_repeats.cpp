@@ -32,13 +32,17 @@ TEST_CASE("campaign: validate max-repeats extends an undecided row until it is d
   <stage name="open" method="validate" tolerance="2 mm" max-repeats="2000">
     )" + set + R"(
   </stage>
+  <stage name="own" method="validate" tolerance="2 mm" max-repeats="2000">
+    <set path="interaction:Chicken:PMMA:restitution" value="0.5342"/>
+    <measurement kind="drop" particle="Chicken" surface="PMMA" max-repeats="100"/>
+  </stage>
 </campaign>
 )";
   const io::LabReadResult lab = io::read_lab(kSample + "lab.xml");
   REQUIRE(lab.lab);
   const calib::CampaignResult r =
       test::run_campaign_text(text, io::read_deck_or_throw(kSample + "deck.xml"), *lab.lab, "validate-repeats");
-  REQUIRE(r.stages.size() == 3);
+  REQUIRE(r.stages.size() == 4);
   const calib::ComparisonRow& fixed = r.stages[0].comparisons.at(0);
   const calib::ComparisonRow& capped = r.stages[1].comparisons.at(0);
   const calib::ComparisonRow& open = r.stages[2].comparisons.at(0);
@@ -61,6 +65,11 @@ TEST_CASE("campaign: validate max-repeats extends an undecided row until it is d
   CHECK(open.uncertainty <= 2e-3);
   CHECK(open.uncertainty == Approx(1.959963984540054 * open.simulated.std_error));
   CHECK(r.stages[2].simulations == static_cast<int>(n));
+  // A measurement's own cap wins over its stage's: 100 drops, as the capped stage, still undecided.
+  const calib::ComparisonRow& own = r.stages[3].comparisons.at(0);
+  CHECK(own.simulated.repeats.size() == 100);
+  CHECK(own.verdict == V::undecided);
+  CHECK(own.simulated.value == capped.simulated.value);
   // Seeds 1..n: the first ten drops are the fixed stage's.
   for (std::size_t k = 0; k < 10; ++k) {
     CHECK(open.simulated.repeats[k].seed == fixed.simulated.repeats[k].seed);
@@ -91,4 +100,21 @@ TEST_CASE("campaign file: max-repeats belongs to validate stages and is at least
     <measurement kind="drop" particle="Chicken" surface="PMMA"/></stage>)");
   CHECK_FALSE(sweep.campaign);
   CHECK_THAT(sweep.diagnostics.format(), Catch::Contains("max-repeats"));
+  // On a measurement: its row's own cap, in validate stages only, at least the stage's repeats.
+  const auto own = read(R"(<stage name="v" method="validate" repeats="10" max-repeats="50">
+    <measurement kind="drop" particle="Chicken" surface="PMMA" max-repeats="200"/>
+    <measurement kind="drop" particle="Peanut" surface="PMMA"/></stage>)");
+  REQUIRE(own.campaign);
+  CHECK(own.campaign->stages.at(0).measurements.at(0).max_repeats == 200);
+  CHECK_FALSE(own.campaign->stages.at(0).measurements.at(1).max_repeats);
+  const auto own_low = read(R"(<stage name="v" method="validate" repeats="10">
+    <measurement kind="drop" particle="Chicken" surface="PMMA" max-repeats="4"/></stage>)");
+  CHECK_FALSE(own_low.campaign);
+  CHECK_THAT(own_low.diagnostics.format(),
+             Catch::Contains("measurement@max-repeats: found '4', expected at least the stage's repeats (10)"));
+  const auto own_sweep = read(R"(<stage name="s" method="sweep">
+    <parameter path="interaction:Chicken:PMMA:restitution" values="0.1:0.9:0.1"/>
+    <measurement kind="drop" particle="Chicken" surface="PMMA" max-repeats="50"/></stage>)");
+  CHECK_FALSE(own_sweep.campaign);
+  CHECK_THAT(own_sweep.diagnostics.format(), Catch::Contains("max-repeats of a measurement in validate stages only"));
 }

@@ -220,8 +220,10 @@ CampaignFile apply_preset(const CampaignFile& campaign, const std::string& name)
   };
   for (auto& s : out.stages) {
     cap(s.repeats, p->repeats);
-    for (MeasurementRef& m : s.measurements)
+    for (MeasurementRef& m : s.measurements) {
       if (m.repeats) cap(*m.repeats, p->repeats);
+      if (m.max_repeats) cap(*m.max_repeats, p->repeats);
+    }
     if (s.max_repeats > 0) cap(s.max_repeats, p->repeats);  // a capped preset does not extend
     cap(s.centre_points, p->centre_points);
     cap(s.solutions, p->solutions);

@@ -202,7 +202,7 @@ void CampaignReader::read_set(const XMLElement* e, CampaignStage& s) {
 }
 
 void CampaignReader::read_measurement(const XMLElement* e, CampaignStage& s) {
-  check_attributes(e, {"kind", "particle", "blend", "surface", "funnel", "tolerance", "repeats"});
+  check_attributes(e, {"kind", "particle", "blend", "surface", "funnel", "tolerance", "repeats", "max-repeats"});
   MeasurementRef m;
   m.source.line = e->GetLineNum();
   const auto kind = text(e, "kind", true);
@@ -245,6 +245,14 @@ void CampaignReader::read_measurement(const XMLElement* e, CampaignStage& s) {
             "repeats of a measurement in compromise stages only (elsewhere the stage's repeats)");
     else
       m.repeats = integer(e, "repeats", 1);
+  }
+  if (e->Attribute("max-repeats")) {
+    // The stage's repeats are read before its measurements (read_stage), so the floor is known.
+    if (s.method != StageMethod::validate)
+      error(e, "max-repeats", quote(e->Attribute("max-repeats")), "max-repeats of a measurement in validate stages only");
+    else if ((m.max_repeats = integer(e, "max-repeats", 1)) && *m.max_repeats < s.repeats)
+      error(e, "max-repeats", quote(e->Attribute("max-repeats")),
+            "at least the stage's repeats (" + std::to_string(s.repeats) + ")");
   }
   s.measurements.push_back(std::move(m));
 }

@@ -159,10 +159,10 @@ void run_validate_stage(StageContext& c, StageOutcome& out) {
   for (std::size_t i = 0; i < ms.size(); ++i) out.comparisons.push_back(judged_row(c, s, i, *labs[i], ms[i]));
   // max-repeats: undecided rows run again with the repeats their spread asks for (seeds 1..n: the
   // first ones come from the store), at most three times, since each round re-estimates the spread.
-  for (int round = 0; round < 3 && s.max_repeats > 0; ++round) {
+  for (int round = 0; round < 3; ++round) {
     bool any = false;
     for (std::size_t i = 0; i < ms.size(); ++i) {
-      const int n = repeats_wanted(out.comparisons[i], s.max_repeats);
+      const int n = repeats_wanted(out.comparisons[i], s.measurements[i].max_repeats.value_or(s.max_repeats));
       if (n == 0) continue;
       TestOptions o = c.options(s);
       const int before = static_cast<int>(ms[i].repeats.size());

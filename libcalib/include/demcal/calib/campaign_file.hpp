@@ -87,6 +87,10 @@ struct MeasurementRef {
   /// Compromise stages: repeats of this test at each swept value; nullopt = the stage's (a roll
   /// scatters more than a pile and costs a thousandth as much).
   std::optional<int> repeats;
+  /// Validate stages: the cap of this row's repeats while it is undecided; nullopt = the stage's
+  /// `max-repeats`. A mixture pile (6 deg between seeds) needs some 140 piles to decide where a
+  /// peanut pile beside it, at twice the cost, decides at 10.
+  std::optional<int> max_repeats;
   io::SourceLine source;
   bool operator==(const MeasurementRef&) const = default;
 
@@ -210,6 +214,7 @@ struct CampaignStage {
   std::string way_of;
   /// validate: a row left undecided by `repeats` (ComparisonRow::Verdict) is run again with the
   /// repeats that would know its mean to the tolerance (plus a fifth), up to this many; 0 = never.
+  /// A measurement's own `max-repeats` (MeasurementRef::max_repeats) wins.
   int max_repeats = 0;
   std::vector<StageFactor> factors;  ///< steepest-ascent, box-behnken, ccd
   Response response = Response::relative_error;  ///< steepest-ascent, box-behnken, ccd
