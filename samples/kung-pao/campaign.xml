@@ -702,7 +702,10 @@
   </stage>
 
   <!-- 4.3.2, Table 9: five candidate optima of the surface, each simulated 10 times; the paper kept
-       run 1 (0.653 / 1.1 / 1.107 J/m2, 29.98 deg, 0.05 %). -->
+       run 1 (0.653 / 1.1 / 1.107 J/m2, 29.98 deg, 0.05 %), the closest reading. Here the surface's
+       best candidate whose 10 piles agree with the lab (keep="consistent", the default): the
+       whole run's five read 27.9 to 30.6 deg, with standard errors of 1.2-2.1 deg each,
+       all within noise of the lab's 29.96, so the closest of them is a pick on noise. -->
   <stage name="optimum" method="optimize" surface="bbd" solutions="5" repeats="10" note="4.3.2, Table 9"/>
 
   <!-- ==== Validation: the final deck against every pile of the lab ================================

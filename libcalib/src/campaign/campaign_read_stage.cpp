@@ -26,14 +26,14 @@ std::vector<std::string> method_attributes(StageMethod m) {
     case StageMethod::steepest_ascent: return {"response", "steps", "stop"};
     case StageMethod::box_behnken: return {"response", "centre-points", "model"};
     case StageMethod::ccd: return {"response", "centre-points", "model", "alpha"};
-    case StageMethod::optimize: return {"surface", "solutions"};
+    case StageMethod::optimize: return {"surface", "solutions", "keep"};
     case StageMethod::validate: return {"tolerance", "max-repeats"};
   }
   return {};
 }
 const std::vector<std::string> kAllMethodAttributes = {
     "tolerance", "max-evaluations", "way-of", "rule", "response", "steps", "stop", "centre-points", "model",
-    "alpha", "surface", "solutions", "max-repeats"};
+    "alpha", "surface", "solutions", "keep", "max-repeats"};
 
 /// Child elements each method takes (besides <set>, which every running method takes).
 std::vector<std::string> method_children(StageMethod m) {
@@ -443,6 +443,8 @@ void CampaignReader::read_method_attributes(const XMLElement* e, CampaignStage& 
     case StageMethod::optimize:
       read_surface(e, s);
       s.solutions = integer(e, "solutions", 1).value_or(s.solutions);
+      s.keep = choice<OptimumKeep>(e, "keep", {{"consistent", OptimumKeep::consistent}, {"closest", OptimumKeep::closest}})
+                   .value_or(OptimumKeep::consistent);
       break;
     case StageMethod::compromise:
       if (reading) read_readings_tolerance(e, s, *reading);

@@ -224,7 +224,7 @@ void run_optimize_stage(StageContext& c, StageOutcome& out) {
   Eigen::MatrixXd actual(static_cast<Eigen::Index>(out.optimum->solutions.size()), static_cast<Eigen::Index>(paths.size()));
   for (std::size_t i = 0; i < out.optimum->solutions.size(); ++i)
     actual.row(static_cast<Eigen::Index>(i)) = out.optimum->solutions[i].actual.transpose();
-  // Confirm every candidate by simulation, with this stage's repeats, and keep the closest.
+  // Confirm every candidate by simulation, with this stage's repeats; keep one by the stage's rule.
   CampaignStage confirm = ds;
   confirm.repeats = s.repeats;
   confirm.seed = s.seed;
@@ -232,13 +232,12 @@ void run_optimize_stage(StageContext& c, StageOutcome& out) {
   confirm.settings = ds.settings;
   confirm.settings.insert(confirm.settings.end(), s.settings.begin(), s.settings.end());
   out.confirmations = simulate_runs(c, confirm, paths, actual, lab, out.simulations);
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < out.confirmations.size(); ++i)
-    if (relative_error(out.confirmations[i].simulated, lab) < relative_error(out.confirmations[best].simulated, lab)) best = i;
-  if (out.confirmations.empty() || !out.confirmations[best].ok) {
+  const std::optional<std::size_t> kept = kept_candidate(out.confirmations, lab.value, s.keep);
+  if (!kept) {
     out.message = "every candidate's confirmation run failed";
     return;
   }
+  const std::size_t best = *kept;
   out.best_run = static_cast<int>(best);
   for (std::size_t j = 0; j < paths.size(); ++j)
     set_result(c, out, paths[j], out.confirmations[best].actual(static_cast<Eigen::Index>(j)));
@@ -249,12 +248,35 @@ void run_optimize_stage(StageContext& c, StageOutcome& out) {
   row.simulated = out.confirmations[best].simulated;
   row.relative_error = relative_error(row.simulated, lab);
   out.ok = true;
-  out.message = fmt::format("candidate {} of {} kept: simulated {:.4g} {} against the lab's {:.4g} (relative error {:.3g} %)",
-                            best + 1, out.confirmations.size(), display(row.simulated, row.simulated.value),
-                            row.simulated.display_unit, display(row.simulated, lab.value), 100 * row.relative_error);
+  const double u = display(row.simulated, row.simulated.half_width_95());
+  const bool agrees = std::abs(row.simulated.value - lab.value) <= row.simulated.half_width_95();
+  const char* why = s.keep == OptimumKeep::closest ? "the closest reading"
+                    : agrees                       ? "the surface's best candidate whose reading agrees with the lab"
+                                                   : "no reading agrees with the lab: the closest";
+  out.message = fmt::format(
+      "candidate {} of {} kept ({}): simulated {:.4g} +- {:.2g} {} (95 %) against the lab's {:.4g} (relative error {:.3g} %)",
+      best + 1, out.confirmations.size(), why, display(row.simulated, row.simulated.value), u,
+      row.simulated.display_unit, display(row.simulated, lab.value), 100 * row.relative_error);
   if (const auto note = not_significant(*design->surface))
     out.message += fmt::format("; stage '{}': {}", s.surface_stage, *note);
   out.comparisons.push_back(std::move(row));
 }
 
 }  // namespace demcal::calib::campaign_run
+
+namespace demcal::calib {
+
+std::optional<std::size_t> kept_candidate(const std::vector<DesignRun>& confirmations, double lab, OptimumKeep rule) {
+  std::optional<std::size_t> closest;
+  const auto miss = [&](std::size_t i) { return std::abs(confirmations[i].simulated.value - lab); };
+  for (std::size_t i = 0; i < confirmations.size(); ++i) {
+    const DesignRun& r = confirmations[i];
+    if (!r.ok || r.simulated.repeats_ok == 0) continue;
+    // In rank order, so the first that agrees is the surface's best that does.
+    if (rule == OptimumKeep::consistent && miss(i) <= r.simulated.half_width_95()) return i;
+    if (!closest || miss(i) < miss(*closest)) closest = i;
+  }
+  return closest;
+}
+
+}  // namespace demcal::calib

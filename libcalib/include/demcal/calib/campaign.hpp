@@ -147,6 +147,10 @@ struct DesignRun {
   bool ok = false;           ///< false when every repeat failed (left out of the surface)
 };
 
+/// The candidate an optimize stage keeps (OptimumKeep): `confirmations` in the surface's rank
+/// order, best first; `lab` the lab value (SI). nullopt when no confirmation measured anything.
+std::optional<std::size_t> kept_candidate(const std::vector<DesignRun>& confirmations, double lab, OptimumKeep rule);
+
 /// The outcome of one stage. Which optional parts are set depends on the method.
 struct StageOutcome {
   const CampaignStage* stage = nullptr;   ///< points into the campaign (after the preset)

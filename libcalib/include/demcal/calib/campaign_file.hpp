@@ -173,6 +173,18 @@ enum class AscentStop {
   first_rise  ///< stop after the first step whose error is above the previous step's
 };
 
+/// Which confirmed candidate an optimize stage writes into the deck (`keep`).
+enum class OptimumKeep {
+  /// The surface's best-ranked candidate whose confirmation agrees with the lab value: the lab
+  /// value lies within the confirmation mean's 95 % half-width. None agrees: the closest. Noise
+  /// then only rejects a candidate; it does not pick one.
+  consistent,
+  /// The candidate whose confirmation mean is closest to the lab value (the paper's Table 9). Of
+  /// several readings that cannot be told apart, this keeps the one that read nearest by chance,
+  /// and its reading flatters it.
+  closest
+};
+
 /// The polynomial fitted to a design's runs (Design-Expert's names).
 enum class SurfaceModel { linear, two_factor_interaction, quadratic };
 
@@ -227,6 +239,7 @@ struct CampaignStage {
   CcdAlpha alpha = CcdAlpha::rotatable;          ///< ccd
   std::string surface_stage;  ///< optimize: the design stage whose surface is optimised
   int solutions = 5;          ///< optimize: candidate optima simulated (the best one is kept)
+  OptimumKeep keep = OptimumKeep::consistent;  ///< optimize: which candidate is kept
   io::SourceLine source;
   bool operator==(const CampaignStage&) const = default;
 };
