@@ -33,35 +33,35 @@ TEST_CASE("optimize keep: the surface's best candidate that agrees with the lab,
   // The run's candidates in the surface's order: the first is also the closest; both rules keep it.
   const std::vector<calib::DesignRun> run = {confirmed(30.15, 2.13), confirmed(29.72, 1.70), confirmed(27.93, 2.14),
                                              confirmed(28.15, 1.18), confirmed(30.58, 1.57)};
-  CHECK(calib::kept_candidate(run, kLab, OptimumKeep::consistent) == 0u);
-  CHECK(calib::kept_candidate(run, kLab, OptimumKeep::closest) == 0u);
+  CHECK(calib::choose_optimum_candidate(run, kLab, OptimumKeep::consistent) == 0u);
+  CHECK(calib::choose_optimum_candidate(run, kLab, OptimumKeep::closest) == 0u);
 
   // The same readings in another rank: the surface's best now reads 28.15, 1.81 deg low, inside
   // its 95 % half-width of 2.32 deg. The closest rule would keep 30.15 (0.19 off) on noise.
   const std::vector<calib::DesignRun> reranked = {run[3], run[0], run[1]};
-  CHECK(calib::kept_candidate(reranked, kLab, OptimumKeep::consistent) == 0u);
-  CHECK(calib::kept_candidate(reranked, kLab, OptimumKeep::closest) == 1u);
+  CHECK(calib::choose_optimum_candidate(reranked, kLab, OptimumKeep::consistent) == 0u);
+  CHECK(calib::choose_optimum_candidate(reranked, kLab, OptimumKeep::closest) == 1u);
 
   // A best-ranked candidate whose reading is 4.96 deg off against a half-width of 0.98 is
   // rejected: the next one that agrees is kept.
   const std::vector<calib::DesignRun> rejected = {confirmed(25.0, 0.5), run[2], run[0]};
-  CHECK(calib::kept_candidate(rejected, kLab, OptimumKeep::consistent) == 1u);
+  CHECK(calib::choose_optimum_candidate(rejected, kLab, OptimumKeep::consistent) == 1u);
 
   // None agrees (each half-width about 0.4 deg, each miss 1.5 deg or more): the closest.
   const std::vector<calib::DesignRun> none = {confirmed(27.0, 0.2), confirmed(31.46, 0.2), confirmed(33.0, 0.2)};
-  CHECK(calib::kept_candidate(none, kLab, OptimumKeep::consistent) == 1u);
-  CHECK(calib::kept_candidate(none, kLab, OptimumKeep::closest) == 1u);
+  CHECK(calib::choose_optimum_candidate(none, kLab, OptimumKeep::consistent) == 1u);
+  CHECK(calib::choose_optimum_candidate(none, kLab, OptimumKeep::closest) == 1u);
 
   // One repeat has no spread to agree by (half-width 0): it is judged as the closest.
   const std::vector<calib::DesignRun> single = {confirmed(29.0, 0, 1), confirmed(29.9, 0, 1)};
-  CHECK(calib::kept_candidate(single, kLab, OptimumKeep::consistent) == 1u);
+  CHECK(calib::choose_optimum_candidate(single, kLab, OptimumKeep::consistent) == 1u);
 
   // A candidate whose every repeat failed is passed over; when all failed, nothing is kept.
   const std::vector<calib::DesignRun> failed = {confirmed(0, 0, 0), run[1]};
-  CHECK(calib::kept_candidate(failed, kLab, OptimumKeep::consistent) == 1u);
-  CHECK(calib::kept_candidate(failed, kLab, OptimumKeep::closest) == 1u);
-  CHECK_FALSE(calib::kept_candidate({confirmed(0, 0, 0)}, kLab, OptimumKeep::consistent));
-  CHECK_FALSE(calib::kept_candidate({}, kLab, OptimumKeep::closest));
+  CHECK(calib::choose_optimum_candidate(failed, kLab, OptimumKeep::consistent) == 1u);
+  CHECK(calib::choose_optimum_candidate(failed, kLab, OptimumKeep::closest) == 1u);
+  CHECK_FALSE(calib::choose_optimum_candidate({confirmed(0, 0, 0)}, kLab, OptimumKeep::consistent));
+  CHECK_FALSE(calib::choose_optimum_candidate({}, kLab, OptimumKeep::closest));
 }
 
 TEST_CASE("campaign file: keep belongs to optimize stages", "[campaign][design]") {

@@ -232,7 +232,7 @@ void run_optimize_stage(StageContext& c, StageOutcome& out) {
   confirm.settings = ds.settings;
   confirm.settings.insert(confirm.settings.end(), s.settings.begin(), s.settings.end());
   out.confirmations = simulate_runs(c, confirm, paths, actual, lab, out.simulations);
-  const std::optional<std::size_t> kept = kept_candidate(out.confirmations, lab.value, s.keep);
+  const std::optional<std::size_t> kept = choose_optimum_candidate(out.confirmations, lab.value, s.keep);
   if (!kept) {
     out.message = "every candidate's confirmation run failed";
     return;
@@ -266,7 +266,8 @@ void run_optimize_stage(StageContext& c, StageOutcome& out) {
 
 namespace demcal::calib {
 
-std::optional<std::size_t> kept_candidate(const std::vector<DesignRun>& confirmations, double lab, OptimumKeep rule) {
+std::optional<std::size_t> choose_optimum_candidate(const std::vector<DesignRun>& confirmations, double lab,
+                                                    OptimumKeep rule) {
   std::optional<std::size_t> closest;
   const auto miss = [&](std::size_t i) { return std::abs(confirmations[i].simulated.value - lab); };
   for (std::size_t i = 0; i < confirmations.size(); ++i) {

@@ -149,7 +149,8 @@ struct DesignRun {
 
 /// The candidate an optimize stage keeps (OptimumKeep): `confirmations` in the surface's rank
 /// order, best first; `lab` the lab value (SI). nullopt when no confirmation measured anything.
-std::optional<std::size_t> kept_candidate(const std::vector<DesignRun>& confirmations, double lab, OptimumKeep rule);
+std::optional<std::size_t> choose_optimum_candidate(const std::vector<DesignRun>& confirmations, double lab,
+                                                    OptimumKeep rule);
 
 /// The outcome of one stage. Which optional parts are set depends on the method.
 struct StageOutcome {
