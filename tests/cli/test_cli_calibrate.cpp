@@ -132,6 +132,10 @@ TEST_CASE("demcal calibrate: killed at any moment, --resume finishes with the sa
                             " -o " + killed + " --jobs 2 >/dev/null 2>&1";
     const int status = std::system(cmd.c_str());
     INFO("killed after " << when << " s, status " << status);
+    // What the killed run left: its ledger, and its results as they were when it was stopped.
+    const bool ledger_finished =
+        fs::exists(killed + "/runs.json") && nlohmann::json::parse(slurp(killed + "/runs.json"))["runs"].back()["finished"];
+    const auto left = fs::exists(killed + "/results.json") ? results(killed) : nlohmann::json();
     const auto resumed = run_demcal("calibrate " + kCampaign + " -o " + killed + " --resume --jobs 2");
     REQUIRE(resumed.exit_code == 0);
     CHECK(results(killed) == reference);
@@ -141,7 +145,15 @@ TEST_CASE("demcal calibrate: killed at any moment, --resume finishes with the sa
     REQUIRE((runs.size() == 1 || runs.size() == 2));
     CHECK(runs.back()["finished"] == true);
     if (status == 0) CHECK(runs.size() == 2);  // it ended before the kill: two finished runs
-    if (runs.size() == 2) CHECK(runs[0]["finished"] == (status == 0));
+    if (status == 0 && runs.size() == 2) CHECK(runs[0]["finished"] == true);
+    // A run the kill stopped is not finished, unless the kill came after its last write (a loaded
+    // machine stretches the moment between that write and the process's exit): then everything
+    // it had to write was already on disk.
+    if (runs.size() == 2) CHECK(runs[0]["finished"] == ledger_finished);
+    if (ledger_finished) {
+      CHECK(left == reference);
+      CHECK(fs::exists(killed + "/report.html"));
+    }
   }
   // A store that lost entries (every other file deleted) is completed the same way.
   int k = 0;

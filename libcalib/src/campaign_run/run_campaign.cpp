@@ -315,11 +315,13 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
   wo.relative_to = out_dir.string();
   io::write_file_atomic((out_dir / "calibrated-deck.xml").string(), io::write_deck_string(working, wo));
   result.wall_time = seconds_since(t0);
-  ledger.finish(result.wall_time);
-  result.runs = ledger.runs();
-  result.runs_error = ledger.write_error();
+  // The ledger says "finished" last, once results.json and the report are on disk: a run killed
+  // while it wrote them is not finished, and its resume writes them again.
+  result.runs = ledger.runs_when_finished(result.wall_time);
   io::write_file_atomic((out_dir / "results.json").string(), result.json());
   if (options.write_report) io::write_file_atomic((out_dir / "report.html").string(), campaign_report_html(result));
+  ledger.finish(result.wall_time);
+  result.runs_error = ledger.write_error();
   return result;
 }
 

@@ -95,6 +95,14 @@ void RunLedger::finish(double wall_time) {
   wake_.notify_all();
 }
 
+std::vector<CampaignRun> RunLedger::runs_when_finished(double wall_time) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<CampaignRun> r = runs_;
+  r.back().finished = true;
+  r.back().wall_time = wall_time;
+  return r;
+}
+
 std::vector<CampaignRun> RunLedger::runs() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   std::vector<CampaignRun> r = runs_;

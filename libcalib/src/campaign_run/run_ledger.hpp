@@ -40,8 +40,11 @@ class RunLedger {
 
   /// Rewrites the file now (a stage ended).
   void write_now();
-  /// This run is finished, after `wall_time` s: rewritten so, and no more after.
+  /// This run is finished, after `wall_time` s: rewritten so, and no more after. Call it once every
+  /// output is on disk, so that a ledger saying "finished" means the folder is complete.
   void finish(double wall_time);
+  /// runs() as finish(wall_time) will write them, for the outputs written before it.
+  std::vector<CampaignRun> runs_when_finished(double wall_time) const;
 
   /// Every run, earlier ones first, this one last (its wall time as of now).
   std::vector<CampaignRun> runs() const;
