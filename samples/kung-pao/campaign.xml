@@ -719,7 +719,8 @@
        asks for, up to 160 (about 75 s each on one core). Up to 60, as this stage ran first, left the
        whole run's mixture row undecided: 60 piles at the calibrated deck, 6.0 deg apart (standard
        deviation), knew the mean only to +- 1.5 deg, and 140 would know it to 1 deg; 160 know a spread
-       of 6.5 deg to 1 deg. At most 3 more core-hours; a row that decides sooner stops sooner. The
+       of 6.5 deg to 1 deg. At most 150 piles beyond the first 10, about 3 core-hours; a row that
+       decides sooner stops sooner. The
        peanut pile (27.42 +- 0.60 deg from 10 in the full run) decides at 10; were it undecided, it
        would run up to the stage's 60, at 3 minutes each. -->
   <stage name="validation" method="validate" repeats="10" max-repeats="60" seed="101" tolerance="1 deg" note="4.3.2, Figure 14">

@@ -36,13 +36,22 @@ TEST_CASE("campaign: validate max-repeats extends an undecided row until it is d
     <set path="interaction:Chicken:PMMA:restitution" value="0.5342"/>
     <measurement kind="drop" particle="Chicken" surface="PMMA" max-repeats="100"/>
   </stage>
+  <stage name="own-only" method="validate" tolerance="2 mm">
+    <set path="interaction:Chicken:PMMA:restitution" value="0.5342"/>
+    <measurement kind="drop" particle="Chicken" surface="PMMA" max-repeats="100"/>
+  </stage>
+  <stage name="own-above" method="validate" tolerance="2 mm" max-repeats="50">
+    <set path="interaction:Chicken:PMMA:restitution" value="0.5342"/>
+    <measurement kind="drop" particle="Chicken" surface="PMMA" max-repeats="100"/>
+    <measurement kind="drop" particle="Peanut" surface="PMMA"/>
+  </stage>
 </campaign>
 )";
   const io::LabReadResult lab = io::read_lab(kSample + "lab.xml");
   REQUIRE(lab.lab);
   const calib::CampaignResult r =
       test::run_campaign_text(text, io::read_deck_or_throw(kSample + "deck.xml"), *lab.lab, "validate-repeats");
-  REQUIRE(r.stages.size() == 4);
+  REQUIRE(r.stages.size() == 6);
   const calib::ComparisonRow& fixed = r.stages[0].comparisons.at(0);
   const calib::ComparisonRow& capped = r.stages[1].comparisons.at(0);
   const calib::ComparisonRow& open = r.stages[2].comparisons.at(0);
@@ -70,6 +79,11 @@ TEST_CASE("campaign: validate max-repeats extends an undecided row until it is d
   CHECK(own.simulated.repeats.size() == 100);
   CHECK(own.verdict == V::undecided);
   CHECK(own.simulated.value == capped.simulated.value);
+  // A stage without max-repeats: its measurement's own cap still extends the row.
+  CHECK(r.stages[4].comparisons.at(0).simulated.repeats.size() == 100);
+  // A measurement's cap above its stage's: 100 for it, the stage's 50 at most for the other row.
+  CHECK(r.stages[5].comparisons.at(0).simulated.repeats.size() == 100);
+  CHECK(r.stages[5].comparisons.at(1).simulated.repeats.size() <= 50);
   // Seeds 1..n: the first ten drops are the fixed stage's.
   for (std::size_t k = 0; k < 10; ++k) {
     CHECK(open.simulated.repeats[k].seed == fixed.simulated.repeats[k].seed);

@@ -120,6 +120,29 @@ TEST_CASE("demcal calibrate: every method on one campaign, outputs a reviewer ca
   }
 }
 
+TEST_CASE("demcal calibrate: a run that could not write its report is not finished", "[cli][calibrate][resume]") {
+  // A folder in the report's place: every stage runs, results.json is written, the report is not.
+  // The ledger must not say "finished" then (the kill of the test below, in that moment, is rare).
+  const std::string dir = demcal::test::fresh_temp_dir("unfinished") + "/out";
+  fs::create_directories(dir + "/report.html");
+  const auto r = run_demcal("calibrate " + kCampaign + " -o " + dir);
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find("report.html") != std::string::npos);
+  CHECK(fs::exists(dir + "/results.json"));
+  const auto runs = nlohmann::json::parse(slurp(dir + "/runs.json"))["runs"];
+  REQUIRE(runs.size() == 1);
+  CHECK(runs[0]["finished"] == false);
+  // With the folder gone, the resume writes the report from the store and finishes.
+  fs::remove(dir + "/report.html");
+  const auto resumed = run_demcal("calibrate " + kCampaign + " -o " + dir + " --resume");
+  REQUIRE(resumed.exit_code == 0);
+  CHECK(fs::is_regular_file(dir + "/report.html"));
+  const auto after = nlohmann::json::parse(slurp(dir + "/runs.json"))["runs"];
+  REQUIRE(after.size() == 2);
+  CHECK(after[0]["finished"] == false);
+  CHECK(after[1]["finished"] == true);
+}
+
 TEST_CASE("demcal calibrate: killed at any moment, --resume finishes with the same results", "[cli][calibrate][resume]") {
   const std::string base = demcal::test::fresh_temp_dir("resume");
   const std::string whole = base + "/whole", killed = base + "/killed";

@@ -545,7 +545,7 @@ void CampaignReader::check_requirements(const XMLElement* e, const CampaignStage
       need(s.parameter.has_value(), "a pick-closer stage without <parameter>", "one <parameter>");
       need(n == 2, "a pick-closer stage with " + std::to_string(n) + " <measurement>",
            "two <measurement>, the alternatives (e.g. A on a B board and B on an A board)");
-      if (n == 2 && s.measurements[0] == s.measurements[1])
+      if (n == 2 && s.measurements[0].text() == s.measurements[1].text())
         error(e, nullptr, "the same measurement twice", "two different measurements");
       break;
     case StageMethod::compromise:

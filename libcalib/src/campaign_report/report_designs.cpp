@@ -277,7 +277,12 @@ std::string optimize_html(const CampaignResult& r, const StageOutcome& stage) {
     goals += (g ? "; " : "") + (g < opt.responses.size() ? opt.responses[g] + ": " : "") + opt.goals[g];
   std::string o = facts({{"surface", stage.stage ? stage.stage->surface_stage : ""},
                          {"goals", goals},
-                         {"local searches", std::to_string(opt.starts)}});
+                         {"local searches", std::to_string(opt.starts)},
+                         {"kept", !stage.stage ? ""
+                                  : stage.stage->keep == OptimumKeep::closest
+                                      ? "the candidate whose simulated reading is closest to the lab value"
+                                      : "the first candidate, in the surface's order, whose simulated reading agrees "
+                                        "with the lab value within its 95 % half-width (else the closest)"}});
   // The lab value the confirmation runs are compared with.
   const io::LabMeasurement* lab = nullptr;
   if (stage.stage && !stage.stage->measurements.empty()) lab = find_lab(r, stage.stage->measurements.front());

@@ -263,6 +263,7 @@ std::string CampaignResult::json() const {
     if (o.best_run) sj["best_run"] = *o.best_run;
     if (o.surface) sj["surface"] = ordered_json::parse(o.surface->json());
     if (o.optimum) {
+      if (o.stage) sj["keep"] = o.stage->keep == OptimumKeep::closest ? "closest" : "consistent";
       sj["optimum"] = ordered_json::parse(o.optimum->json());
       sj["confirmations"] = runs_json(o.confirmations);
     }

@@ -253,10 +253,11 @@ void run_optimize_stage(StageContext& c, StageOutcome& out) {
   const char* why = s.keep == OptimumKeep::closest ? "the closest reading"
                     : agrees                       ? "the surface's best candidate whose reading agrees with the lab"
                                                    : "no reading agrees with the lab: the closest";
-  out.message = fmt::format(
-      "candidate {} of {} kept ({}): simulated {:.4g} +- {:.2g} {} (95 %) against the lab's {:.4g} (relative error {:.3g} %)",
-      best + 1, out.confirmations.size(), why, display(row.simulated, row.simulated.value), u,
-      row.simulated.display_unit, display(row.simulated, lab.value), 100 * row.relative_error);
+  const std::string spread = row.simulated.repeats_ok > 1 ? fmt::format(" +- {:.2g} {} (95 %)", u, row.simulated.display_unit)
+                                                         : fmt::format(" {} (one repeat: no spread)", row.simulated.display_unit);
+  out.message = fmt::format("candidate {} of {} kept ({}): simulated {:.4g}{} against the lab's {:.4g} (relative error {:.3g} %)",
+                            best + 1, out.confirmations.size(), why, display(row.simulated, row.simulated.value), spread,
+                            display(row.simulated, lab.value), 100 * row.relative_error);
   if (const auto note = not_significant(*design->surface))
     out.message += fmt::format("; stage '{}': {}", s.surface_stage, *note);
   out.comparisons.push_back(std::move(row));

@@ -175,9 +175,12 @@ enum class AscentStop {
 
 /// Which confirmed candidate an optimize stage writes into the deck (`keep`).
 enum class OptimumKeep {
-  /// The surface's best-ranked candidate whose confirmation agrees with the lab value: the lab
-  /// value lies within the confirmation mean's 95 % half-width. None agrees: the closest. Noise
-  /// then only rejects a candidate; it does not pick one.
+  /// The first candidate in the surface's order (desirability, ties by the search's) whose
+  /// confirmation agrees with the lab value: the lab value lies within the confirmation mean's
+  /// 95 % half-width. None agrees: the closest. The confirmation's noise then only rejects a
+  /// candidate; it does not pick one, so the kept one's reading is not flattered by the choice.
+  /// Where the candidates tie on the surface (all reach the goal), the order among them is the
+  /// search's, not a preference.
   consistent,
   /// The candidate whose confirmation mean is closest to the lab value (the paper's Table 9). Of
   /// several readings that cannot be told apart, this keeps the one that read nearest by chance,
@@ -238,7 +241,7 @@ struct CampaignStage {
   SurfaceModel model = SurfaceModel::quadratic;  ///< box-behnken, ccd
   CcdAlpha alpha = CcdAlpha::rotatable;          ///< ccd
   std::string surface_stage;  ///< optimize: the design stage whose surface is optimised
-  int solutions = 5;          ///< optimize: candidate optima simulated (the best one is kept)
+  int solutions = 5;          ///< optimize: candidate optima simulated (one is kept, by `keep`)
   OptimumKeep keep = OptimumKeep::consistent;  ///< optimize: which candidate is kept
   io::SourceLine source;
   bool operator==(const CampaignStage&) const = default;
