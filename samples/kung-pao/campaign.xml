@@ -41,7 +41,8 @@
   <!-- Every lab test re-run on a deck, as the validation stages measure them, and nothing
        calibrated. Given with demcal calibrate's deck option (a run's DIR/calibrated-deck.xml, say;
        README), it checks a finished run's deck again, or a deck calibrated elsewhere (EDEM's)
-       against this lab. Most of its cost is the piles' (about 2.5 core-hours on the final deck). -->
+       against this lab. Most of its cost is the piles' (about 2.5 core-hours on the final deck;
+       up to 4.5 should the mixture row need all its 160 piles). -->
   <preset name="validations"
           stages="validation-sliding validation-pmma validation-boards-sliding validation-boards
                   validation validation-scallion-pile validation-chicken-pile"/>
