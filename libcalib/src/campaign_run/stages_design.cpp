@@ -249,9 +249,8 @@ void run_optimize_stage(StageContext& c, StageOutcome& out) {
   row.relative_error = relative_error(row.simulated, lab);
   out.ok = true;
   const double u = display(row.simulated, row.simulated.half_width_95());
-  const bool agrees = std::abs(row.simulated.value - lab.value) <= row.simulated.half_width_95();
   const char* why = s.keep == OptimumKeep::closest ? "the closest reading"
-                    : agrees                       ? "the surface's best candidate whose reading agrees with the lab"
+                    : agrees_with_lab(row.simulated, lab.value)                       ? "the surface's best candidate whose reading agrees with the lab"
                                                    : "no reading agrees with the lab: the closest";
   const std::string spread = row.simulated.repeats_ok > 1 ? fmt::format(" +- {:.2g} {} (95 %)", u, row.simulated.display_unit)
                                                          : fmt::format(" {} (one repeat: no spread)", row.simulated.display_unit);
@@ -267,6 +266,10 @@ void run_optimize_stage(StageContext& c, StageOutcome& out) {
 
 namespace demcal::calib {
 
+bool agrees_with_lab(const Measurement& m, double lab) {
+  return m.repeats_ok > 0 && std::abs(m.value - lab) <= m.half_width_95();
+}
+
 std::optional<std::size_t> choose_optimum_candidate(const std::vector<DesignRun>& confirmations, double lab,
                                                     OptimumKeep rule) {
   std::optional<std::size_t> closest;
@@ -275,7 +278,7 @@ std::optional<std::size_t> choose_optimum_candidate(const std::vector<DesignRun>
     const DesignRun& r = confirmations[i];
     if (!r.ok || r.simulated.repeats_ok == 0) continue;
     // In rank order, so the first that agrees is the surface's best that does.
-    if (rule == OptimumKeep::consistent && miss(i) <= r.simulated.half_width_95()) return i;
+    if (rule == OptimumKeep::consistent && agrees_with_lab(r.simulated, lab)) return i;
     if (!closest || miss(i) < miss(*closest)) closest = i;
   }
   return closest;

@@ -147,6 +147,10 @@ struct DesignRun {
   bool ok = false;           ///< false when every repeat failed (left out of the surface)
 };
 
+/// Whether the lab value (SI) lies within the mean's 95 % half-width (Measurement::half_width_95;
+/// one repeat agrees only when it reads the lab value exactly).
+bool agrees_with_lab(const Measurement& m, double lab);
+
 /// The candidate an optimize stage keeps (OptimumKeep): `confirmations` in the surface's rank
 /// order, best first; `lab` the lab value (SI). nullopt when no confirmation measured anything.
 std::optional<std::size_t> choose_optimum_candidate(const std::vector<DesignRun>& confirmations, double lab,
