@@ -8,7 +8,9 @@
 
          demcal calibrate samples/kung-pao/both-ways-sliding.xml -o DIR
 
-     3600 slides, 12 minutes on one core. Measured (main's engine, seeds 1-100 at each value):
+     3600 slides, 12 minutes on one core. Measured (main's engine, seeds 1-100 at each value; the
+     scallion board then at pitch 1, before lab.xml pressed it to 0.82, which moves a slide on it
+     by 1.1 deg at most):
        Chicken-Peanut   0.6785: chicken on peanut 40.49 (lab 41.6), peanut on chicken 35.09 (lab 34.0)
        Chicken-Scallion 0.5965: chicken on scallion 34.37 (lab 30.6), scallion on chicken 35.0 (lab 38.8)
        Peanut-Scallion  0.6666: peanut on scallion 39.4 (lab 36.6), scallion on peanut 39.0 (lab 41.8)

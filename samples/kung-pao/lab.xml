@@ -48,7 +48,23 @@
          askew, as ellipsoids glued side by side come out. On a flat peanut board the peanut's
          roll and its pile ask for rolling frictions that no single value meets (0.11 and below
          0.07); with a fifth askew one set meets the board's slide, roll and the pile within
-         1.3 deg (docs/virtual-tests.md, repose). -->
+         1.3 deg (docs/virtual-tests.md, repose).
+         ASSUMED for the scallion board (board_pitch="0.82" on each of its nine measurements): the
+         pieces pressed together. The rigs' pitch 1 is the pieces' volume-equivalent diameter,
+         9.6 mm, about a scallion piece's width lying (9.2 x 9.4 mm): neighbours touch and their
+         round sides leave grooves between them. At 0.82 (7.9 mm) they overlap by about 1.4 mm, as
+         soft pieces glued side by side and pressed do, and the grooves are shallower. On the
+         flat board the peanut-scallion rolling friction cannot give both ways of its roll: the
+         scallion rolls the lab's 122.5 mm on the peanut board at 0.088 (200 rolls at 0 .. 0.3:
+         138.4, 127.3, 121.9, 111.5, 102.7, 94.6, 87.4 mm; the paper's value is 0.083), where the
+         peanut rolls 85.5 mm on the scallion board against 112.5 (at 0 it rolls 102, still
+         short). At 0.088 the peanut rolls 85.5, 78.2, 71.7, 113.0, 108.5, 113.3 and 103.5 mm at
+         pitch 1, 0.9, 0.87, 0.84, 0.82, 0.8 and 0.75 (200 rolls each, standard errors 3.5-4.9 mm,
+         the calibrated deck of the first whole run without cohesion): with the grooves shallower,
+         below about 0.85, it rolls the lab's distance. The board's other tests move by what their
+         own coefficients recalibrate: at 0.82 on that deck the chicken's roll 87.5 -> 91.1 mm,
+         the scallion's 114.8 -> 129.1, the rebounds 13.5 -> 14.2 (chicken), 8.26 -> 8.04
+         (peanut) and 12.8 -> 16.2 mm (scallion), the slides by 1.1 deg at most. -->
     <measurement kind="sliding" particle="Chicken" surface="PMMA" value="18.6 deg" trials="20" note="3.2.1, chicken on PMMA board">
       <setup start_angle="0 deg"/>
     </measurement>
@@ -59,7 +75,7 @@
       <setup start_angle="0 deg" tilt_rate="5 deg/s" board_random_share="20 %"/>
     </measurement>
     <measurement kind="sliding" particle="Chicken" surface="Scallion" value="30.6 deg" trials="20" note="3.2.4, chicken on scallion cluster board">
-      <setup start_angle="0 deg" tilt_rate="5 deg/s"/>
+      <setup start_angle="0 deg" tilt_rate="5 deg/s" board_pitch="0.82"/>
     </measurement>
     <measurement kind="sliding" particle="Peanut" surface="PMMA" value="25.8 deg" trials="20" note="3.2.1, peanut on PMMA board">
       <setup start_angle="0 deg"/>
@@ -71,7 +87,7 @@
       <setup start_angle="0 deg" tilt_rate="5 deg/s" board_random_share="20 %"/>
     </measurement>
     <measurement kind="sliding" particle="Peanut" surface="Scallion" value="36.6 deg" trials="20" note="3.2.4, peanut on scallion cluster board">
-      <setup start_angle="0 deg" tilt_rate="5 deg/s"/>
+      <setup start_angle="0 deg" tilt_rate="5 deg/s" board_pitch="0.82"/>
     </measurement>
     <measurement kind="sliding" particle="Scallion" surface="PMMA" value="46.1 deg" trials="20" note="3.2.1, scallion on PMMA board">
       <setup start_angle="0 deg"/>
@@ -83,7 +99,7 @@
       <setup start_angle="0 deg" tilt_rate="5 deg/s" board_random_share="20 %"/>
     </measurement>
     <measurement kind="sliding" particle="Scallion" surface="Scallion" value="44.2 deg" trials="20" note="3.2.4, scallion on scallion cluster board">
-      <setup start_angle="0 deg" tilt_rate="5 deg/s"/>
+      <setup start_angle="0 deg" tilt_rate="5 deg/s" board_pitch="0.82"/>
     </measurement>
     <!-- Rolling friction, ramp and flat board (3.3): released 200 mm up a 60 deg ramp, the distance
          rolled on the flat board is the mean of 20 trials. -->
@@ -97,7 +113,7 @@
       <setup ramp_angle="60 deg" release_distance="200 mm" board_random_share="20 %"/>
     </measurement>
     <measurement kind="rolling" particle="Chicken" surface="Scallion" value="88.5 mm" trials="20" note="3.3.4, chicken on scallion cluster board">
-      <setup ramp_angle="60 deg" release_distance="200 mm"/>
+      <setup ramp_angle="60 deg" release_distance="200 mm" board_pitch="0.82"/>
     </measurement>
     <measurement kind="rolling" particle="Peanut" surface="PMMA" value="121.1 mm" trials="20" note="3.3.1, peanut on PMMA board">
       <setup ramp_angle="60 deg" release_distance="200 mm"/>
@@ -109,7 +125,7 @@
       <setup ramp_angle="60 deg" release_distance="200 mm" board_random_share="20 %"/>
     </measurement>
     <measurement kind="rolling" particle="Peanut" surface="Scallion" value="112.5 mm" trials="20" note="3.3.4, peanut on scallion cluster board">
-      <setup ramp_angle="60 deg" release_distance="200 mm"/>
+      <setup ramp_angle="60 deg" release_distance="200 mm" board_pitch="0.82"/>
     </measurement>
     <measurement kind="rolling" particle="Scallion" surface="PMMA" value="104 mm" trials="20" note="3.3.1, scallion on PMMA board">
       <setup ramp_angle="60 deg" release_distance="200 mm"/>
@@ -121,7 +137,7 @@
       <setup ramp_angle="60 deg" release_distance="200 mm" board_random_share="20 %"/>
     </measurement>
     <measurement kind="rolling" particle="Scallion" surface="Scallion" value="111.7 mm" trials="20" note="3.3.4, scallion on scallion cluster board">
-      <setup ramp_angle="60 deg" release_distance="200 mm"/>
+      <setup ramp_angle="60 deg" release_distance="200 mm" board_pitch="0.82"/>
     </measurement>
     <!-- Restitution, drop test (3.4, Table 4): dropped from H = 300 mm, the highest rebound h is the
          mean of 20 trials; e = sqrt(h / H) is derived (derived_restitution()), not stored. The paper
@@ -144,16 +160,16 @@
       <setup drop_height="300 mm" board_random_share="20 %"/>
     </measurement>
     <measurement kind="drop" particle="Chicken" surface="Scallion" value="13.2 mm" trials="20" note="Table 4, chicken on scallion cluster board">
-      <setup drop_height="300 mm"/>
+      <setup drop_height="300 mm" board_pitch="0.82"/>
     </measurement>
     <measurement kind="drop" particle="Peanut" surface="Peanut" value="34.8 mm" trials="20" note="Table 4, peanut on peanut cluster board">
       <setup drop_height="300 mm" board_random_share="20 %"/>
     </measurement>
     <measurement kind="drop" particle="Peanut" surface="Scallion" value="8.2 mm" trials="20" note="Table 4, peanut on scallion cluster board">
-      <setup drop_height="300 mm"/>
+      <setup drop_height="300 mm" board_pitch="0.82"/>
     </measurement>
     <measurement kind="drop" particle="Scallion" surface="Scallion" value="13.2 mm" trials="20" note="Table 4, scallion on scallion cluster board">
-      <setup drop_height="300 mm"/>
+      <setup drop_height="300 mm" board_pitch="0.82"/>
     </measurement>
     <!-- Angle of repose, funnel method on PMMA (4.1): a 304 stainless steel funnel filled with 250 g
          is lifted at 20 mm/s; the angle is the mean of 10 piles (both sides of each, line fits to the
