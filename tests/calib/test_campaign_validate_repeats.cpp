@@ -132,3 +132,36 @@ TEST_CASE("campaign file: max-repeats belongs to validate stages and is at least
   CHECK_FALSE(own_sweep.campaign);
   CHECK_THAT(own_sweep.diagnostics.format(), Catch::Contains("max-repeats of a measurement in validate stages only"));
 }
+
+TEST_CASE("campaign file: max-repeats where no tolerance leaves a row undecided is a warning", "[campaign][verdict]") {
+  const auto read = [](const std::string& stage) {
+    return calib::read_campaign_string(R"(<campaign format="demcal-campaign" version="1" name="c">
+  <deck href="deck.xml"/>
+  <lab href="lab.xml"/>
+  )" + stage + R"(
+</campaign>
+)",
+                                       "camp.xml");
+  };
+  // Without any tolerance nothing is undecided: both caps are read, and said to be unused.
+  const auto none = read(R"(<stage name="v" method="validate" repeats="10" max-repeats="50">
+    <measurement kind="drop" particle="Chicken" surface="PMMA" max-repeats="200"/></stage>)");
+  REQUIRE(none.campaign);
+  CHECK(none.diagnostics.warning_count() == 2);
+  CHECK_THAT(none.diagnostics.format(),
+             Catch::Contains("camp.xml:5: measurement@max-repeats: found '200' on a test without a tolerance (never used)"));
+  CHECK_THAT(none.diagnostics.format(),
+             Catch::Contains("camp.xml:4: stage@max-repeats: found '50' on a stage without any tolerance (never used)"));
+  // One measurement's tolerance makes the stage's cap useful for it; the other's own cap stays unused.
+  const auto one = read(R"(<stage name="v" method="validate" repeats="10" max-repeats="50">
+    <measurement kind="drop" particle="Chicken" surface="PMMA" tolerance="5 %"/>
+    <measurement kind="drop" particle="Peanut" surface="PMMA" max-repeats="100"/></stage>)");
+  REQUIRE(one.campaign);
+  CHECK(one.diagnostics.warning_count() == 1);
+  CHECK_THAT(one.diagnostics.format(), Catch::Contains("camp.xml:6: measurement@max-repeats"));
+  // The stage's tolerance serves every row: no warning.
+  const auto stage = read(R"(<stage name="v" method="validate" repeats="10" max-repeats="50" tolerance="5 %">
+    <measurement kind="drop" particle="Chicken" surface="PMMA" max-repeats="200"/></stage>)");
+  REQUIRE(stage.campaign);
+  CHECK(stage.diagnostics.warning_count() == 0);
+}

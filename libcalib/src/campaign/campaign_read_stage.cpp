@@ -455,9 +455,28 @@ void CampaignReader::read_method_attributes(const XMLElement* e, CampaignStage& 
         error(e, "max-repeats", quote(e->Attribute("max-repeats")),
               "at least the stage's repeats (" + std::to_string(s.repeats) + ")");
       if (reading) read_readings_tolerance(e, s, *reading);
+      warn_repeats_without_tolerance(e, s);
       break;
     case StageMethod::sweep: break;
   }
+}
+
+/// max-repeats only re-runs rows left undecided by a tolerance: without one (on the measurement or
+/// its stage) nothing is undecided, so the cap can never act. Said, not refused: it does no harm.
+void CampaignReader::warn_repeats_without_tolerance(const XMLElement* e, const CampaignStage& s) {
+  if (s.tolerance) return;
+  std::size_t i = 0;
+  bool any_tolerance = false;
+  for (const XMLElement* m = e->FirstChildElement("measurement"); m && i < s.measurements.size();
+       m = m->NextSiblingElement("measurement"), ++i) {
+    any_tolerance = any_tolerance || s.measurements[i].tolerance;
+    if (m->Attribute("max-repeats") && !s.measurements[i].tolerance)
+      warning(m, "max-repeats", quote(m->Attribute("max-repeats")) + " on a test without a tolerance (never used)",
+              "a tolerance on the <measurement> or on its stage, which leaves a row undecided");
+  }
+  if (s.max_repeats > 0 && !any_tolerance)
+    warning(e, "max-repeats", quote(e->Attribute("max-repeats")) + " on a stage without any tolerance (never used)",
+            "a tolerance on the stage or on its measurements, which leaves a row undecided");
 }
 
 /// A validate or compromise stage's tolerance, which serves the measurements without their own:

@@ -145,6 +145,7 @@ class CampaignReader {
                    const char* lo_name);
   void read_method_attributes(const XMLElement* e, CampaignStage& s);
   void read_readings_tolerance(const XMLElement* e, CampaignStage& s, Dimension reading);
+  void warn_repeats_without_tolerance(const XMLElement* e, const CampaignStage& s);
   void read_response(const XMLElement* e, CampaignStage& s);
   void read_alpha(const XMLElement* e, CampaignStage& s);
   void read_way_of(const XMLElement* e, CampaignStage& s);
