@@ -1,6 +1,7 @@
 // CampaignResult's summaries (campaign.hpp): the changed parameters, the terminal text, results.json.
 #include <cctype>
 #include <cmath>
+#include <functional>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -115,6 +116,41 @@ std::string duration_text(double seconds) {
 }
 
 std::string simulation_time_text(double seconds) { return duration_text(seconds) + " on one core"; }
+
+CampaignResult::CampaignResult(const CampaignResult& other) { *this = other; }
+
+CampaignResult& CampaignResult::operator=(const CampaignResult& other) {
+  if (this == &other) return *this;
+  // Every member (one added to the struct is added here too), then the pointers moved over to
+  // this result's own campaign and lab data, at the same positions.
+  campaign = other.campaign;
+  lab = other.lab;
+  initial_deck = other.initial_deck;
+  final_deck = other.final_deck;
+  stages = other.stages;
+  simulations = other.simulations;
+  reused = other.reused;
+  uncopied = other.uncopied;
+  uncopied_reason = other.uncopied_reason;
+  failed_stages = other.failed_stages;
+  superseded_stages = other.superseded_stages;
+  wall_time = other.wall_time;
+  simulation_seconds = other.simulation_seconds;
+  runs = other.runs;
+  runs_error = other.runs_error;
+  output_dir = other.output_dir;
+  liggghts_executable = other.liggghts_executable;
+  const auto rebind = [](const auto* p, const auto& from, const auto& to) -> decltype(p) {
+    const std::less<const void*> before;  // total order, also for a pointer from elsewhere
+    if (!p || from.empty() || before(p, from.data()) || !before(p, from.data() + from.size())) return p;
+    return to.data() + (p - from.data());
+  };
+  for (StageOutcome& o : stages) {
+    o.stage = rebind(o.stage, other.campaign.stages, campaign.stages);
+    for (ComparisonRow& row : o.comparisons) row.lab = rebind(row.lab, other.lab.measurements, lab.measurements);
+  }
+  return *this;
+}
 
 double CampaignResult::wall_time_all_runs() const {
   double sum = 0.0;

@@ -193,6 +193,7 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
   if (!options.IsValid(&error)) throw std::invalid_argument(error);
   CampaignResult result;
   result.campaign = options.preset.empty() ? file : apply_preset(file, options.preset);
+  result.lab = lab;  // the rows point into the result's copy, which lives as long as they do
   result.output_dir = options.output_dir;
   result.liggghts_executable = check_engines(result.campaign, options);  // before anything is written
   const fs::path out_dir(options.output_dir), store_dir = out_dir / "simulations";
@@ -243,7 +244,7 @@ CampaignResult run_campaign(const CampaignFile& file, const io::Deck& deck, cons
     const auto ts = Clock::now();
     const int hits_before = store->hits();
     const double seconds_before = store->distinct_seconds();
-    campaign_run::StageContext c{campaign, lab, working, {}, result.stages};
+    campaign_run::StageContext c{campaign, result.lab, working, {}, result.stages};
     c.test.jobs = options.jobs;
     c.test.cache = store;
     c.test.liggghts_command = result.liggghts_executable;  // the one resolved above, for every stage

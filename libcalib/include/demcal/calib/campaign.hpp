@@ -92,7 +92,9 @@ struct CampaignOptions {
 struct ComparisonRow {
   std::string stage;         ///< the stage that simulated it
   MeasurementRef ref;
-  const io::LabMeasurement* lab = nullptr;  ///< points into the campaign's lab data
+  /// Points into CampaignResult::lab (the result's own copy of the lab data): valid while the
+  /// result it came with lives; a copied CampaignResult points its rows into its own copy.
+  const io::LabMeasurement* lab = nullptr;
   Measurement simulated;
   double relative_error = 0.0;  ///< |simulated - lab| / |lab|
   std::optional<double> tolerance;  ///< SI absolute, resolved; nullopt = report only
@@ -158,7 +160,9 @@ std::optional<std::size_t> choose_optimum_candidate(const std::vector<DesignRun>
 
 /// The outcome of one stage. Which optional parts are set depends on the method.
 struct StageOutcome {
-  const CampaignStage* stage = nullptr;   ///< points into the campaign (after the preset)
+  /// Points into CampaignResult::campaign (after the preset): valid while the result it came with
+  /// lives; a copied CampaignResult points its outcomes into its own campaign.
+  const CampaignStage* stage = nullptr;
   bool ok = false;
   std::string message;                     ///< what was found, or why the stage failed
   /// Parameters the stage set in the working deck: path -> SI value (before -> after in `before`).
@@ -230,6 +234,9 @@ struct CampaignRun {
 
 struct CampaignResult {
   CampaignFile campaign;            ///< as run (preset applied)
+  /// The lab data run_campaign was given, copied: the comparison rows point into it, so the result
+  /// stays whole after the caller's LabData is gone.
+  io::LabData lab;
   io::Deck initial_deck, final_deck;
   std::vector<StageOutcome> stages;
   int simulations = 0;              ///< over all stages
@@ -251,6 +258,13 @@ struct CampaignResult {
   std::string output_dir;
   /// The LIGGGHTS executable the liggghts stages ran (resolved path); empty when none did.
   std::string liggghts_executable;
+
+  CampaignResult() = default;
+  /// A copy points its outcomes' `stage` and its rows' `lab` into its own campaign and lab data.
+  CampaignResult(const CampaignResult& other);
+  CampaignResult& operator=(const CampaignResult& other);
+  CampaignResult(CampaignResult&&) noexcept = default;  // vectors move their storage: pointers hold
+  CampaignResult& operator=(CampaignResult&&) noexcept = default;
 
   /// Every parameter that changed: path -> (initial, final), SI.
   std::map<std::string, std::pair<double, double>> changes() const;
