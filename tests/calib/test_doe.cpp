@@ -22,7 +22,7 @@ std::vector<Factor> factors(int k) {
 DesignOptions options(DesignKind kind, int centres = 0) {
   DesignOptions o;
   o.kind = kind;
-  o.center_points = centres;
+  o.centre_points = centres;
   return o;
 }
 

@@ -37,7 +37,7 @@ struct Sample {
 Sample sample(std::uint32_t seed = 5) {
   DesignOptions o;
   o.kind = DesignKind::central_composite;
-  o.center_points = 6;
+  o.centre_points = 6;
   Sample s{make_design(kFactors, o), {}};
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, 0.1);
@@ -245,7 +245,7 @@ TEST_CASE("explicit terms, first-order models and aliased terms", "[rsm]") {
   // A half fraction 2^(3-1) aliases C with A*B: the two-factor-interaction model cannot be fitted.
   DesignOptions half;
   half.kind = DesignKind::fractional_factorial;
-  half.center_points = 4;  // 8 runs for 7 terms: enough runs, but C and A*B share a column
+  half.centre_points = 4;  // 8 runs for 7 terms: enough runs, but C and A*B share a column
   const Design d = make_design(kFactors, half);
   RsmOptions fi;
   fi.order = RsmOptions::Order::two_factor_interaction;

@@ -18,7 +18,7 @@ RsmFit exact_fit(const std::function<double(double, double)>& f, const std::stri
   DesignOptions o;
   o.kind = DesignKind::central_composite;
   o.alpha_kind = DesignOptions::Alpha::face_centred;
-  o.center_points = 3;
+  o.centre_points = 3;
   const Design d = make_design(kFactors, o);
   Eigen::VectorXd y(d.runs());
   for (int i = 0; i < d.runs(); ++i) y[i] = f(d.coded(i, 0), d.coded(i, 1));

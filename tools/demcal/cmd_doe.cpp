@@ -66,7 +66,7 @@ calib::DesignOptions options_from(const Args& a) {
                                                      : calib::DesignKind::full_factorial;
   else
     throw UsageError("design '" + a.kind + "': expected box-behnken, ccd, plackett-burman, factorial or lhs");
-  o.center_points = a.center;
+  o.centre_points = a.center;
   o.runs = a.runs;
   o.levels = a.levels;
   o.replicates = a.replicates;

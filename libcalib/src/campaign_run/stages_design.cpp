@@ -158,7 +158,7 @@ void run_design_stage(StageContext& c, StageOutcome& out) {
   }
   DesignOptions o;
   o.kind = s.method == StageMethod::box_behnken ? DesignKind::box_behnken : DesignKind::central_composite;
-  o.center_points = s.centre_points;
+  o.centre_points = s.centre_points;
   o.alpha_kind = s.alpha == CcdAlpha::face_centred ? DesignOptions::Alpha::face_centred : DesignOptions::Alpha::rotatable;
   o.inscribed = s.alpha == CcdAlpha::inscribed;
   o.seed = s.seed;

@@ -185,7 +185,7 @@ bool DesignOptions::IsValid(std::string* error) const {
     return false;
   };
   if (kind == DesignKind::path) return fail("paths are built by steepest_path or stepping_path, not make_design");
-  if (center_points < -1) return fail(fmt::format("center_points = {}: expected >= 0 (or -1 for the default)", center_points));
+  if (centre_points < -1) return fail(fmt::format("centre_points = {}: expected >= 0 (or -1 for the default)", centre_points));
   if (levels != 2 && levels != 3) return fail(fmt::format("levels = {}: expected 2 or 3", levels));
   if (fraction < 1) return fail(fmt::format("fraction = {}: expected >= 1", fraction));
   if (runs < 0) return fail(fmt::format("runs = {}: expected >= 0", runs));
@@ -265,7 +265,7 @@ Design make_design(const std::vector<Factor>& factors, const DesignOptions& o) {
     all.insert(all.end(), rows.begin(), rows.end());
     all_types.insert(all_types.end(), types.begin(), types.end());
   }
-  int centres = o.center_points;
+  int centres = o.centre_points;
   if (centres < 0)
     centres = o.kind == DesignKind::box_behnken ? 5 : o.kind == DesignKind::central_composite ? 6 : 0;
   for (int c = 0; c < centres; ++c) {

@@ -3,7 +3,7 @@
 //
 //   io::Experiment ex = io::read_experiment("samples/diagnosis/puff-drop/experiment.xml");
 //   calib::Diagnosis d = calib::diagnose(ex);           // options: calib::DiagnoseOptions
-//   std::cout << d.text();                               // or d.json(), write_diagnosis(d, "out")
+//   std::cout << d.text();                               // or d.json(), write_diagnosis(d, ex, "out")
 //
 // The method, in five steps:
 //  1. Base fit: the base model's parameters the test is sensitive to (restitution for a drop,
@@ -52,7 +52,7 @@ struct DiagnoseProgress {
 struct DiagnoseOptions {
   /// Simulations run at once (Jacobian columns, probe values); 0 = all cores. Each simulation is
   /// single-threaded and the results do not depend on this.
-  int jobs = 1;
+  int jobs = 0;
   /// Seed of the rig's scene (orientation and size draw of the particle): a recording is one trial.
   unsigned long seed = 1;
   /// False-alarm rate over the whole catalogue (Bonferroni), and the level of the located windows'

@@ -9,7 +9,7 @@
 //   std::vector<Factor> f = {{"X1", 0.4, 0.8, "J/m2"}, {"X2", 0.9, 1.5, "J/m2"}, {"X3", 0.6, 1.4, "J/m2"}};
 //   DesignOptions o;
 //   o.kind = DesignKind::box_behnken;
-//   o.center_points = 5;
+//   o.centre_points = 5;
 //   Design d = make_design(f, o);        // 17 runs; d.actual(i, j) is factor j of run i
 //   io::write_file_atomic("design.csv", d.csv());
 //
@@ -68,7 +68,7 @@ struct DesignOptions {
   /// Centre points appended after the design (coded 0 for every factor). -1 = the design's usual
   /// number: 5 for Box-Behnken (as the paper and Design-Expert use for 3 factors), 6 for central
   /// composite, 0 otherwise. Replicated centre points are what the lack-of-fit test needs.
-  int center_points = -1;
+  int centre_points = -1;
 
   /// Full factorial: levels per factor, 2 (coded -1, +1) or 3 (-1, 0, +1).
   int levels = 2;

@@ -37,6 +37,8 @@
 
 #include <Eigen/Core>
 
+#include "demcal/io/diagnostics.hpp"  // io::InputError, which read_xy_csv throws
+
 namespace demcal::calib {
 
 /// Input a fit or an inversion cannot work with (maps to exit code 2 in the demcal command).

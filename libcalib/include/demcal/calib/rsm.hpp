@@ -35,6 +35,7 @@
 #include <Eigen/Core>
 
 #include "demcal/calib/doe.hpp"
+#include "demcal/io/diagnostics.hpp"  // io::InputError, which read_rsm_csv throws
 
 namespace demcal::calib {
 

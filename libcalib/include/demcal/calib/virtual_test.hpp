@@ -24,6 +24,7 @@
 #include <string_view>
 #include <vector>
 
+#include "demcal/calib/liggghts_engine.hpp"  // LiggghtsNotRunnable, which run_virtual_test throws
 #include "demcal/io/deck.hpp"
 #include "demcal/io/units.hpp"
 #include "demcal/refsolver/observer.hpp"
