@@ -16,7 +16,7 @@
 #include <sstream>
 
 #include "demcal/io/deck_xml.hpp"
-#include "demcal/io/xml_diagnostics.hpp"
+#include "xml_diagnostics.hpp"
 #include "experiment_internal.hpp"
 
 namespace demcal::io {

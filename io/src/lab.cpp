@@ -5,7 +5,7 @@
 // wrong and return nothing, so reading goes on and every problem of the file is reported at once.
 // A measurement with a bad attribute is still read as far as it goes, so one typo gives one message.
 #include "demcal/io/lab.hpp"
-#include "demcal/io/xml_diagnostics.hpp"
+#include "xml_diagnostics.hpp"
 
 #include <tinyxml2.h>
 

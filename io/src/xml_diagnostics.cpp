@@ -1,4 +1,4 @@
-#include "demcal/io/xml_diagnostics.hpp"
+#include "xml_diagnostics.hpp"
 
 #include <tinyxml2.h>
 

@@ -9,7 +9,7 @@
 
 #include "deck_builders.hpp"
 #include "demcal/io/deck.hpp"
-#include "demcal/refsolver/contact/contact_law.hpp"
+#include "contact/contact_law.hpp"
 
 namespace demcal::test {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "contact_test_util.hpp"
-#include "demcal/refsolver/contact/contact_law.hpp"
+#include "contact/contact_law.hpp"
 #include "demcal/refsolver/solver.hpp"
 #include "refsolver/engine_decks.hpp"
 

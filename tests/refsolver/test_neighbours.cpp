@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "demcal/refsolver/neighbours.hpp"
+#include "neighbours/neighbours.hpp"
 
 using namespace demcal::refsolver;
 

@@ -7,7 +7,7 @@
 #include <charconv>
 
 #include "campaign/campaign_internal.hpp"
-#include "demcal/io/xml_diagnostics.hpp"
+#include "xml_diagnostics.hpp"
 
 namespace demcal::calib::campaign_detail {
 

@@ -25,7 +25,7 @@
 #include "contact/squeeze_film.hpp"
 #include "contact/viscoelastic_damping.hpp"
 #include "contact/viscous_rolling.hpp"
-#include "demcal/refsolver/contact/contact_law.hpp"
+#include "contact/contact_law.hpp"
 
 namespace demcal::refsolver {
 namespace {

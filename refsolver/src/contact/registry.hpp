@@ -12,7 +12,7 @@
 #include <string>
 
 #include "demcal/io/deck.hpp"
-#include "demcal/refsolver/contact/contact_law.hpp"
+#include "contact/contact_law.hpp"
 
 namespace demcal::refsolver::contact {
 

@@ -7,9 +7,9 @@
 
 #include "body_forces/body_force.hpp"
 #include "contact/jkr_cohesion.hpp"
-#include "demcal/refsolver/contact/contact_law.hpp"
+#include "contact/contact_law.hpp"
 #include "demcal/refsolver/geometry/walls.hpp"
-#include "demcal/refsolver/neighbours.hpp"
+#include "neighbours/neighbours.hpp"
 #include "demcal/refsolver/solver.hpp"
 #include "engine/thread_pool.hpp"
 

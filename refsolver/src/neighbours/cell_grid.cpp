@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "demcal/refsolver/neighbours.hpp"
+#include "neighbours/neighbours.hpp"
 
 namespace demcal::refsolver {
 

@@ -21,7 +21,7 @@
 //    principal axes; factories place particles without overlap at random uniform orientations.
 //  - step (engine/step.cpp): velocity Verlet for translation, NO_SQUISH for rotation
 //    (integrator/rigid_body.hpp), contact forces from ContactTable on a Verlet list
-//    (neighbours.hpp), walls from Walls, body forces (body_forces/).
+//    (src/neighbours/neighbours.hpp), walls from Walls, body forces (body_forces/).
 //  - fixed particles (io::ExplicitParticle::fixed, deck <particle fixed="true" follow="GEOM">):
 //    not integrated; they keep their pose, or move rigidly with the named geometry, act as
 //    infinitely heavy in contacts (m* = the other body's mass, R* from both spheres), ignore walls

@@ -21,6 +21,9 @@
 
 namespace demcal::refsolver {
 
+/// The engine's vectors are Eigen's (arithmetic in the hot loops); the deck's (io::Vec3, io::Quat)
+/// are plain arrays, converted once when the scene is built. Same names, two types: with both
+/// namespaces open, write refsolver::Vec3 or io::Vec3.
 using Vec3 = Eigen::Vector3d;
 using Quat = Eigen::Quaterniond;
 

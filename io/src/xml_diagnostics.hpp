@@ -1,6 +1,7 @@
 // Reporting the problems of an XML input where they stand: on the attribute's own line when there
 // is one (a tag may span lines), else on the element's. The lab, recording and campaign readers
 // share it; the deck reader keeps its own, which also remembers what it reported for validation.
+// Internal (tinyxml2 is in its API, and io links tinyxml2 privately): not installed.
 //
 //   io::Diagnostics diag;
 //   io::XmlDiagnostics xml(file, diag);
