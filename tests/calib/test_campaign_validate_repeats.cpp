@@ -91,16 +91,23 @@ TEST_CASE("campaign: validate max-repeats extends an undecided row until it is d
   }
 }
 
-TEST_CASE("campaign file: max-repeats belongs to validate stages and is at least repeats", "[campaign][verdict]") {
-  const auto read = [](const std::string& stage) {
-    return calib::read_campaign_string(R"(<campaign format="demcal-campaign" version="1" name="c">
+namespace {
+
+/// A campaign of one stage (its XML text) read, not validated against a deck: the stage starts on
+/// line 4 of camp.xml.
+calib::CampaignReadResult read(const std::string& stage) {
+  return calib::read_campaign_string(R"(<campaign format="demcal-campaign" version="1" name="c">
   <deck href="deck.xml"/>
   <lab href="lab.xml"/>
   )" + stage + R"(
 </campaign>
 )",
-                                       "camp.xml");
-  };
+                                     "camp.xml");
+}
+
+}  // namespace
+
+TEST_CASE("campaign file: max-repeats belongs to validate stages and is at least repeats", "[campaign][verdict]") {
   const auto ok = read(R"(<stage name="v" method="validate" repeats="10" max-repeats="50">
     <measurement kind="drop" particle="Chicken" surface="PMMA"/></stage>)");
   REQUIRE(ok.campaign);
@@ -134,15 +141,6 @@ TEST_CASE("campaign file: max-repeats belongs to validate stages and is at least
 }
 
 TEST_CASE("campaign file: max-repeats where no tolerance leaves a row undecided is a warning", "[campaign][verdict]") {
-  const auto read = [](const std::string& stage) {
-    return calib::read_campaign_string(R"(<campaign format="demcal-campaign" version="1" name="c">
-  <deck href="deck.xml"/>
-  <lab href="lab.xml"/>
-  )" + stage + R"(
-</campaign>
-)",
-                                       "camp.xml");
-  };
   // Without any tolerance nothing is undecided: both caps are read, and said to be unused.
   const auto none = read(R"(<stage name="v" method="validate" repeats="10" max-repeats="50">
     <measurement kind="drop" particle="Chicken" surface="PMMA" max-repeats="200"/></stage>)");
