@@ -271,7 +271,7 @@ TEST_CASE("each broken campaign gives one error, on its line", "[campaign]") {
   };
   const Case cases[] = {
       {"ambiguous-measurement",
-       "8: measurement: found 4 measurements sliding Chicken in ../../../../samples/kung-pao/lab.xml (lines 68, 71, 74, 77), expected exactly one: add surface or funnel"},
+       "8: measurement: found 4 measurements sliding Chicken in ../../../../samples/kung-pao/lab.xml (lines 73, 76, 79, 82), expected exactly one: add surface or funnel"},
       {"bad-fit-points", "9: fit@points: found 'successful', expected one of all, complete"},
       {"bad-fit-trend", "9: fit@trend: found 'rising', expected a trend with x=\"parameter\" only (the response curve)"},
       {"bad-grid",
@@ -312,7 +312,7 @@ TEST_CASE("each broken campaign gives one error, on its line", "[campaign]") {
       {"compromise-paper-way-fit",
        "10: fit@x: found 'measurement', expected x=\"parameter\" in a compromise stage (it weighs each test's reading at one parameter value)"},
       {"compromise-same-lab-measurement",
-       "9: measurement: found the lab measurement of line 191 of ../../../../samples/kung-pao/lab.xml again (as repose Peanut on PMMA (funnel Steel304)), expected different lab measurements: a compromise stage weighs its tests against each other"},
+       "9: measurement: found the lab measurement of line 196 of ../../../../samples/kung-pao/lab.xml again (as repose Peanut on PMMA (funnel Steel304)), expected different lab measurements: a compromise stage weighs its tests against each other"},
       {"measurement-repeats-in-sweep",
        "8: measurement@repeats: found '100', expected repeats of a measurement in compromise stages only (elsewhere the stage's repeats)"},
       {"preset-skips-source",
