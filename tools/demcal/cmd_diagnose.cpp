@@ -18,7 +18,7 @@ void add_diagnose(CLI::App& app) {
   struct Args {
     std::string experiment, out;
     bool json = false, quiet = false;
-    int jobs = 1;
+    int jobs = 0;
     unsigned long seed = 1;
     double alpha = 0.01;
     int pile_repeats = 3;
