@@ -33,9 +33,12 @@ TEST_CASE("campaign result: a copy outlives the lab data and the result it came 
   const std::string text_before = original->text(), json_before = original->json();
   const std::string html_before = calib::campaign_report_html(*original);
 
-  std::optional<calib::CampaignResult> copy;
-  copy = *original;  // assignment
-  const calib::CampaignResult constructed(*copy);  // and construction
+  // Assignment over a result of its own (another lab, its rows in that lab), and construction.
+  const io::LabData other_lab = test::ball_drop_lab(0.05);
+  std::optional<calib::CampaignResult> copy(test::run_campaign_text(text, test::campaign_ball_deck(), other_lab, "result-copy"));
+  REQUIRE(copy->stages.at(0).comparisons.at(0).lab->value == Approx(0.05));
+  *copy = *original;
+  const calib::CampaignResult constructed(*original);
   lab.reset();
   original.reset();
   for (const calib::CampaignResult* r : {static_cast<const calib::CampaignResult*>(&*copy), &constructed}) {

@@ -149,7 +149,8 @@ TEST_CASE("campaign file: max-repeats where no tolerance leaves a row undecided 
   CHECK_THAT(none.diagnostics.format(),
              Catch::Contains("camp.xml:5: measurement@max-repeats: found '200' on a test without a tolerance (never used)"));
   CHECK_THAT(none.diagnostics.format(),
-             Catch::Contains("camp.xml:4: stage@max-repeats: found '50' on a stage without any tolerance (never used)"));
+             Catch::Contains("camp.xml:4: stage@max-repeats: found '50' where no test has a tolerance and no cap of its "
+                             "own (never used)"));
   // One measurement's tolerance makes the stage's cap useful for it; the other's own cap stays unused.
   const auto one = read(R"(<stage name="v" method="validate" repeats="10" max-repeats="50">
     <measurement kind="drop" particle="Chicken" surface="PMMA" tolerance="5 %"/>
@@ -157,6 +158,24 @@ TEST_CASE("campaign file: max-repeats where no tolerance leaves a row undecided 
   REQUIRE(one.campaign);
   CHECK(one.diagnostics.warning_count() == 1);
   CHECK_THAT(one.diagnostics.format(), Catch::Contains("camp.xml:6: measurement@max-repeats"));
+  // The only row with a tolerance has its own cap: the stage's is never used; the other row's is.
+  const auto own = read(R"(<stage name="v" method="validate" repeats="10" max-repeats="50">
+    <measurement kind="drop" particle="Chicken" surface="PMMA" tolerance="5 %" max-repeats="100"/>
+    <measurement kind="drop" particle="Peanut" surface="PMMA"/></stage>)");
+  REQUIRE(own.campaign);
+  CHECK(own.diagnostics.warning_count() == 1);
+  CHECK_THAT(own.diagnostics.format(), Catch::Contains("camp.xml:4: stage@max-repeats"));
+  // A cap below the repeats is an error, and only that: one mistake, one message.
+  const auto low = read(R"(<stage name="v" method="validate" repeats="10" max-repeats="5">
+    <measurement kind="drop" particle="Chicken" surface="PMMA" max-repeats="4"/></stage>)");
+  CHECK_FALSE(low.campaign);
+  CHECK(low.diagnostics.warning_count() == 0);
+  CHECK(low.diagnostics.error_count() == 2);
+  // A malformed stage tolerance has its error, not also this warning.
+  const auto bad = read(R"(<stage name="v" method="validate" repeats="10" max-repeats="50" tolerance="lots">
+    <measurement kind="drop" particle="Chicken" surface="PMMA"/></stage>)");
+  CHECK_FALSE(bad.campaign);
+  CHECK(bad.diagnostics.warning_count() == 0);
   // The stage's tolerance serves every row: no warning.
   const auto stage = read(R"(<stage name="v" method="validate" repeats="10" max-repeats="50" tolerance="5 %">
     <measurement kind="drop" particle="Chicken" surface="PMMA" max-repeats="200"/></stage>)");

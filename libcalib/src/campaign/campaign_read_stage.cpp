@@ -462,21 +462,27 @@ void CampaignReader::read_method_attributes(const XMLElement* e, CampaignStage& 
 }
 
 /// max-repeats only re-runs rows left undecided by a tolerance: without one (on the measurement or
-/// its stage) nothing is undecided, so the cap can never act. Said, not refused: it does no harm.
+/// its stage) nothing is undecided, so the cap can never act; nor can the stage's where every row
+/// with a tolerance has its own cap. Said, not refused: it does no harm.
 void CampaignReader::warn_repeats_without_tolerance(const XMLElement* e, const CampaignStage& s) {
-  if (s.tolerance) return;
+  // By the attributes, not the values read: a malformed tolerance or max-repeats has had its error.
+  if (e->Attribute("tolerance")) return;
+  const auto refused = [&](const std::optional<int>& cap) { return !cap || *cap < s.repeats; };
   std::size_t i = 0;
-  bool any_tolerance = false;
+  bool stage_cap_serves = false;  // a row with a tolerance and no cap of its own uses the stage's
   for (const XMLElement* m = e->FirstChildElement("measurement"); m && i < s.measurements.size();
        m = m->NextSiblingElement("measurement"), ++i) {
-    any_tolerance = any_tolerance || s.measurements[i].tolerance;
-    if (m->Attribute("max-repeats") && !s.measurements[i].tolerance)
+    const bool tolerance = m->Attribute("tolerance") != nullptr;
+    const bool own_cap = m->Attribute("max-repeats") != nullptr;
+    stage_cap_serves = stage_cap_serves || (tolerance && !own_cap);
+    if (own_cap && !tolerance && !refused(s.measurements[i].max_repeats))
       warning(m, "max-repeats", quote(m->Attribute("max-repeats")) + " on a test without a tolerance (never used)",
               "a tolerance on the <measurement> or on its stage, which leaves a row undecided");
   }
-  if (s.max_repeats > 0 && !any_tolerance)
-    warning(e, "max-repeats", quote(e->Attribute("max-repeats")) + " on a stage without any tolerance (never used)",
-            "a tolerance on the stage or on its measurements, which leaves a row undecided");
+  if (s.max_repeats >= s.repeats && s.max_repeats > 0 && !stage_cap_serves)
+    warning(e, "max-repeats",
+            quote(e->Attribute("max-repeats")) + " where no test has a tolerance and no cap of its own (never used)",
+            "a tolerance on the stage, or on a <measurement> without its own max-repeats");
 }
 
 /// A validate or compromise stage's tolerance, which serves the measurements without their own:
