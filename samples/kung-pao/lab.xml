@@ -66,10 +66,10 @@
          the scallion's 114.8 -> 129.1, the rebounds 13.5 -> 14.2 (chicken), 8.26 -> 8.04
          (peanut) and 12.8 -> 16.2 mm (scallion), the slides by 1.1 deg at most.
          The second whole run, recalibrated on this board, does not bear that out: the peanut's drop
-         on it asks more restitution (0.251 -> 0.274), the scallion's roll on the peanut board then
+         on it asks more restitution (0.2512 -> 0.2735), the scallion's roll on the peanut board then
          asks 0.128, and the peanut rolls 102.5 mm here (-8.9 %); the chicken rolls 94.2 mm here
-         against 88.5 (+6.5 %; 91.8 on the touching board). Two of the fifteen board rolls and
-         rebounds fail on either board (docs/kung-pao-results.md). -->
+         against 88.5 (+6.5 %; its compromise read 91.8 on the touching board). Two of the fifteen
+         board rolls and rebounds fail on either board (docs/kung-pao-results.md). -->
     <measurement kind="sliding" particle="Chicken" surface="PMMA" value="18.6 deg" trials="20" note="3.2.1, chicken on PMMA board">
       <setup start_angle="0 deg"/>
     </measurement>
