@@ -57,6 +57,33 @@ TEST_CASE("CSV errors name the file, line and column and are all reported", "[fi
   CHECK_THROWS_AS(read_xy_csv("/nonexistent/dir/x.csv", "a", "b"), demcal::io::InputError);
 }
 
+TEST_CASE("CSV from a spreadsheet: a byte-order mark is skipped, decimal commas are refused, not read shifted",
+          "[fit][csv]") {
+  // Excel's "CSV UTF-8" starts with a byte-order mark: the first column keeps its name.
+  const XYData bom = read_xy_csv_string("\xEF\xBB\xBFmu,theta [deg]\n0.2,12.1\n0.3,16.5\n", "mu", "theta", "bom.csv");
+  CHECK(bom.x == std::vector<double>{0.2, 0.3});
+  // A decimal comma in a comma-separated file splits a cell in two: the row has more cells than
+  // the header, and reading it would take 0 for 0,0090 and shift every later column.
+  try {
+    read_xy_csv_string("run,X1,error\n1,1,0.0335\n2,0,0,0090\n", "X1", "error", "design.csv");
+    FAIL("expected io::InputError");
+  } catch (const demcal::io::InputError& e) {
+    REQUIRE(e.diagnostics.items.size() == 1);
+    CHECK(e.diagnostics.items[0].format() ==
+          "design.csv:3: row: found 4 cells, expected 3 cells, as the header on line 1 has (a decimal comma? "
+          "write 0.5, or separate the cells with ';')");
+  }
+  // Separated by ';' with decimal commas: each cell says what was meant.
+  try {
+    read_xy_csv_string("mu;theta\n0,2;12,1\n", "mu", "theta", "eu.csv");
+    FAIL("expected io::InputError");
+  } catch (const demcal::io::InputError& e) {
+    REQUIRE(e.diagnostics.items.size() == 2);
+    CHECK(e.diagnostics.items[0].format() ==
+          "eu.csv:2: row@mu: found \"0,2\", expected a number with a decimal point (0.2)");
+  }
+}
+
 TEST_CASE("nice ticks cover the range with 1-2-2.5-5 steps", "[fit][plot]") {
   for (auto [lo, hi] : {std::pair{0.0, 1.0}, {12.3, 47.9}, {-0.034, 0.41}, {0.98, 0.99}, {-5e5, 3e6}, {3.0, 3.0}}) {
     const auto t = nice_ticks(lo, hi);

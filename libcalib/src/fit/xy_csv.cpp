@@ -65,12 +65,23 @@ bool parse_number(const std::string& s, double* v) {
   return end == s.c_str() + s.size() && errno != ERANGE && std::isfinite(*v);
 }
 
+/// What a cell that is not a number was meant as, for the message: a decimal comma is the likely
+/// slip of a spreadsheet set to a European locale.
+std::string number_expected(const std::string& cell) {
+  std::string dotted = cell;
+  for (char& c : dotted) c = c == ',' ? '.' : c;
+  double v = 0;
+  if (dotted != cell && parse_number(dotted, &v)) return fmt::format("a number with a decimal point ({})", dotted);
+  return "a number";
+}
+
 }  // namespace
 
 XYData read_xy_csv_string(const std::string& text, const std::string& x_column, const std::string& y_column,
                           const std::string& file) {
   io::Diagnostics d;
-  std::istringstream in(text);
+  // A spreadsheet's "CSV UTF-8" starts with a byte-order mark, which would join the first name.
+  std::istringstream in(text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? text.substr(3) : text);
   std::string line;
   int line_no = 0, header_line = 0;
   std::vector<std::string> header;
@@ -109,13 +120,21 @@ XYData read_xy_csv_string(const std::string& text, const std::string& x_column, 
     const auto cells = split(t, sep);
     double xv = 0, yv = 0;
     bool ok = true;
+    // More cells than names: a decimal comma splits "0,5" in two, and every later cell is read
+    // from the wrong column; refused rather than read shifted.
+    if (cells.size() > header.size()) {
+      d.error(file, line_no, "row", "", fmt::format("{} cells", cells.size()),
+              fmt::format("{} cells, as the header on line {} has{}", header.size(), header_line,
+                          sep == ',' ? " (a decimal comma? write 0.5, or separate the cells with ';')" : ""));
+      continue;
+    }
     for (auto [index, value] : {std::pair{xi, &xv}, {yi, &yv}}) {
       if (index >= static_cast<int>(cells.size())) {
         d.error(file, line_no, "row", names[index], fmt::format("{} cells", cells.size()),
                 fmt::format("at least {} cells (header has {})", index + 1, header.size()));
         ok = false;
       } else if (!parse_number(cells[index], value)) {
-        d.error(file, line_no, "row", names[index], "\"" + cells[index] + "\"", "a number");
+        d.error(file, line_no, "row", names[index], "\"" + cells[index] + "\"", number_expected(cells[index]));
         ok = false;
       }
     }
@@ -138,7 +157,7 @@ XYData read_xy_csv(const std::string& path, const std::string& x_column, const s
     text = io::read_file(path);
   } catch (const std::exception& e) {
     io::Diagnostics d;
-    d.error(path, 0, "file", "", "unreadable", e.what());
+    d.error(path, 0, "file", "", e.what(), "a readable CSV file (a header row, then rows of numbers)");
     throw io::InputError(d);
   }
   return read_xy_csv_string(text, x_column, y_column, path);
