@@ -31,6 +31,8 @@ void add_convert(CLI::App& app) {
   app.add_option("-o,--output", args->out, "Output file (--to liggghts: output folder)")->required();
   app.add_flag("--force", args->force, "Allow overwriting the input deck itself");
   app.callback([args] {
+    if (args->to == "liggghts") check_output_folder(args->out, "-o");
+    else check_output_file(args->out, "-o");
     const auto deck = load_deck(args->deck);
     namespace fs = std::filesystem;
     std::error_code ec;

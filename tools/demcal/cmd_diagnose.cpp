@@ -40,6 +40,7 @@ void add_diagnose(CLI::App& app) {
   app.add_flag("-q,--quiet", args->quiet, "No progress lines on standard error");
   app.callback([args] {
     const auto& a = *args;
+    check_output_folder(a.out, "-o");  // before the simulations, not after
     if (a.jobs < 0) throw UsageError("--jobs must be >= 0");
     if (!(a.alpha > 0 && a.alpha < 1)) throw UsageError("--alpha must be in (0, 1)");
     if (a.pile_repeats < 2) throw UsageError("--pile-repeats must be >= 2");

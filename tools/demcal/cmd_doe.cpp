@@ -120,6 +120,7 @@ void add_doe(CLI::App& app) {
   app.add_flag("--json", args->json, "Print the design as JSON (coded and actual runs) instead of a summary");
   app.callback([args] {
     const auto& a = *args;
+    check_output_file(a.output, "-o");
     std::vector<calib::Factor> factors;
     for (const auto& f : a.factors) factors.push_back(parse_factor(f));
     const calib::Design d = calib::make_design(factors, options_from(a));

@@ -106,6 +106,7 @@ void add_fit(CLI::App& app) {
   app.add_option("--plot", args->plot, "Write an SVG plot: data, fitted curve, target and inverted point");
   app.callback([args] {
     const auto& a = *args;
+    check_output_file(a.plot, "--plot");
     const calib::FitOptions options = options_from(a);
     if (!(a.target_std >= 0)) throw UsageError("--target-std must be >= 0");
     const calib::XYData d = calib::read_xy_csv(a.data, a.x_column, a.y_column);

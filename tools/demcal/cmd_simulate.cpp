@@ -91,6 +91,7 @@ void add_simulate(CLI::App& app) {
   app.add_option("--threads", args->threads, "Threads for the contact forces (results do not depend on it)")
       ->check(CLI::Range(1, 256));
   app.callback([args] {
+    check_output_folder(args->out, "-o");
     const io::Deck deck = load_deck(args->deck);
     refsolver::Options options;
     if (auto t = parse_time("--duration", args->duration)) options.duration = *t;

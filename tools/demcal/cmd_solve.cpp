@@ -43,6 +43,7 @@ void add_solve(CLI::App& app) {
       ->check(CLI::Range(1, 4));
   app.add_option("--plot", a->plot, "Write the evaluations against the target to FILE.svg");
   app.callback([a] {
+    check_output_file(a->plot, "--plot");  // before the simulations, not after
     const io::Deck deck = load_test_deck(a->test);
     const calib::TestSpec spec = test_spec(a->test);
     calib::SolveOptions o;

@@ -48,6 +48,7 @@ void add_sweep(CLI::App& app) {
       ->check(CLI::IsMember({"none", "rising", "falling"}));
   app.add_option("--plot", a->plot, "Write the sweep's plot to FILE.svg");
   app.callback([a] {
+    check_output_file(a->plot, "--plot");  // before the simulations, not after
     const io::Deck deck = load_test_deck(a->test);
     const calib::TestSpec spec = test_spec(a->test);
     calib::SweepOptions o;

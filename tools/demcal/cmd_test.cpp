@@ -25,6 +25,7 @@ void add_test(CLI::App& app) {
   add_test_args(app, *args);
   app.add_option("--vtk", args->vtk, "Write ParaView files of every repeat to DIR/repeat_K/");
   app.callback([args] {
+    check_output_folder(args->vtk, "--vtk");
     const io::Deck deck = load_test_deck(*args);
     const calib::TestSpec spec = test_spec(*args);
     calib::TestOptions options = test_options(*args);
