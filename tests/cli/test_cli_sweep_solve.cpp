@@ -83,3 +83,25 @@ TEST_CASE("demcal sweep and solve: bad input is exit code 2 with the reason", "[
   CHECK(unbracketed.exit_code == 1);
   CHECK(unbracketed.err.find("widen the bounds") != std::string::npos);
 }
+
+TEST_CASE("demcal sweep: a target without its unit is refused; an estimate the parameter cannot take is no result",
+          "[cli][sweep]") {
+  const std::string drop = "sweep drop " + kDeck +
+                           " --particle Peanut --surface PMMA --param interaction:Peanut:PMMA:restitution"
+                           " --values 0.3:0.8:0.1 --repeats 5 --fit quadratic";
+  // A bare 20 would be 20 m (SI), where the user means a 20 mm rebound.
+  const auto bare = run_demcal(drop + " --target 20");
+  CHECK(bare.exit_code == 2);
+  CHECK(bare.err == "demcal: --target '20': a number without its unit, expected e.g. '20 mm' (the drop test measures a "
+                    "length)\n");
+  CHECK(bare.out.empty());
+  // 20 m is far above every rebound swept: the extrapolated curve reads no restitution in (0, 1].
+  const auto far = run_demcal(drop + " --target '20 m'");
+  CHECK(far.exit_code == 1);
+  CHECK(far.err.find("demcal: no usable estimate: the curve reads ") == 0);
+  CHECK(far.err.find("a value interaction:Peanut:PMMA:restitution cannot take") != std::string::npos);
+  CHECK(far.err.find("the target lies outside the swept readings") != std::string::npos);
+  // Within the swept readings (about 10-100 mm) the same sweep gives its estimate (0.365), exit 0.
+  const auto ok = run_demcal(drop + " --target '20 mm'");
+  CHECK(ok.exit_code == 0);
+}

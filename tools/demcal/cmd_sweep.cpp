@@ -75,6 +75,19 @@ void add_sweep(CLI::App& app) {
     print_result(a->test.json ? s.json() : s.text());
     if (s.fit.parameters.size() == 0) throw std::runtime_error("the sweep could not be fitted: " + s.fit.message);
     if (o.target && !s.estimate_si) throw std::runtime_error("no estimate at the target: " + s.estimate_message);
+    // An extrapolated curve can read a value the parameter cannot take (a restitution of 25): said
+    // as no result (exit 1), not printed as an estimate.
+    if (s.estimate_si) {
+      io::Deck probe = deck;
+      try {
+        calib::set_parameter(probe, o.parameter, *s.estimate_si);
+      } catch (const std::exception& e) {
+        throw std::runtime_error(fmt::format("no usable estimate: the curve reads {:.4g} at the target, a value {} cannot "
+                                             "take ({}){}",
+                                             *s.estimate_si, o.parameter, e.what(),
+                                             s.estimate_inside_range ? "" : "; the target lies outside the swept readings"));
+      }
+    }
   });
 }
 

@@ -1,6 +1,7 @@
 // The shared options of the virtual-test commands (test_args.hpp).
 #include "test_args.hpp"
 
+#include <cstdlib>
 #include <optional>
 #include <stdexcept>
 
@@ -136,9 +137,29 @@ calib::TestOptions test_options(const TestArgs& a) {
   return o;
 }
 
+namespace {
+
+/// `text` when it is a number and nothing else (spaces aside), trimmed; nullopt otherwise.
+std::optional<std::string> bare_number(const std::string& text) {
+  const auto b = text.find_first_not_of(' '), e = text.find_last_not_of(' ');
+  if (b == std::string::npos) return std::nullopt;
+  const std::string t = text.substr(b, e - b + 1);
+  char* end = nullptr;
+  std::strtod(t.c_str(), &end);
+  if (end != t.c_str() + t.size()) return std::nullopt;
+  return t;
+}
+
+}  // namespace
+
 double parse_measurement(const std::string& kind, const std::string& text, const std::string& option) {
   const calib::Rig* rig = calib::find_rig(kind);
   if (!rig) throw UsageError(fmt::format("unknown test '{}'", kind));
+  // A bare number is SI (metres, radians), which a lab reading never is: "--target 20" for a
+  // 20 mm rebound would be 20 m, and the sweep would read a restitution of 25. Asked for its unit.
+  if (const auto number = bare_number(text); number && std::strtod(number->c_str(), nullptr) != 0)  // 0 is 0 in any unit
+    throw UsageError(fmt::format("{} '{}': a number without its unit, expected e.g. '{} {}' (the {} test measures a {})",
+                                 option, text, *number, rig->display_unit, kind, io::dimension_name(rig->dimension)));
   const io::ParsedValue v = io::parse_scalar(text, rig->dimension);
   if (!v.value)
     throw UsageError(fmt::format("{} '{}': {} (the {} test measures a {}, e.g. in {})", option, text, v.error, kind,
