@@ -3,6 +3,7 @@
 // round-trip form, so the text a writer produces reads back as the very same double.
 #include "demcal/io/units.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <numbers>
@@ -241,6 +242,9 @@ ParsedValue parse_scalar(std::string_view text, Dimension d) {
   if (!std::isfinite(t.value)) return failure<ParsedValue>(quoted(s) + " is not finite", d);
   const std::string_view unit = trim(s.substr(static_cast<std::size_t>(t.text.data() + t.text.size() - s.data())));
   const bool known = unit.empty() || (unit == "%" && d == Dimension::fraction) || unit_factor(unit, d);
+  // "0,24": a spreadsheet's decimal comma, not a unit ",24".
+  if (!known && unit.size() > 1 && unit[0] == ',' && std::isdigit(static_cast<unsigned char>(unit[1])))
+    return failure<ParsedValue>("a decimal comma: write " + std::string(t.text) + "." + std::string(unit.substr(1)), d);
   if (!known) return failure<ParsedValue>(unit_problem(unit, d), d);
   const auto v = convert(t, unit, d);
   if (!v) return failure<ParsedValue>(quoted(s) + " is out of the range of a double in SI", d);

@@ -99,6 +99,11 @@ TEST_CASE("unknown units, junk and non-finite numbers are rejected", "[units]") 
   CHECK_FALSE(parse_scalar("0x10", Dimension::length).value);
   // Finite as written, infinite in SI.
   CHECK_FALSE(parse_scalar("1e308 GPa", Dimension::pressure).value);
+  // A spreadsheet's decimal comma is said as such, with the number meant (and its unit).
+  CHECK_FALSE(parse_scalar("0,24", Dimension::dimensionless).value);
+  CHECK(parse_scalar("0,24", Dimension::dimensionless).problem == "a decimal comma: write 0.24");
+  CHECK(parse_scalar("1,19 MPa", Dimension::pressure).problem == "a decimal comma: write 1.19 MPa");
+  CHECK(parse_scalar("1, 2", Dimension::length).problem == "unknown unit ', 2'");  // not a decimal comma
 }
 
 TEST_CASE("vectors are three numbers and one unit", "[units]") {
