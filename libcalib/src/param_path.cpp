@@ -1,6 +1,8 @@
 // Parameters by path (see param_path.hpp for the syntax).
 #include "demcal/calib/param_path.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -30,10 +32,39 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return parts;
 }
 
+/// Edit distance, letters compared without case (PMMA and Pmma are one slip, not four).
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) == std::tolower(static_cast<unsigned char>(b[j - 1]));
+      const std::size_t next = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+      diagonal = row[j];
+      row[j] = next;
+    }
+  }
+  return row[b.size()];
+}
+
+/// The deck's paths nearest `path`, closest first (ties in the deck's order), at most `n`.
+std::vector<std::string> nearest_parameters(const Deck& deck, const std::string& path, std::size_t n) {
+  std::vector<std::pair<std::size_t, std::string>> ranked;
+  for (const auto& p : list_parameters(deck)) ranked.emplace_back(edit_distance(path, p), p);
+  std::stable_sort(ranked.begin(), ranked.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < ranked.size() && i < n; ++i) out.push_back(ranked[i].second);
+  return out;
+}
+
+/// The deck has some 200 parameters: the few nearest the typo, and where to find the rest.
 [[noreturn]] void unknown(const Deck& deck, const std::string& path, const std::string& why) {
   std::ostringstream msg;
-  msg << "unknown parameter '" << path << "': " << why << "; parameters of this deck:";
-  for (const auto& p : list_parameters(deck)) msg << "\n  " << p;
+  msg << "unknown parameter '" << path << "': " << why << "; the nearest of this deck's "
+      << list_parameters(deck).size() << " parameters (every one: demcal check DECK --parameters):";
+  for (const auto& p : nearest_parameters(deck, path, 5)) msg << "\n  " << p;
   throw ParameterPathError(msg.str());
 }
 

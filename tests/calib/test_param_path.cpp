@@ -8,6 +8,8 @@
 #include <map>
 #include <numbers>
 
+#include <fmt/format.h>
+
 #include "demcal/calib/param_path.hpp"
 
 using namespace demcal;
@@ -92,9 +94,24 @@ TEST_CASE("unknown paths list what exists", "[params]") {
     FAIL("expected an error");
   } catch (const calib::ParameterPathError& e) {
     const std::string m = e.what();
+    INFO(m);
     CHECK(m.find("Scallion") != std::string::npos);
+    // The five nearest of the deck's paths, nearest first, not all of them.
+    const auto n = calib::list_parameters(d).size();
+    CHECK(m.find(fmt::format("the nearest of this deck's {} parameters (every one: demcal check DECK --parameters):", n)) !=
+          std::string::npos);
+    CHECK(m.find(":\n  interaction:Chicken:Chicken:static_friction\n  interaction:Chicken:Peanut:static_friction\n") !=
+          std::string::npos);
     CHECK(m.find("interaction:Chicken:PMMA:static_friction") != std::string::npos);
-    CHECK(m.find("jkr:Chicken:Peanut:surface_energy") != std::string::npos);
+    CHECK(std::count(m.begin(), m.end(), '\n') == 5);
+    CHECK(m.find("jkr:Chicken:Peanut:surface_energy") == std::string::npos);
+  }
+  // Letters are compared without case: a Pmma typo finds PMMA's first.
+  try {
+    calib::get_parameter(d, "interaction:Chicken:Pmma:restitution");
+    FAIL("expected an error");
+  } catch (const calib::ParameterPathError& e) {
+    CHECK(std::string(e.what()).find(":\n  interaction:Chicken:PMMA:restitution\n") != std::string::npos);
   }
   CHECK_THROWS_AS(calib::get_parameter(d, "interaction:Chicken:PMMA:stiffness"), calib::ParameterPathError);
   // No jkr in p-g: it reads as the base (0), and setting it would add jkr there (below).

@@ -1,5 +1,8 @@
 // The main door: `demcal check` and `demcal convert` on real decks, as a user runs them.
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -110,4 +113,18 @@ TEST_CASE("a missing deck file is a clear error, exit 2", "[cli]") {
   const auto r = run_demcal("check /nonexistent/deck.xml");
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("/nonexistent/deck.xml") != std::string::npos);
+}
+
+TEST_CASE("demcal check --parameters lists every parameter path with its value, as --set takes them", "[cli]") {
+  const auto r = run_demcal("check \"" + kungpao + "\" --parameters");
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("interaction:Chicken:PMMA:static_friction = 0.308\n") != std::string::npos);  // the paper's
+  CHECK(r.out.find("jkr:Chicken:Peanut:surface_energy = 0.653\n") != std::string::npos);
+  // As many lines as the deck has parameters: the count an unknown path's message gives.
+  const auto lines = std::count(r.out.begin(), r.out.end(), '\n');
+  const auto bad = run_demcal("test drop --deck \"" + kungpao +
+                              "\" --particle Peanut --surface PMMA --set interaction:Peanut:PMMA:restitutoin=0.3");
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find(fmt::format("the nearest of this deck's {} parameters", lines)) != std::string::npos);
+  CHECK(bad.err.find(":\n  interaction:Peanut:PMMA:restitution\n") != std::string::npos);
 }

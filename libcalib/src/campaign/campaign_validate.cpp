@@ -41,11 +41,11 @@ class CampaignValidator {
     try {
       return parameter_dimension(deck_, path);
     } catch (const ParameterPathError& e) {
-      // The resolver's message is "unknown parameter 'P': WHY; parameters of this deck: ...";
+      // The resolver's message is "unknown parameter 'P': WHY; the nearest of this deck's N ...";
       // keep WHY (the list is long, and list_parameters' relatives say more).
       std::string why = e.what();
       if (const auto a = why.find("': "); a != std::string::npos) why = why.substr(a + 3);
-      if (const auto b = why.find("; parameters of this deck"); b != std::string::npos) why.resize(b);
+      if (const auto b = why.find("; the nearest of this deck's"); b != std::string::npos) why.resize(b);
       error(line, element, "path", quote(path), "a parameter of the deck (" + why + ")" + similar(path));
       return std::nullopt;
     }

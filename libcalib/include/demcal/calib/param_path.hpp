@@ -18,7 +18,8 @@
 // optional one such as squeeze-film's film_thickness the model-wide default; model-wide values
 // their catalogue default), and setting a value appends the model to the chain under its
 // catalogue name, so the diagnosis can switch an effect on by path (squeeze-film:A:B:viscosity).
-// An unknown path throws ParameterPathError whose message lists the paths that exist in the deck.
+// An unknown path throws ParameterPathError whose message lists the deck's five paths nearest it
+// (list_parameters gives them all).
 #pragma once
 
 #include <stdexcept>
