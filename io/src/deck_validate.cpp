@@ -37,6 +37,8 @@ class Validator {
     diag_.error(file_, line, element, attribute, std::move(found), std::move(expected));
   }
 
+  bool said_no_materials_ = false;
+
   /// Duplicate names within one kind of item; the second and later ones are reported.
   template <class Items>
   void unique(const Items& items, const char* element, const char* what) {
@@ -92,8 +94,18 @@ class Validator {
   }
 
   void material_ref(int line, const char* element, const char* attribute, const std::string& name) {
-    if (deck_.material(name) == nullptr)
-      error(line, element, attribute, "undefined material " + q(name), material_list());
+    if (deck_.material(name) != nullptr) return;
+    // No material at all: <materials> is missing or misspelt, one cause; said once, not at each of
+    // the deck's dozens of references.
+    if (deck_.materials.empty()) {
+      if (!said_no_materials_)
+        error(line, element, attribute, "undefined material " + q(name),
+              "a material defined in <materials>, but the deck defines none: is <materials> missing or misspelt? "
+              "(the other references to a material are not listed)");
+      said_no_materials_ = true;
+      return;
+    }
+    error(line, element, attribute, "undefined material " + q(name), material_list());
   }
 
   void type_ref(int line, const char* element, const std::string& name) {

@@ -44,6 +44,8 @@ const Expected kCorpus[] = {
     {"duplicate_geometry.xml", 19, "box", "name", "a second geometry named 'floor' (first at line 18)"},
     {"duplicate_interaction.xml", 11, "interaction", "", "a second interaction for 'Steel' and 'Grain'"},
     {"undefined_material.xml", 13, "particle-type", "material", "undefined material 'Sand'"},
+    // <material> for <materials>: the first reference to a material, once, not at each of them.
+    {"misspelt_materials.xml", 13, "particle-type", "material", "undefined material 'Grain'"},
     {"undefined_particle_type.xml", 21, "factory", "type", "undefined particle type 'Pebble'"},
     {"missing_interaction_pair.xml", 8, "interactions", "", "no <interaction> for 'Grain' and 'Steel'"},
     {"zero_quaternion.xml", 21, "particle", "orientation", "'0 0 0 0'"},
