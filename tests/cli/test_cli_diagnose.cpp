@@ -111,3 +111,19 @@ TEST_CASE("demcal diagnose: a null recording whose noise is understated twofold 
   CHECK(j["rms_base"].get<double>() > 1.5 * j["noise"].get<double>());  // the noise really is understated
   CHECK(j["located"].empty());
 }
+
+TEST_CASE("demcal diagnose: --effect takes one name, checked before any simulation", "[cli][diagnose]") {
+  const std::string experiment = "\"" + std::string(DEMCAL_SOURCE_DIR) + "/samples/diagnosis/air-drag/experiment.xml\"";
+  const std::string dir = fresh_temp_dir("diagnose-effect");
+  // A misspelt effect is refused at once, naming the catalogue (no base fit is run first).
+  const auto typo = run_demcal("diagnose --effect air-dragg " + experiment + " -o \"" + dir + "/out\"");
+  CHECK(typo.exit_code == 2);
+  CHECK(typo.err.find("demcal: --effect 'air-dragg': expected one of air-drag, ") == 0);
+  CHECK(typo.err.find("diagnose: base fit") == std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir + "/out"));
+  // Written before the experiment file, --effect leaves the file to the positional argument.
+  const auto before = run_demcal("diagnose --effect air-drag " + experiment + " -o \"" + dir + "/out\" --json");
+  CHECK(before.exit_code == 0);
+  CHECK(nlohmann::json::parse(before.out)["effect"] == "air-drag");
+  std::filesystem::remove_all(dir);
+}

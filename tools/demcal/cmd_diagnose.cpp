@@ -2,6 +2,7 @@
 //                 [--pile-repeats R]
 //   Where a lab recording and the simulation differ, which physics the model left out, fitted, and
 //   the improvement shown: DIR/diagnosis.json, DIR/report.html and DIR/deck-diagnosed.xml.
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -31,7 +32,10 @@ void add_diagnose(CLI::App& app) {
   app.add_option("--jobs", args->jobs, "Simulations at once (0 = all cores); results do not depend on it")
       ->capture_default_str();
   app.add_option("--effect", args->effects,
-                 fmt::format("Try only these effects (repeatable): {}", fmt::join(calib::diagnosis_effects(), ", ")));
+                 fmt::format("Try only these effects (repeatable): {}", fmt::join(calib::diagnosis_effects(), ", ")))
+      ->expected(1)  // one name per --effect: "--effect air-drag EXPERIMENT.xml" keeps its file
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->allow_extra_args(false);
   app.add_option("--seed", args->seed, "Seed of the rig's scene (particle orientation and size draw)")->capture_default_str();
   app.add_option("--alpha", args->alpha, "False-alarm rate over the whole catalogue (Bonferroni)")->capture_default_str();
   app.add_option("--pile-repeats", args->pile_repeats,
@@ -44,6 +48,10 @@ void add_diagnose(CLI::App& app) {
     if (a.jobs < 0) throw UsageError("--jobs must be >= 0");
     if (!(a.alpha > 0 && a.alpha < 1)) throw UsageError("--alpha must be in (0, 1)");
     if (a.pile_repeats < 2) throw UsageError("--pile-repeats must be >= 2");
+    const auto known = calib::diagnosis_effects();
+    for (const std::string& e : a.effects)  // before the base fit's simulations, not after
+      if (std::find(known.begin(), known.end(), e) == known.end())
+        throw UsageError(fmt::format("--effect '{}': expected one of {}", e, fmt::join(known, ", ")));
     const io::Experiment ex = io::read_experiment(a.experiment);
     for (const auto& w : ex.warnings.items) std::cerr << w.format() << "\n";
     calib::DiagnoseOptions o;
