@@ -221,7 +221,9 @@ FitResult fit_model(const std::vector<double>& x, const std::vector<double>& y, 
   r.parameters = best->p;
   r.converged = best->summary.termination_type == ceres::CONVERGENCE;
   r.iterations = static_cast<int>(best->summary.iterations.size()) - 1;
-  r.message = (r.converged ? "converged: " : "not converged: ") + best->summary.message;
+  // Ceres' own words ("Function tolerance reached. |cost_change|/cost: ...") only where they help:
+  // why a fit did not converge.
+  r.message = r.converged ? "converged" : "not converged: " + best->summary.message;
   fill_statistics<M>(r, loss.get(), o.confidence);
   return r;
 }

@@ -143,7 +143,7 @@ std::string FitResult::text() const {
                          to_string(c.model), c.aicc, c.bic, c.rss, c.converged ? "" : "  (not converged)");
     }
   }
-  s += "  " + message + "\n";
+  if (message != "converged") s += "  " + message + "\n";  // the summary line says so already
   return s;
 }
 
