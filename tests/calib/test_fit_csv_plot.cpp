@@ -62,26 +62,25 @@ TEST_CASE("CSV from a spreadsheet: a byte-order mark is skipped, decimal commas 
   // Excel's "CSV UTF-8" starts with a byte-order mark: the first column keeps its name.
   const XYData bom = read_xy_csv_string("\xEF\xBB\xBFmu,theta [deg]\n0.2,12.1\n0.3,16.5\n", "mu", "theta", "bom.csv");
   CHECK(bom.x == std::vector<double>{0.2, 0.3});
+  // Every message reading `text` gives (none when it reads).
+  const auto messages = [](const std::string& text, const std::string& x, const std::string& y, const std::string& file) {
+    std::vector<std::string> out;
+    try {
+      read_xy_csv_string(text, x, y, file);
+    } catch (const demcal::io::InputError& e) {
+      for (const auto& d : e.diagnostics.items) out.push_back(d.format());
+    }
+    return out;
+  };
   // A decimal comma in a comma-separated file splits a cell in two: the row has more cells than
   // the header, and reading it would take 0 for 0,0090 and shift every later column.
-  try {
-    read_xy_csv_string("run,X1,error\n1,1,0.0335\n2,0,0,0090\n", "X1", "error", "design.csv");
-    FAIL("expected io::InputError");
-  } catch (const demcal::io::InputError& e) {
-    REQUIRE(e.diagnostics.items.size() == 1);
-    CHECK(e.diagnostics.items[0].format() ==
-          "design.csv:3: row: found 4 cells, expected 3 cells, as the header on line 1 has (a decimal comma? "
-          "write 0.5, or separate the cells with ';')");
-  }
+  CHECK(messages("run,X1,error\n1,1,0.0335\n2,0,0,0090\n", "X1", "error", "design.csv") ==
+        std::vector<std::string>{"design.csv:3: row: found 4 cells, expected 3 cells, as the header on line 1 has (a "
+                                 "decimal comma? write 0.5, or separate the cells with ';')"});
   // Separated by ';' with decimal commas: each cell says what was meant.
-  try {
-    read_xy_csv_string("mu;theta\n0,2;12,1\n", "mu", "theta", "eu.csv");
-    FAIL("expected io::InputError");
-  } catch (const demcal::io::InputError& e) {
-    REQUIRE(e.diagnostics.items.size() == 2);
-    CHECK(e.diagnostics.items[0].format() ==
-          "eu.csv:2: row@mu: found \"0,2\", expected a number with a decimal point (0.2)");
-  }
+  CHECK(messages("mu;theta\n0,2;12,1\n", "mu", "theta", "eu.csv") ==
+        std::vector<std::string>{"eu.csv:2: row@mu: found \"0,2\", expected a number with a decimal point (0.2)",
+                                 "eu.csv:2: row@theta: found \"12,1\", expected a number with a decimal point (12.1)"});
 }
 
 TEST_CASE("nice ticks cover the range with 1-2-2.5-5 steps", "[fit][plot]") {
