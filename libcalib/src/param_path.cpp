@@ -136,13 +136,14 @@ struct FieldSpec {
   const char* name;
   Dimension dimension;
   double min, max;
-  bool min_open;  // value must be > min rather than >=
+  bool min_open;         // value must be > min rather than >=
+  bool max_open = false;  // value must be < max rather than <= (Poisson < 0.5, as the deck reader says)
 };
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
 const FieldSpec material_fields[] = {
-    {"poisson", Dimension::dimensionless, 0.0, 0.4999999999, false},
+    {"poisson", Dimension::dimensionless, 0.0, 0.5, false, true},
     {"shear_modulus", Dimension::pressure, 0.0, inf, true},
     {"youngs_modulus", Dimension::pressure, 0.0, inf, true},
     {"density", Dimension::density, 0.0, inf, true},
@@ -180,12 +181,12 @@ std::string field_names(const FieldSpec (&fields)[N]) {
   return s;
 }
 
-void check_range(const std::string& path, double v, double min, double max, bool min_open) {
-  const bool ok = std::isfinite(v) && (min_open ? v > min : v >= min) && v <= max;
+void check_range(const std::string& path, double v, double min, double max, bool min_open, bool max_open = false) {
+  const bool ok = std::isfinite(v) && (min_open ? v > min : v >= min) && (max_open ? v < max : v <= max);
   if (!ok)
     throw std::invalid_argument(fmt::format("{} = {}: expected a finite value {} {}{}", path, v,
                                             min_open ? ">" : ">=", min,
-                                            std::isfinite(max) ? fmt::format(" and <= {}", max) : ""));
+                                            std::isfinite(max) ? fmt::format(" and {} {}", max_open ? "<" : "<=", max) : ""));
 }
 
 // Everything get/set need to know about a path, resolved against a deck.
@@ -370,7 +371,7 @@ void set_parameter(Deck& deck, const std::string& text, double v) {
   const auto& p = r.path;
   const std::string f = p.field;
   if (r.field) {
-    check_range(text, v, r.field->min, r.field->max, r.field->min_open);
+    check_range(text, v, r.field->min, r.field->max, r.field->min_open, r.field->max_open);
   } else {
     check_range(text, v, r.model_spec->min, r.model_spec->max, false);
   }
