@@ -59,6 +59,20 @@ std::optional<double> DeckReader::scalar(const XMLElement* e, const char* name, 
   return p.value;
 }
 
+void DeckReader::warn_implausible_bare(const XMLElement* e, const char* name, Dimension d, double value, double low,
+                                       double high, std::string_view usual_unit) {
+  const XMLAttribute* a = e->FindAttribute(name);
+  if (a == nullptr || (value >= low && value <= high)) return;
+  if (!parse_scalar(a->Value(), Dimension::dimensionless).value) return;  // it has a unit: as written
+  std::string number = a->Value();
+  number.erase(0, number.find_first_not_of(" \t\r\n"));
+  number.erase(number.find_last_not_of(" \t\r\n") + 1);
+  warning(a->GetLineNum(), e->Name(), name,
+          quote(a->Value()) + " (a number without a unit is SI: " + number + " " + std::string(si_unit(d)) + ")",
+          "a " + std::string(dimension_name(d)) + " with its unit, e.g. '" + number + " " + std::string(usual_unit) +
+              "' (check the value)");
+}
+
 std::optional<Vec3> DeckReader::vector(const XMLElement* e, const char* name, Dimension d,
                                        bool required) {
   const XMLAttribute* a = e->FindAttribute(name);

@@ -31,12 +31,17 @@ void DeckReader::read_materials(const XMLElement* section) {
     } else if (has_e) {
       const auto E = scalar(e, "youngs_modulus", Dimension::pressure, kPositive, true);
       if (E && nu) m.shear_modulus = *E / (2.0 * (1.0 + *nu));
+      if (E) warn_implausible_bare(e, "youngs_modulus", Dimension::pressure, *E, 1e3, 1e13, "MPa");
     } else {
       const auto G = scalar(e, "shear_modulus", Dimension::pressure, kPositive, false);
       if (G) m.shear_modulus = *G;
+      if (G) warn_implausible_bare(e, "shear_modulus", Dimension::pressure, *G, 1e3, 1e13, "MPa");  // kPa .. diamond
       if (!has_g) missing(e, "shear_modulus", "a required attribute (pressure), or youngs_modulus");
     }
-    if (const auto rho = scalar(e, "density", Dimension::density, kPositive, true)) m.density = *rho;
+    if (const auto rho = scalar(e, "density", Dimension::density, kPositive, true)) {
+      m.density = *rho;
+      warn_implausible_bare(e, "density", Dimension::density, *rho, 10.0, 3e4, "g/cm3");  // "1.085" for 1085 kg/m3
+    }
     if (const auto w = scalar(e, "work_function", Dimension::energy, kNonNegative, false))
       m.work_function = *w;
     // A material without a name cannot be referred to; its other problems are reported above.

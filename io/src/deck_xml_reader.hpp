@@ -63,6 +63,10 @@ class DeckReader {
   std::optional<std::string> text(const XMLElement* e, const char* name, bool required);
   std::optional<double> scalar(const XMLElement* e, const char* name, Dimension d, Range r,
                                bool required);
+  /// A bare number is SI; one far outside [low, high] (SI) was most likely written in the unit the
+  /// field is usually given in ("1.19" for 1.19 MPa): a warning naming that unit, not an error.
+  void warn_implausible_bare(const XMLElement* e, const char* name, Dimension d, double value, double low,
+                             double high, std::string_view usual_unit);
   std::optional<Vec3> vector(const XMLElement* e, const char* name, Dimension d, bool required);
   /// A direction: a non-zero vector, normalised (left as is when already unit to round-trip).
   std::optional<Vec3> direction(const XMLElement* e, const char* name, bool required);

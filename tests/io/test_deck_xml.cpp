@@ -328,6 +328,34 @@ TEST_CASE("a deck from another tool loads with a warning per unknown element or 
   CHECK(r.deck->simulation.time_step.value == 1e-6);
 }
 
+TEST_CASE("a bare number far from any material's value is read as SI and warned about with its likely unit",
+          "[deck]") {
+  const std::string kungpao = read_file(deck_path("kung_pao.xml"));
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string t = kungpao;
+    REQUIRE(t.find(from) != std::string::npos);
+    t.replace(t.find(from), from.size(), to);
+    return read_deck_string(t, "bare.xml", deck_path(""));
+  };
+  // "1.19" meant as MPa is 1.19 Pa: still read (a bare number is SI), but said.
+  const DeckReadResult g = with("shear_modulus=\"1.19 MPa\"", "shear_modulus=\"1.19\"");
+  INFO(g.diagnostics.format());
+  REQUIRE(g.deck);
+  CHECK(g.deck->materials.at(0).shear_modulus == 1.19);
+  REQUIRE(g.diagnostics.warning_count() == 1);
+  CHECK_THAT(g.diagnostics.items[0].format(),
+             Catch::Matches("warning: bare\\.xml:[0-9]+: material@shear_modulus: found '1\\.19' \\(a number without a "
+                            "unit is SI: 1\\.19 Pa\\), expected a pressure with its unit, e\\.g\\. '1\\.19 MPa' "
+                            "\\(check the value\\)"));
+  // A density in g/cm3 written bare: 1.085 kg/m3.
+  const DeckReadResult rho = with("density=\"1085 kg/m3\"", "density=\"1.085\"");
+  REQUIRE(rho.diagnostics.warning_count() == 1);
+  CHECK(rho.diagnostics.items[0].attribute == "density");
+  // A bare number in the plausible range, or a unit however small the value: no warning.
+  CHECK(with("density=\"1085 kg/m3\"", "density=\"1085\"").diagnostics.warning_count() == 0);
+  CHECK(with("shear_modulus=\"1.19 MPa\"", "shear_modulus=\"1.19 Pa\"").diagnostics.warning_count() == 0);
+}
+
 TEST_CASE("validate_deck checks decks built or changed in code", "[deck][validate]") {
   Deck d = everything_deck();
   d.interactions.pop_back();  // Wall-Grain: a particle on the floor now has no coefficients
