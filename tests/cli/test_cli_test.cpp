@@ -90,3 +90,21 @@ TEST_CASE("demcal test: user errors exit 2 with a message", "[cli][test]") {
   CHECK(r.exit_code == 2);
 }
 
+
+TEST_CASE("demcal test: a set-up value without its unit, or given twice, is refused", "[cli][test]") {
+  const std::string drop = "test drop --deck \"" + std::string(DEMCAL_SOURCE_DIR) +
+                           "/samples/kung-pao/deck.xml\" --particle Peanut --surface PMMA";
+  // 300 would be 300 m: the drop would be a fall of 77 m/s, reported as an unstable simulation.
+  const auto bare = run_demcal(drop + " --setup drop_height=300");
+  CHECK(bare.exit_code == 2);
+  CHECK(bare.err == "demcal: --setup drop_height=300: a number without its unit (it would be SI: 300 m), expected e.g. "
+                    "'drop_height=300 mm' (a length)\n");
+  const auto twice = run_demcal(drop + " --setup drop_height=100mm --setup drop_height=300mm");
+  CHECK(twice.exit_code == 2);
+  CHECK(twice.err == "demcal: --setup drop_height: given twice, expected each set-up value once\n");
+  // A time is what a bare number says (seconds), and 0 is 0 in any unit.
+  CHECK(run_demcal("test sliding --deck \"" + std::string(DEMCAL_SOURCE_DIR) +
+                   "/samples/kung-pao/deck.xml\" --particle Chicken --surface PMMA --setup settle_time=0.1 "
+                   "--setup start_angle=0")
+            .exit_code == 0);
+}

@@ -17,17 +17,34 @@ namespace demcal::cli {
 
 namespace {
 
+/// The unit a user would type for a set-up value (mm, deg, g, ...); nullptr where SI is it.
+const char* usual_unit(io::Dimension d) {
+  switch (d) {
+    case io::Dimension::length: return "mm";
+    case io::Dimension::angle: return "deg";
+    case io::Dimension::angular_velocity: return "deg/s";
+    case io::Dimension::velocity: return "mm/s";
+    case io::Dimension::mass: return "g";
+    default: return nullptr;  // a time in seconds is what a bare number says, and what is meant
+  }
+}
+
+/// `text` when it is a non-zero number and nothing else (spaces aside), trimmed; nullopt otherwise.
+/// A bare number is SI, which for a lab value or a set-up (metres, radians, kg) is almost never
+/// what was meant; 0 is 0 in any unit.
+std::optional<std::string> bare_nonzero_number(const std::string& text) {
+  const auto b = text.find_first_not_of(' '), e = text.find_last_not_of(' ');
+  if (b == std::string::npos) return std::nullopt;
+  const std::string t = text.substr(b, e - b + 1);
+  char* end = nullptr;
+  const double v = std::strtod(t.c_str(), &end);
+  if (end != t.c_str() + t.size() || v == 0) return std::nullopt;
+  return t;
+}
+
 /// A default in the unit a user would type (mm, deg, g, ...), SI when there is no such choice.
 std::string display(double si, io::Dimension d) {
-  const char* unit = nullptr;
-  switch (d) {
-    case io::Dimension::length: unit = "mm"; break;
-    case io::Dimension::angle: unit = "deg"; break;
-    case io::Dimension::angular_velocity: unit = "deg/s"; break;
-    case io::Dimension::velocity: unit = "mm/s"; break;
-    case io::Dimension::mass: unit = "g"; break;
-    default: break;
-  }
+  const char* unit = usual_unit(d);
   const auto f = unit ? io::unit_factor(unit, d) : std::nullopt;
   if (!f) return io::format_scalar(si, d);
   return fmt::format("{:.6g} {}", si / *f, unit);
@@ -56,6 +73,11 @@ std::pair<std::string, double> parse_setup(const calib::Rig& rig, const std::str
   const std::string name = text.substr(0, eq), value = text.substr(eq + 1);
   for (const auto& p : rig.setup) {
     if (p.name != name) continue;
+    if (const char* unit = usual_unit(p.dimension); unit && bare_nonzero_number(value))
+      throw UsageError(fmt::format("--setup {}: a number without its unit (it would be SI: {} {}), expected e.g. "
+                                   "'{}={} {}' (a {})",
+                                   text, value, io::si_unit(p.dimension), name, value, unit,
+                                   io::dimension_name(p.dimension)));
     const io::ParsedValue v = io::parse_scalar(value, p.dimension);
     if (!v.value) throw UsageError(fmt::format("--setup {}: {}", name, v.error));
     return {name, *v.value};
@@ -120,7 +142,11 @@ calib::TestSpec test_spec(const TestArgs& a) {
   } else if (a.particle.empty()) {
     throw UsageError("--particle is required (or --blend for a repose mixture)");
   }
-  for (const auto& s : a.setup) spec.setup.insert(parse_setup(*rig, s));
+  for (const auto& s : a.setup) {
+    const auto [name, value] = parse_setup(*rig, s);
+    if (!spec.setup.emplace(name, value).second)
+      throw UsageError(fmt::format("--setup {}: given twice, expected each set-up value once", name));
+  }
   return spec;
 }
 
@@ -137,27 +163,12 @@ calib::TestOptions test_options(const TestArgs& a) {
   return o;
 }
 
-namespace {
-
-/// `text` when it is a number and nothing else (spaces aside), trimmed; nullopt otherwise.
-std::optional<std::string> bare_number(const std::string& text) {
-  const auto b = text.find_first_not_of(' '), e = text.find_last_not_of(' ');
-  if (b == std::string::npos) return std::nullopt;
-  const std::string t = text.substr(b, e - b + 1);
-  char* end = nullptr;
-  std::strtod(t.c_str(), &end);
-  if (end != t.c_str() + t.size()) return std::nullopt;
-  return t;
-}
-
-}  // namespace
-
 double parse_measurement(const std::string& kind, const std::string& text, const std::string& option) {
   const calib::Rig* rig = calib::find_rig(kind);
   if (!rig) throw UsageError(fmt::format("unknown test '{}'", kind));
   // A bare number is SI (metres, radians), which a lab reading never is: "--target 20" for a
   // 20 mm rebound would be 20 m, and the sweep would read a restitution of 25. Asked for its unit.
-  if (const auto number = bare_number(text); number && std::strtod(number->c_str(), nullptr) != 0)  // 0 is 0 in any unit
+  if (const auto number = bare_nonzero_number(text))
     throw UsageError(fmt::format("{} '{}': a number without its unit, expected e.g. '{} {}' (the {} test measures a {})",
                                  option, text, *number, rig->display_unit, kind, io::dimension_name(rig->dimension)));
   const io::ParsedValue v = io::parse_scalar(text, rig->dimension);
