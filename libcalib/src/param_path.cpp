@@ -366,6 +366,35 @@ double get_parameter(const Deck& deck, const std::string& text) {
   return 0.0;
 }
 
+std::optional<std::string> parameter_value_problem(const std::string& text, double v) {
+  ParameterPath p;
+  try {
+    p = parse_parameter_path(text);
+  } catch (const ParameterPathError&) {
+    return std::nullopt;  // not a path: a plain factor name
+  }
+  const FieldSpec* field = nullptr;
+  const io::ModelParamSpec* model = nullptr;
+  switch (p.kind) {
+    case ParameterPath::Kind::material: field = find_field(material_fields, p.field); break;
+    case ParameterPath::Kind::interaction: field = find_field(interaction_fields, p.field); break;
+    case ParameterPath::Kind::particle_type: field = find_field(type_fields, p.field); break;
+    case ParameterPath::Kind::simulation: field = find_field(simulation_fields, p.field); break;
+    case ParameterPath::Kind::model_pair:
+    case ParameterPath::Kind::model_param:
+      if (const auto* spec = io::find_model_spec(p.model))
+        model = find_param(p.kind == ParameterPath::Kind::model_pair ? spec->pair_params : spec->params, p.field);
+      break;
+  }
+  try {
+    if (field) check_range(text, v, field->min, field->max, field->min_open, field->max_open);
+    else if (model) check_range(text, v, model->min, model->max, false);
+  } catch (const std::invalid_argument& e) {
+    return std::string(e.what());
+  }
+  return std::nullopt;
+}
+
 void set_parameter(Deck& deck, const std::string& text, double v) {
   const auto r = resolve(deck, text);
   const auto& p = r.path;

@@ -214,3 +214,15 @@ TEST_CASE("paths switch the diagnosis' effects on: absent models are added by th
   // Every listed path of the changed deck still reads.
   for (const auto& p : calib::list_parameters(d)) CHECK_NOTHROW(calib::get_parameter(d, p));
 }
+
+TEST_CASE("a value a parameter can never take is known without a deck", "[params]") {
+  CHECK(calib::parameter_value_problem("interaction:Chicken:PMMA:restitution", 0.5) == std::nullopt);
+  CHECK(calib::parameter_value_problem("interaction:Chicken:PMMA:restitution", 1.07) ==
+        "interaction:Chicken:PMMA:restitution = 1.07: expected a finite value > 0 and <= 1");
+  CHECK(calib::parameter_value_problem("interaction:A:B:static_friction", -0.1).has_value());
+  CHECK(calib::parameter_value_problem("material:Chicken:poisson", 0.5).has_value());  // below 0.5
+  CHECK(calib::parameter_value_problem("jkr:Chicken:Peanut:surface_energy", -1.0).has_value());
+  // Not a path, or no such field: nothing to say (a design's factor may be any name).
+  CHECK(calib::parameter_value_problem("X1", -5.0) == std::nullopt);
+  CHECK(calib::parameter_value_problem("interaction:A:B:stiffness", -5.0) == std::nullopt);
+}

@@ -249,8 +249,11 @@ TEST_CASE("explicit terms, first-order models and aliased terms", "[rsm]") {
   const Design d = make_design(kFactors, half);
   RsmOptions fi;
   fi.order = RsmOptions::Order::two_factor_interaction;
-  CHECK_THROWS_WITH(fit_rsm(kFactors, d.actual, Eigen::VectorXd::Ones(d.runs()), fi), Catch::Contains("aliased"));
+  CHECK_THROWS_WITH(fit_rsm(kFactors, d.actual, Eigen::VectorXd::LinSpaced(d.runs(), 1.0, 2.0), fi), Catch::Contains("aliased"));
   CHECK_THROWS_AS(fit_rsm(kFactors, d.actual, Eigen::VectorXd::Ones(3)), RsmError);
+  // A response the same in every run has no variation to explain (R^2 and F would be 0/0).
+  CHECK_THROWS_WITH(fit_rsm(kFactors, d.actual, Eigen::VectorXd::Constant(d.runs(), 0.05), fi, "error"),
+                    "the response 'error' is the same (0.05) in every run: nothing to fit");
 }
 
 TEST_CASE("the seed paper's Table 7 reproduces its ANOVA (Table 8)", "[rsm]") {

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -95,6 +96,35 @@ TEST_CASE("demcal doe rejects bad factors and designs with exit 2", "[cli][doe]"
   CHECK(r.err.find("taguchi") != std::string::npos);
   r = run_demcal("doe ccd --factor X1=a:1 --factor X2=0:1");
   CHECK(r.exit_code == 2);
+  // A parameter path as a factor: a rotatable design's axial points would set a restitution below 0.
+  r = run_demcal("doe ccd --factor interaction:Chicken:PMMA:restitution=0.1:0.9 --factor "
+                 "interaction:Chicken:PMMA:static_friction=0.2:0.5");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("--factor interaction:Chicken:PMMA:restitution=0.1:0.9: the design's runs reach -0.06569, a value "
+                   "the parameter cannot take") != std::string::npos);
+  CHECK(r.err.find("use --alpha face or --inscribed") != std::string::npos);
+  CHECK(run_demcal("doe ccd --alpha face --factor interaction:Chicken:PMMA:restitution=0.1:0.9 --factor "
+                   "interaction:Chicken:PMMA:static_friction=0.2:0.5")
+            .exit_code == 0);
+  // A centre count that is a typo is refused, not run for minutes.
+  r = run_demcal("doe box-behnken --factor A=0:1 --factor B=0:1 --factor C=0:1 --center 100000000");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == "demcal: centre points 100000000: expected 0 to 100000 (or -1 for the design's default)\n");
+}
+
+TEST_CASE("demcal rsm refuses a response that is a factor or that never varies", "[cli][rsm]") {
+  const std::string table7 = "\"" + std::string(DEMCAL_SOURCE_DIR) + "/samples/kung-pao/table7-box-behnken.csv\"";
+  auto r = run_demcal("rsm " + table7 + " --factors X1,X2,X3 --response X1");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("the response column 'X1' is also a factor") != std::string::npos);
+  const std::string dir = demcal::test::fresh_temp_dir("rsm-constant");
+  const std::string constant = dir + "/constant.csv";
+  std::ofstream(constant) << "run,X1,X2,X3,error\n1,1,1,0,0.05\n2,0,0,0,0.05\n3,-1,-1,0,0.05\n4,1,-1,0,0.05\n"
+                             "5,-1,1,0,0.05\n6,0,1,1,0.05\n7,0,-1,-1,0.05\n";
+  r = run_demcal("rsm \"" + constant + "\" --factors X1,X2,X3 --response error --order 1");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == "demcal: the response 'error' is the same (0.05) in every run: nothing to fit\n");
+  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("demcal rsm prints the ANOVA and equations and finds the surface's minimum", "[cli][rsm]") {

@@ -9,6 +9,7 @@
 
 #include "command.hpp"
 #include "common.hpp"
+#include "demcal/calib/param_path.hpp"
 #include "demcal/calib/doe.hpp"
 #include "demcal/io/atomic_file.hpp"
 
@@ -124,6 +125,21 @@ void add_doe(CLI::App& app) {
     std::vector<calib::Factor> factors;
     for (const auto& f : a.factors) factors.push_back(parse_factor(f));
     const calib::Design d = calib::make_design(factors, options_from(a));
+    // A factor that is a parameter path (written without a unit: SI) must stay where the
+    // parameter can go: a rotatable central composite's axial points lie beyond the range.
+    for (Eigen::Index j = 0; j < d.actual.cols(); ++j) {
+      const calib::Factor& f = d.factors[static_cast<std::size_t>(j)];
+      if (!f.unit.empty()) continue;
+      for (const double v : {d.actual.col(j).minCoeff(), d.actual.col(j).maxCoeff()})
+        if (const auto why = calib::parameter_value_problem(f.name, v))
+          throw UsageError(fmt::format("--factor {}={}:{}: the design's runs reach {:.4g}, a value the parameter cannot "
+                                       "take ({}){}",
+                                       f.name, f.low, f.high, v, *why,
+                                       d.kind == calib::DesignKind::central_composite
+                                           ? ": the axial points lie beyond the range; narrow it, or use --alpha face "
+                                             "or --inscribed"
+                                           : ": narrow the range"));
+    }
     if (!a.output.empty()) io::write_file_atomic(a.output, d.csv());
     if (a.json) {
       nlohmann::json j;

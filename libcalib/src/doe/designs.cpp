@@ -185,12 +185,15 @@ bool DesignOptions::IsValid(std::string* error) const {
     return false;
   };
   if (kind == DesignKind::path) return fail("paths are built by steepest_path or stepping_path, not make_design");
-  if (centre_points < -1) return fail(fmt::format("centre_points = {}: expected >= 0 (or -1 for the default)", centre_points));
+  // Caps far above any design's use, so a typo (a centre count of 100000000) is refused, not run.
+  constexpr int kMaxRuns = 100000;
+  if (centre_points < -1 || centre_points > kMaxRuns)
+    return fail(fmt::format("centre points {}: expected 0 to {} (or -1 for the design's default)", centre_points, kMaxRuns));
   if (levels != 2 && levels != 3) return fail(fmt::format("levels = {}: expected 2 or 3", levels));
   if (fraction < 1) return fail(fmt::format("fraction = {}: expected >= 1", fraction));
-  if (runs < 0) return fail(fmt::format("runs = {}: expected >= 0", runs));
+  if (runs < 0 || runs > kMaxRuns) return fail(fmt::format("runs {}: expected 0 to {}", runs, kMaxRuns));
   if (lhs_candidates < 1) return fail(fmt::format("lhs_candidates = {}: expected >= 1", lhs_candidates));
-  if (replicates < 1) return fail(fmt::format("replicates = {}: expected >= 1", replicates));
+  if (replicates < 1 || replicates > 1000) return fail(fmt::format("replicates {}: expected 1 to 1000", replicates));
   return true;
 }
 

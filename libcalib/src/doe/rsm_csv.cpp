@@ -9,6 +9,10 @@ namespace demcal::calib {
 RsmData read_rsm_csv(const std::string& path, const std::vector<std::string>& factor_columns,
                      const std::string& response_column, const std::vector<Factor>& ranges) {
   if (factor_columns.empty()) throw RsmError("read_rsm_csv: no factor columns given");
+  for (const std::string& f : factor_columns)
+    if (f == response_column)
+      throw RsmError(fmt::format("{}: the response column '{}' is also a factor: a response cannot explain itself", path,
+                                 f));
   if (!ranges.empty() && ranges.size() != factor_columns.size())
     throw RsmError(fmt::format("read_rsm_csv: {} ranges for {} factor columns", ranges.size(), factor_columns.size()));
   RsmData d;

@@ -309,6 +309,9 @@ RsmFit fit_rsm(const std::vector<Factor>& factors, const Eigen::MatrixXd& actual
     throw RsmError(fmt::format("runs are {} x {} and the response has {} values for {} factors", actual.rows(),
                                actual.cols(), y.size(), factors.size()));
   if (!actual.allFinite() || !y.allFinite()) throw RsmError("runs and responses must be finite numbers");
+  if (y.size() > 0 && y.maxCoeff() == y.minCoeff())  // every sum of squares 0: R^2 and F are 0/0
+    throw RsmError(fmt::format("the response{} is the same ({:.6g}) in every run: nothing to fit",
+                               response.empty() ? "" : " '" + response + "'", y[0]));
   std::vector<std::string> names;
   for (const auto& f : factors) names.push_back(f.name);
   const Eigen::MatrixXd coded = detail::to_coded(factors, actual);

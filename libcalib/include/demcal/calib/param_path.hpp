@@ -22,6 +22,7 @@
 // (list_parameters gives them all).
 #pragma once
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -64,6 +65,11 @@ double get_parameter(const io::Deck& deck, const std::string& path);
 /// Set a parameter (SI). Range checks as the deck reader's (e.g. 0 < restitution <= 1); throws
 /// std::invalid_argument naming the path, the value and the range on violation.
 void set_parameter(io::Deck& deck, const std::string& path, double value);
+
+/// Without a deck: why `value` (SI) is one the parameter at `path` can never take (the range
+/// set_parameter checks, e.g. 0 < restitution <= 1), or nullopt when it can, or when `path` is not
+/// a parameter path (a design's plain factor name) or names no known field.
+std::optional<std::string> parameter_value_problem(const std::string& path, double value);
 
 /// Set from text with an optional unit, e.g. "0.5", "1.19 MPa", "20 deg".
 void set_parameter_text(io::Deck& deck, const std::string& path, const std::string& value_text);
