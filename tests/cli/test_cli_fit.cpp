@@ -87,6 +87,11 @@ TEST_CASE("demcal fit reports bad cells with file and line and exits 2", "[cli][
   r = run_demcal("fit \"" + csv + "\" --x theta --y mu --model linear --target 99");
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("no x in") != std::string::npos);
+  // The CSV's numbers have no unit, so --at and --target have none either: said, not CLI11's text.
+  r = run_demcal("fit \"" + csv + "\" --x theta --y mu --model linear --target 20deg");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == "demcal: --target '20deg': expected a number in the unit of the CSV's y column, without a unit (the "
+                 "CSV's numbers have none)\n");
   std::ofstream(dir + "/three.csv") << "x,y\n1,1\n2,4\n3,9\n";
   r = run_demcal("fit \"" + dir + "/three.csv\" --x x --y y --model quadratic");
   CHECK(r.exit_code == 2);

@@ -1,8 +1,10 @@
 // demcal fit DATA.csv --x COL --y COL [--model MODEL|auto] [--at X] [--target Y] [--json] [--plot FILE.svg]
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <optional>
+#include <string_view>
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
@@ -17,6 +19,7 @@ namespace {
 
 struct Args {
   std::string data, x_column, y_column, model = "auto", loss = "none", criterion = "aicc", plot;
+  std::string at_text, target_text;  // as typed: a number in the CSV column's unit
   std::optional<double> at, target;
   double target_std = 0, confidence = 0.95, loss_scale = 0;
   bool json = false;
@@ -92,8 +95,10 @@ void add_fit(CLI::App& app) {
   app.add_option("--y", args->y_column, "Column of y (name, name [unit], or number)")->required();
   app.add_option("--model", args->model, "linear | quadratic | cubic | exponential | power | logistic | auto")
       ->capture_default_str();
-  app.add_option("--at", args->at, "Evaluate the fit at this x, with the std error of the fitted mean");
-  app.add_option("--target", args->target, "Invert the fit: the x at which the curve equals this y");
+  app.add_option("--at", args->at_text,
+                 "Evaluate the fit at this x (a number in the x column's unit), with the std error of the fitted mean");
+  app.add_option("--target", args->target_text,
+                 "Invert the fit: the x at which the curve equals this y (a number in the y column's unit)");
   app.add_option("--target-std", args->target_std, "Standard deviation of the target itself (adds to the x error)")
       ->capture_default_str();
   app.add_option("--confidence", args->confidence, "Level of the confidence intervals")->capture_default_str();
@@ -105,6 +110,20 @@ void add_fit(CLI::App& app) {
   app.add_flag("--json", args->json, "Print the fit (and prediction / inversion) as JSON");
   app.add_option("--plot", args->plot, "Write an SVG plot: data, fitted curve, target and inverted point");
   app.callback([args] {
+    // The CSV's numbers carry no unit, so neither do these: "20deg" is said, not CLI11's "Could not convert".
+    const auto number = [](const std::string& text, const char* option, const char* column) -> std::optional<double> {
+      if (text.empty()) return std::nullopt;
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      if (end == text.c_str() || std::string_view(end).find_first_not_of(' ') != std::string_view::npos ||
+          !std::isfinite(v))
+        throw UsageError(fmt::format("{} '{}': expected a number in the unit of the CSV's {} column, without a unit "
+                                     "(the CSV's numbers have none)",
+                                     option, text, column));
+      return v;
+    };
+    args->at = number(args->at_text, "--at", "x");
+    args->target = number(args->target_text, "--target", "y");
     const auto& a = *args;
     check_output_file(a.plot, "--plot");
     const calib::FitOptions options = options_from(a);
