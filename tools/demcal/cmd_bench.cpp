@@ -29,9 +29,9 @@ void add_bench(CLI::App& app) {
       "Prints sphere-steps per second, contacts per second and the wall time of the stepping loop.\n"
       "--engine liggghts also exports the same deck (demcal convert --to liggghts), runs it on LIGGGHTS\n"
       "(--mpi N ranks) in the same session and prints both engines' figures side by side.");
-  app.add_option("--spheres", args->spheres, "Number of spheres N")->check(CLI::Range(1L, 100000000L));
-  app.add_option("--steps", args->steps, "Number of time steps")->check(CLI::Range(1L, 1000000000L));
-  app.add_option("--threads", args->threads, "Threads for the contact forces")->check(CLI::Range(1, 256));
+  app.add_option("--spheres", args->spheres, "Number of spheres N")->check(CLI::Range(1L, 100000000L))->capture_default_str();
+  app.add_option("--steps", args->steps, "Number of time steps")->check(CLI::Range(1L, 1000000000L))->capture_default_str();
+  app.add_option("--threads", args->threads, "Threads for the contact forces")->check(CLI::Range(1, 256))->capture_default_str();
   app.add_option("--engine", args->engine, "bundled (default), or liggghts: both engines, side by side")
       ->check(CLI::IsMember({"bundled", "liggghts"}));
   app.add_option("--mpi", args->mpi, "--engine liggghts: MPI ranks for LIGGGHTS")->check(CLI::Range(1, 1024));

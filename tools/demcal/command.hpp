@@ -23,6 +23,9 @@ struct Command {
   const char* name;
   const char* summary;
   void (*add)(CLI::App& app);
+  /// A command line that runs as written from the repository's top folder, shown at the end of
+  /// the command's --help (tests/cli/test_cli_check_convert.cpp runs the cheap ones).
+  const char* example;
 };
 
 /// Every subcommand, in the order --help lists them (defined in commands.cpp).

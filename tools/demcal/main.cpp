@@ -27,10 +27,9 @@ int main(int argc, char** argv) {
     c.add(*sub);
     // `demcal --help` lists one line per command; a command's long text belongs to its own --help.
     const std::string text = sub->get_description();
-    if (text != c.summary) {
-      sub->description(c.summary);
-      sub->footer(text);
-    }
+    if (text != c.summary) sub->description(c.summary);
+    sub->footer((text != c.summary ? text + "\n" : std::string()) + "Example (from the repository's top folder):\n  " +
+                c.example);
   }
   try {
     app.parse(argc, argv);
