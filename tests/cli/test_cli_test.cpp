@@ -91,7 +91,8 @@ TEST_CASE("demcal test: user errors exit 2 with a message", "[cli][test]") {
 }
 
 
-TEST_CASE("demcal test: a set-up value without its unit, or given twice, is refused", "[cli][test]") {
+TEST_CASE("demcal test: a set-up value without its unit, or given twice, or a funnel off the repose test, is refused",
+          "[cli][test]") {
   const std::string drop = "test drop --deck \"" + std::string(DEMCAL_SOURCE_DIR) +
                            "/samples/kung-pao/deck.xml\" --particle Peanut --surface PMMA";
   // 300 would be 300 m: the drop would be a fall of 77 m/s, reported as an unstable simulation.
@@ -102,6 +103,10 @@ TEST_CASE("demcal test: a set-up value without its unit, or given twice, is refu
   const auto twice = run_demcal(drop + " --setup drop_height=100mm --setup drop_height=300mm");
   CHECK(twice.exit_code == 2);
   CHECK(twice.err == "demcal: --setup drop_height: given twice, expected each set-up value once\n");
+  // A funnel belongs to the repose test: elsewhere it would be ignored, and so would a typo in it.
+  const auto funnel = run_demcal(drop + " --funnel Wood");
+  CHECK(funnel.exit_code == 2);
+  CHECK(funnel.err == "demcal: --funnel Wood: the drop test has no funnel (repose tests only)\n");
   // A time is what a bare number says (seconds), and 0 is 0 in any unit.
   CHECK(run_demcal("test sliding --deck \"" + std::string(DEMCAL_SOURCE_DIR) +
                    "/samples/kung-pao/deck.xml\" --particle Chicken --surface PMMA --setup settle_time=0.1 "

@@ -135,6 +135,8 @@ calib::TestSpec test_spec(const TestArgs& a) {
   spec.kind = a.kind;
   spec.particle = a.particle;
   spec.surface = a.surface;
+  if (!a.funnel.empty() && a.kind != "repose")
+    throw UsageError(fmt::format("--funnel {}: the {} test has no funnel (repose tests only)", a.funnel, a.kind));
   spec.funnel = a.funnel;
   if (!a.blend.empty()) {
     if (!a.particle.empty()) throw UsageError("give --particle or --blend, not both");
