@@ -104,6 +104,14 @@ TEST_CASE("demcal simulate: --duration and --save-interval take units", "[cli][s
   const auto rows = parse_rows(demcal::test::slurp(dir + "/particles.csv"));
   REQUIRE(rows.size() == 5);  // 0, 5, 10, 15, 20 ms
   CHECK(rows.back().t == Approx(0.02).epsilon(1e-12));
+  CHECK(r.err.find("warning") == std::string::npos);
+  // An interval below the deck's 2 us step saves every step, and says so (with how many states:
+  // 500 steps in 1 ms, and the start).
+  const auto every = run_demcal("simulate \"" + samples + "drop.xml\" -o \"" + dir +
+                                "/every\" --duration \"1 ms\" --save-interval \"1e-9 s\"");
+  REQUIRE(every.exit_code == 0);
+  CHECK(every.err.find("demcal: warning: save interval 1e-09 s is shorter than the time step 2e-06 s: a state is "
+                       "saved at every step (about 501 states)") != std::string::npos);
   fs::remove_all(dir);
 }
 

@@ -377,6 +377,12 @@ void Builder::choose_time_step() {
     s.summary.warnings.push_back(fmt::format(
         "time step {:.4g} s is {:.0f} % of the Rayleigh time {:.4g} s (EDEM advises at most 40 %)",
         s.dt, 100.0 * s.dt / tr, tr));
+  // A state can only be saved at a step: a shorter interval saves every step, which on a long run
+  // is millions of states (and files).
+  if (s.save_interval > 0 && s.save_interval < s.dt)
+    s.summary.warnings.push_back(fmt::format(
+        "save interval {:.4g} s is shorter than the time step {:.4g} s: a state is saved at every step (about {:.0f} states)",
+        s.save_interval, s.dt, std::round(s.duration / s.dt) + 1));
 
   // Expected impact speed: largest initial speed plus the free-fall speed over the scene height.
   const std::size_t nb = s.st.body_count();
