@@ -240,8 +240,12 @@ class ReposeStop : public refsolver::Observer {
 
 double positive_setup(const Rig& rig, const TestSpec& spec, std::string_view name, bool allow_zero) {
   const double v = setup_value(rig, spec, name);
-  if (!std::isfinite(v) || v < 0 || (!allow_zero && v == 0))
-    throw std::invalid_argument(fmt::format("{} must be {} 0, got {}", name, allow_zero ? ">=" : ">", v));
+  if (!std::isfinite(v) || v < 0 || (!allow_zero && v == 0)) {
+    io::Dimension d = io::Dimension::dimensionless;
+    for (const auto& p : rig.setup)
+      if (p.name == name) d = p.dimension;
+    throw std::invalid_argument(fmt::format("{} must be {} 0, got {}", name, allow_zero ? ">=" : ">", io::format_scalar(v, d)));
+  }
   return v;
 }
 
@@ -253,7 +257,8 @@ RigScene build(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
   const double settle = positive_setup(rig, spec, "settle_time", true);
   const double views = positive_setup(rig, spec, "view_count", false);
   const double plug_fraction = positive_setup(rig, spec, "plug_fraction", true);
-  if (plug_fraction > 1.0) throw std::invalid_argument(fmt::format("plug_fraction must be <= 1, got {}", plug_fraction));
+  if (plug_fraction > 1.0)
+    throw std::invalid_argument(fmt::format("plug_fraction must be <= 100 %, got {:.4g} %", 100 * plug_fraction));
   refsolver::FunnelShape funnel;
   funnel.top_diameter = positive_setup(rig, spec, "funnel_top_diameter", false);
   funnel.outlet_diameter = positive_setup(rig, spec, "funnel_outlet_diameter", false);
@@ -278,7 +283,7 @@ RigScene build(const io::Deck& deck, const TestSpec& spec, unsigned long seed) {
   const double g = rig_util::gravity_magnitude(deck, "repose");
   if (funnel.outlet_diameter < 2.0 * b_max * 1.05)
     throw std::invalid_argument(fmt::format(
-        "funnel_outlet_diameter {} mm is narrower than the largest piece ({} mm)",
+        "funnel_outlet_diameter {:.4g} mm is narrower than the largest piece ({:.4g} mm)",
         funnel.outlet_diameter * 1e3, 2e3 * b_max));
 
   // Sites needed: the pieces of scale 1 in the mass plus a margin for the size draws (30 % covers
