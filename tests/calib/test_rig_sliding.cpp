@@ -79,6 +79,18 @@ TEST_CASE("sliding: a table that cannot roll slides at atan(mu)", "[rigs][slidin
   }
 }
 
+TEST_CASE("sliding: a board started above the sliding angle is a failed repeat, not the start angle", "[rigs][sliding]") {
+  // mu 0.3 slides at 16.7 deg: started at 25 deg the table slides while settling, before any tilt;
+  // the start angle would only be an upper bound of its sliding angle.
+  const calib::Measurement m = slide(table_deck(0.3, 0.0), "Table", 25.0);
+  INFO(m.text());
+  CHECK(m.repeats_ok == 0);
+  REQUIRE(m.repeats_failed == 1);
+  CHECK_THAT(m.repeats.at(0).failure, Catch::Contains("while settling at start_angle 25 deg, before any tilt"));
+  // Started below it, the same table reads atan(0.3) as before.
+  CHECK(slide(table_deck(0.3, 0.0), "Table", 12.0).display_value() == Approx(std::atan(0.3) / kDeg).margin(0.5));
+}
+
 TEST_CASE("sliding: the angle is quasi-static at the default tilt rate", "[rigs][sliding]") {
   const io::Deck deck = table_deck(0.6, 0.0);
   const double start = std::atan(0.6) / kDeg - 3.0;

@@ -228,6 +228,17 @@ RepeatValue measure_sliding(const RigScene& scene, const refsolver::Trajectory& 
   // The board stays at start_angle (gravity turns): board coordinates are taken at that angle.
   const double theta0 = c.at("start_angle");
   const io::Vec3 x0 = to_board(b0->position, theta0);
+  // A board started steeper than the piece's sliding angle: it slides while settling, before any
+  // tilt, and whatever follows would read the start angle, which is only an upper bound.
+  if (theta0 > 0 && !trajectory.frames.empty())
+    if (const refsolver::BodySample* b = rig_util::find_body(trajectory.frames.front(), id)) {
+      const double slid = to_board(b->position, theta0)[0] - x0[0];
+      if (slid > threshold)
+        throw std::runtime_error(fmt::format(
+            "sliding: the particle slid {:.3g} mm while settling at start_angle {:.4g} deg, before any tilt: its "
+            "sliding angle is below the start angle (start lower)",
+            slid * 1e3, theta0 / kDeg));
+    }
   double height = 0.0;
   for (const auto& s : trajectory.shapes)
     if (s.id == id) height = rig_util::dot(b0->position, board_normal(theta0)) -
