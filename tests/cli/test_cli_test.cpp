@@ -107,6 +107,10 @@ TEST_CASE("demcal test: a set-up value without its unit, or given twice, or a fu
   const auto funnel = run_demcal(drop + " --funnel Wood");
   CHECK(funnel.exit_code == 2);
   CHECK(funnel.err == "demcal: --funnel Wood: the drop test has no funnel (repose tests only)\n");
+  // An unsigned seed: CLI11 alone would read -1 as 2^64 - 1.
+  const auto seed = run_demcal(drop + " --seed -1");
+  CHECK(seed.exit_code == 2);
+  CHECK(seed.err.find("--seed: expected a whole number >= 0, got -1") == 0);
   // A time is what a bare number says (seconds), and 0 is 0 in any unit.
   CHECK(run_demcal("test sliding --deck \"" + std::string(DEMCAL_SOURCE_DIR) +
                    "/samples/kung-pao/deck.xml\" --particle Chicken --surface PMMA --setup settle_time=0.1 "

@@ -36,7 +36,9 @@ void add_diagnose(CLI::App& app) {
       ->expected(1)  // one name per --effect: "--effect air-drag EXPERIMENT.xml" keeps its file
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
       ->allow_extra_args(false);
-  app.add_option("--seed", args->seed, "Seed of the rig's scene (particle orientation and size draw)")->capture_default_str();
+  app.add_option("--seed", args->seed, "Seed of the rig's scene (particle orientation and size draw)")
+      ->check(whole_number())
+      ->capture_default_str();
   app.add_option("--alpha", args->alpha, "False-alarm rate over the whole catalogue (Bonferroni)")->capture_default_str();
   app.add_option("--pile-repeats", args->pile_repeats,
                  "Repose: simulated piles averaged per evaluation (>= 2; docs/diagnosis.md, Piles)")

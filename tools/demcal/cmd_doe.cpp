@@ -116,7 +116,9 @@ void add_doe(CLI::App& app) {
   app.add_option("--replicates", args->replicates, "Copies of the design before the centre points")
       ->capture_default_str();
   app.add_flag("--randomize", args->randomize, "Shuffle the run order (standard order kept in a column)");
-  app.add_option("--seed", args->seed, "Seed of the latin hypercube and of --randomize")->capture_default_str();
+  app.add_option("--seed", args->seed, "Seed of the latin hypercube and of --randomize")
+      ->check(whole_number())
+      ->capture_default_str();
   app.add_option("-o,--output", args->output, "CSV file to write (atomically); stdout when omitted");
   app.add_flag("--json", args->json, "Print the design as JSON (coded and actual runs) instead of a summary");
   app.callback([args] {

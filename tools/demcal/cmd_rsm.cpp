@@ -133,7 +133,9 @@ void add_rsm(CLI::App& app) {
   app.add_option("--lower", args->lower, "Desirability lower limit (default: the smallest observed response)");
   app.add_option("--upper", args->upper, "Desirability upper limit (default: the largest observed response)");
   app.add_option("--solutions", args->solutions, "Distinct optimisation solutions to list")->capture_default_str();
-  app.add_option("--seed", args->seed, "Seed of the optimiser's random starts")->capture_default_str();
+  app.add_option("--seed", args->seed, "Seed of the optimiser's random starts")
+      ->check(whole_number())
+      ->capture_default_str();
   app.add_flag("--json", args->json, "Print the fit (and the solutions) as JSON");
   app.callback([args] {
     const auto& a = *args;

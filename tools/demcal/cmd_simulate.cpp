@@ -87,7 +87,8 @@ void add_simulate(CLI::App& app) {
   app.add_option("-o,--output", args->out, "Output folder (created if missing)")->required();
   app.add_option("--duration", args->duration, "Simulated time (default: the deck's)");
   app.add_option("--save-interval", args->save_interval, "Time between saved states (default: the deck's)");
-  app.add_option("--seed", args->seed, "Added to every factory's seed (default 0: the deck's seeds)");
+  app.add_option("--seed", args->seed, "Added to every factory's seed (default 0: the deck's seeds)")
+      ->check(whole_number());
   app.add_option("--threads", args->threads, "Threads for the contact forces (results do not depend on it)")
       ->check(CLI::Range(1, 256));
   app.callback([args] {

@@ -18,6 +18,16 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// For an unsigned option such as --seed: CLI11 would read "-1" as 2^64 - 1, silently.
+inline CLI::Validator whole_number() {
+  return CLI::Validator(
+      [](std::string& s) {
+        return s.empty() || s.find_first_not_of("0123456789") != std::string::npos ? "expected a whole number >= 0, got " + s
+                                                                                     : std::string();
+      },
+      "N>=0");
+}
+
 /// A subcommand: `add` declares its options on `app` and sets app's callback to do the work.
 struct Command {
   const char* name;

@@ -108,7 +108,7 @@ void add_test_args(CLI::App& app, TestArgs& a, int default_repeats) {
       ->take_all();
   app.add_option("--repeats", a.repeats, fmt::format("Repeats with seeds S, S+1, ... (default {})", default_repeats))
       ->check(CLI::Range(1, 100000));
-  app.add_option("--seed", a.seed, "Seed of the first repeat (default 1)");
+  app.add_option("--seed", a.seed, "Seed of the first repeat (default 1)")->check(whole_number());
   app.add_option("--jobs", a.jobs, "Simulations at once (default 0 = all cores; results do not depend on it)")
       ->check(CLI::Range(0, 1024));
   app.add_option("--engine", a.engine,
