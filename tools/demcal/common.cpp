@@ -1,12 +1,11 @@
 #include "common.hpp"
 
-#include "command.hpp"
-
 #include <cstdio>
 #include <filesystem>
 
 #include <fmt/format.h>
 
+#include "command.hpp"
 #include "demcal/io/deck_xml.hpp"
 
 namespace demcal::cli {
