@@ -249,9 +249,9 @@ void run_optimize_stage(StageContext& c, StageOutcome& out) {
   row.relative_error = relative_error(row.simulated, lab);
   out.ok = true;
   const double u = display(row.simulated, row.simulated.half_width_95());
-  const char* why = s.keep == OptimumKeep::closest ? "the closest reading"
-                    : agrees_with_lab(row.simulated, lab.value)                       ? "the surface's best candidate whose reading agrees with the lab"
-                                                   : "no reading agrees with the lab: the closest";
+  const char* why = s.keep == OptimumKeep::closest            ? "the closest reading"
+                    : agrees_with_lab(row.simulated, lab.value) ? "the surface's best candidate whose reading agrees with the lab"
+                                                                : "no reading agrees with the lab: the closest";
   const std::string spread = row.simulated.repeats_ok > 1 ? fmt::format(" +- {:.2g} {} (95 %)", u, row.simulated.display_unit)
                                                          : fmt::format(" {} (one repeat: no spread)", row.simulated.display_unit);
   out.message = fmt::format("candidate {} of {} kept ({}): simulated {:.4g}{} against the lab's {:.4g} (relative error {:.3g} %)",
